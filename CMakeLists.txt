@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.20)
+project(psmbench VERSION 0.1.0 LANGUAGES CXX)
+
+# psmbench: a verification-first benchmark suite for the particle-spring method of
+# Feng, Liu, Lin and Li (2022). Dependency direction (one way):
+#   common (case + mesh)  <-  solver (particle-spring)  <-  verification
+#   common                <-  reference_fem (deal.II, optional)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(PSM_NATIVE "Compile for the build machine's CPU (-march=native); off keeps results portable" OFF)
+option(PSM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(PSM_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(PSM_BUILD_FEM "Build the deal.II reference (needs deal.II 9.4)" OFF)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+# Round-off must not depend on the compiler's choice of fused multiply-adds: the same seed
+# gives the same particles and the same curves on every machine.
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+if(PSM_NATIVE)
+  add_compile_options(-march=native)
+endif()
+if(PSM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(GTest REQUIRED)
+
+enable_testing()
+include(GoogleTest)
+
+add_subdirectory(common)
+add_subdirectory(solver)
+add_subdirectory(verification)
+if(PSM_BUILD_FEM)
+  add_subdirectory(reference_fem)
+endif()

@@ -1,0 +1,25 @@
+# Shared by both solvers: result files, geometry and meshes, the case catalogue.
+add_library(psm_io io/atomic_file.cpp)
+target_include_directories(psm_io PUBLIC ${PROJECT_SOURCE_DIR})
+
+add_library(psm_mesh mesh/geometry.cpp mesh/mesh.cpp mesh/distributions.cpp
+                     mesh/distributions_lattice.cpp mesh/distributions_random.cpp mesh/cdt.cpp
+                     mesh/io.cpp)
+target_include_directories(psm_mesh PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(psm_mesh PUBLIC psm_io PRIVATE CGAL::CGAL)
+
+add_library(psm_case case/case_spec.cpp case/schema.cpp case/schema_check.cpp case/scene.cpp)
+target_include_directories(psm_case PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(psm_case PUBLIC psm_mesh PRIVATE yaml-cpp Eigen3::Eigen)
+
+add_executable(psm_mesh_tests tests/test_geometry.cpp tests/test_distributions.cpp
+                              tests/test_mesh_io.cpp)
+target_link_libraries(psm_mesh_tests PRIVATE psm_mesh GTest::gtest_main)
+target_compile_definitions(psm_mesh_tests PRIVATE PSM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data")
+gtest_discover_tests(psm_mesh_tests PROPERTIES LABELS "unit")
+
+add_executable(psm_case_tests tests/test_case_loader.cpp tests/test_scene.cpp)
+target_link_libraries(psm_case_tests PRIVATE psm_case GTest::gtest_main)
+target_compile_definitions(psm_case_tests PRIVATE PSM_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"
+                                                  PSM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data")
+gtest_discover_tests(psm_case_tests PROPERTIES LABELS "unit")

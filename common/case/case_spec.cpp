@@ -1,0 +1,439 @@
+// The case loader: read the file, apply the overrides to the YAML tree, validate it against the
+// schema (schema.cpp, schema_check.cpp), run the cross-field checks, fill a CaseSpec, and check
+// every value of every sweep axis by loading the case with it.
+#include "common/case/case_spec.h"
+
+#include "common/case/schema.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <yaml-cpp/yaml.h>
+
+namespace psm::cases {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string message(const std::string& file, const std::string& key, const std::string& value,
+                    const std::string& problem) {
+  std::string m = file + ": ";
+  if (!key.empty()) m += key + (value.empty() ? "" : " = " + value) + ": ";
+  return m + problem;
+}
+
+std::string trim(const std::string& s) {
+  const auto begin = s.find_first_not_of(" \t\r\n");
+  if (begin == std::string::npos) return "";
+  const auto end = s.find_last_not_of(" \t\r\n");
+  return s.substr(begin, end - begin + 1);
+}
+
+bool starts_with_key(const std::string& key, const std::string& prefix) {
+  return key.size() > prefix.size() && key.compare(0, prefix.size(), prefix) == 0 &&
+         key[prefix.size()] == '.';
+}
+
+std::string override_source(const std::string& file, const Override& o) {
+  return file + " (--set " + o.key + "=" + o.value + ")";
+}
+
+struct Source {
+  std::string file;
+  fs::path dir; ///< relative mesh files are resolved against it
+  const Registries* registries;
+};
+
+YAML::Node parse_text(const std::string& text, const std::string& file) {
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    throw CaseError(file, "", "",
+                    "YAML syntax error at line " + std::to_string(e.mark.line + 1) + ", column " +
+                        std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
+  if (documents.size() > 1)
+    throw CaseError(file, "", "",
+                    "expected one YAML document, found " + std::to_string(documents.size()));
+  if (documents.empty() || !documents[0].IsMap()) {
+    const YAML::Node& top = documents.empty() ? YAML::Node() : documents[0];
+    const std::string got = documents.empty() || top.IsNull() ? "the file is empty"
+                            : top.IsSequence()                ? "got a list"
+                                                              : "got a scalar";
+    throw CaseError(file, "", "",
+                    "the top level must be a map of keys (case, geometry, particles, ...), " + got);
+  }
+  return documents[0];
+}
+
+/// Sets the value at parts[i..] below `node`, creating declared maps that are absent.
+template <class Fail>
+void set_at(YAML::Node node, const std::vector<std::string>& parts, std::size_t i,
+            const YAML::Node& value, const std::string& path, const Fail& fail) {
+  const std::string& part = parts[i];
+  const std::string here = path.empty() ? part : path + "." + part;
+  const bool last = i + 1 == parts.size();
+  if (node.IsSequence()) {
+    const std::size_t index = std::stoul(part); // resolve() checked it is an index
+    if (index >= node.size())
+      fail("index " + part + " is past the end of " + path + " (" + std::to_string(node.size()) +
+           (node.size() == 1 ? " item)" : " items)"));
+    if (last) {
+      node[index] = value;
+      return;
+    }
+    set_at(node[index], parts, i + 1, value, here, fail);
+    return;
+  }
+  if (!node.IsMap()) fail(path + " = " + schema::as_written(node) + " is not a map or a list");
+  if (last) {
+    node[part] = value;
+    return;
+  }
+  const YAML::Node child = static_cast<const YAML::Node&>(node)[part];
+  if (!child.IsDefined() || child.IsNull()) {
+    if (schema::is_index(parts[i + 1]))
+      fail("index " + parts[i + 1] + " is past the end of " + here + " (0 items)");
+    node[part] = YAML::Node(YAML::NodeType::Map);
+  }
+  set_at(node[part], parts, i + 1, value, here, fail);
+}
+
+/// Applies one override to the raw tree; errors name the override.
+void apply_override(YAML::Node root, const Override& o, const std::string& file) {
+  const auto fail = [&](const std::string& problem) {
+    throw CaseError(override_source(file, o), o.key, o.value, problem);
+  };
+  const auto parts = schema::split(o.key, '.');
+  for (const auto& part : parts)
+    if (part.empty()) fail("empty component in the dotted key");
+  std::string problem;
+  if (!schema::resolve(parts, problem)) fail(problem);
+  YAML::Node value;
+  try {
+    value = YAML::Load(o.value);
+  } catch (const YAML::Exception& e) {
+    fail("YAML syntax error in the value at column " + std::to_string(e.mark.column + 1) + ": " +
+         e.msg);
+  }
+  set_at(root, parts, 0, value, "", fail);
+}
+
+/// The value at a dotted path of the raw tree, as written ("" when absent).
+std::string written(const YAML::Node& raw, const std::string& key) {
+  YAML::Node node = raw; // a handle: reset() below rebinds it, raw is not modified
+  for (const auto& part : schema::split(key, '.')) {
+    const YAML::Node next = node.IsSequence()
+                                ? static_cast<const YAML::Node&>(node)[std::stoul(part)]
+                            : node.IsMap() ? static_cast<const YAML::Node&>(node)[part]
+                                           : YAML::Node();
+    if (!next.IsDefined()) return "";
+    node.reset(next);
+  }
+  return schema::as_written(node);
+}
+
+double number(const YAML::Node& n) {
+  return *schema::parse_double(n.Scalar());
+}
+long long whole(const YAML::Node& n) {
+  return std::stoll(n.Scalar());
+}
+bool flag(const YAML::Node& n) {
+  return n.Scalar() == "true";
+}
+
+/// The checks that involve more than one key. May resolve geometry.mesh_file in `norm`.
+void check_cross(YAML::Node norm, const YAML::Node& raw, const Source& src) {
+  // The value as written in the file (or the override); the canonical one where it is a default.
+  const auto fail = [&](const std::string& key, const std::string& canonical,
+                        const std::string& problem) {
+    const std::string value = written(raw, key);
+    throw CaseError(src.file, key, value.empty() ? canonical : value, problem);
+  };
+  const YAML::Node& n = norm;
+  const YAML::Node m = n["material"];
+  const double nu = number(m["poissons_ratio"]);
+  const bool strain = m["plane_state"].Scalar() == "plane-strain";
+  if (!(nu > -1.0 && nu < (strain ? 0.5 : 1.0)))
+    fail("material.poissons_ratio", m["poissons_ratio"].Scalar(),
+         std::string("out of range: ") +
+             (strain ? "plane-strain needs -1 < nu < 0.5" : "plane-stress needs -1 < nu < 1") +
+             " (the range in which the elasticity matrix D is positive definite)");
+
+  const YAML::Node g = n["geometry"];
+  const std::string kind = g["type"].Scalar();
+  if (kind == "dogbone") {
+    if (!(number(g["gauge_width"]) < number(g["grip_width"])))
+      fail("geometry.gauge_width", g["gauge_width"].Scalar(),
+           "must be < geometry.grip_width = " + g["grip_width"].Scalar() + " for a dog-bone");
+    if (!(number(g["gauge_length"]) < number(g["total_length"])))
+      fail("geometry.gauge_length", g["gauge_length"].Scalar(),
+           "must be < geometry.total_length = " + g["total_length"].Scalar() + " for a dog-bone");
+  }
+  if (kind == "gmsh") {
+    const std::string file = g["mesh_file"].Scalar();
+    if (file.empty())
+      throw CaseError(src.file, "geometry.mesh_file", "", "must not be empty for type gmsh");
+    std::error_code ec;
+    fs::path path = fs::path(file).is_absolute() ? fs::path(file) : src.dir / file;
+    path = fs::absolute(path, ec).lexically_normal();
+    if (!fs::is_regular_file(path, ec))
+      fail("geometry.mesh_file", file, "mesh file not found: " + path.string());
+    norm["geometry"]["mesh_file"] = path.string();
+  }
+
+  const YAML::Node bcs = n["boundary_conditions"];
+  for (std::size_t i = 0; i < bcs.size(); ++i)
+    if (!bcs[i]["ux"].IsDefined() && !bcs[i]["uy"].IsDefined())
+      fail("boundary_conditions." + std::to_string(i), "",
+           "needs at least one of ux, uy (a prescribed displacement)");
+}
+
+Selector selector(const YAML::Node& item) {
+  Selector s;
+  s.where = item["on"].Scalar();
+  if (s.where == "point") {
+    s.x = number(item["point"][0]);
+    s.y = number(item["point"][1]);
+  }
+  return s;
+}
+
+CaseSpec fill(const YAML::Node& n) {
+  CaseSpec spec;
+  spec.name = n["case"].Scalar();
+  spec.description = n["description"].Scalar();
+  spec.expected = n["expected"].Scalar();
+
+  const YAML::Node g = n["geometry"];
+  const std::string kind = g["type"].Scalar();
+  spec.geometry.kind = kind == "dogbone" ? Geometry::Kind::dogbone
+                       : kind == "gmsh"  ? Geometry::Kind::gmsh
+                                         : Geometry::Kind::rectangle;
+  spec.geometry.width = number(g["width"]);
+  spec.geometry.height = number(g["height"]);
+  spec.geometry.total_length = number(g["total_length"]);
+  spec.geometry.grip_width = number(g["grip_width"]);
+  spec.geometry.gauge_width = number(g["gauge_width"]);
+  spec.geometry.gauge_length = number(g["gauge_length"]);
+  spec.geometry.fillet_radius = number(g["fillet_radius"]);
+  spec.geometry.mesh_file = g["mesh_file"].Scalar();
+  spec.geometry.thickness = number(g["thickness"]);
+
+  const YAML::Node p = n["particles"];
+  spec.particles.distribution = p["distribution"].Scalar();
+  spec.particles.spacing = number(p["spacing"]);
+  spec.particles.seed = static_cast<std::uint64_t>(whole(p["seed"]));
+  spec.particles.renumbering = p["renumbering"].Scalar();
+
+  const YAML::Node m = n["material"];
+  spec.material.density = number(m["density"]);
+  spec.material.youngs_modulus = number(m["youngs_modulus"]);
+  spec.material.poissons_ratio = number(m["poissons_ratio"]);
+  spec.material.plane_state = m["plane_state"].Scalar() == "plane-stress"
+                                  ? PlaneState::plane_stress
+                                  : PlaneState::plane_strain;
+
+  spec.model.calibration = n["model"]["calibration"].Scalar();
+  spec.model.features = n["model"]["features"].Scalar();
+
+  for (const auto& item : n["boundary_conditions"]) {
+    BoundaryCondition bc;
+    bc.on = selector(item);
+    bc.has_ux = item["ux"].IsDefined();
+    bc.has_uy = item["uy"].IsDefined();
+    if (bc.has_ux) bc.ux = number(item["ux"]);
+    if (bc.has_uy) bc.uy = number(item["uy"]);
+    spec.boundary_conditions.push_back(bc);
+  }
+  for (const auto& item : n["loads"]) {
+    Load load;
+    load.on = selector(item);
+    load.traction_x = number(item["traction"][0]);
+    load.traction_y = number(item["traction"][1]);
+    spec.loads.push_back(load);
+  }
+
+  const YAML::Node s = n["solver"];
+  spec.solver.method = s["method"].Scalar();
+  spec.solver.force_kernel = s["force_kernel"].Scalar();
+  spec.solver.threads = static_cast<int>(whole(s["threads"]));
+  const YAML::Node x = s["explicit"];
+  ExplicitSettings& e = spec.solver.explicit_settings;
+  e.damping = x["damping"].Scalar();
+  e.damping_coefficient = number(x["damping_coefficient"]);
+  e.time_step_safety = number(x["time_step_safety"]);
+  e.time_step = number(x["time_step"]);
+  e.max_steps = static_cast<long>(whole(x["max_steps"]));
+  e.tolerance = number(x["tolerance"]);
+  e.check_interval = static_cast<long>(whole(x["check_interval"]));
+
+  const YAML::Node o = n["outputs"];
+  spec.outputs.apparent_moduli = flag(o["apparent_moduli"]);
+  spec.outputs.cst_comparison = flag(o["cst_comparison"]);
+  spec.outputs.fields = flag(o["fields"]);
+
+  for (const auto& sweep : n["sweeps"]) {
+    Sweep sw;
+    for (const auto& axis : sweep) {
+      std::vector<std::string> values;
+      for (const auto& v : axis.second)
+        values.push_back(schema::as_written(v));
+      sw.axes.emplace_back(axis.first.Scalar(), std::move(values));
+    }
+    spec.sweeps.push_back(std::move(sw));
+  }
+  return spec;
+}
+
+CaseSpec build(const YAML::Node& raw, const Source& src, bool check_sweeps);
+
+/// Every value of every sweep axis must itself give a valid case (the base with that override).
+void check_sweep_values(const CaseSpec& spec, const YAML::Node& raw, const Source& src) {
+  for (std::size_t i = 0; i < spec.sweeps.size(); ++i) {
+    for (const auto& [key, values] : spec.sweeps[i].axes) {
+      for (const auto& value : values) {
+        try {
+          YAML::Node copy = YAML::Clone(raw);
+          copy.remove("sweeps");
+          apply_override(copy, Override{key, value}, src.file);
+          build(copy, src, false);
+        } catch (const CaseError& e) {
+          const std::string inner =
+              e.key() == key ? "" : e.key() + (e.value().empty() ? "" : " = " + e.value()) + ": ";
+          throw CaseError(src.file, "sweeps." + std::to_string(i) + "." + key, value,
+                          inner + e.problem());
+        }
+      }
+    }
+  }
+}
+
+CaseSpec build(const YAML::Node& raw, const Source& src, bool check_sweeps) {
+  YAML::Node norm = schema::validate(raw, schema::Context{src.file, src.registries});
+  check_cross(norm, raw, src);
+  CaseSpec spec = fill(norm);
+  spec.file = src.file;
+  if (check_sweeps) check_sweep_values(spec, raw, src);
+  spec.effective_yaml = schema::emit(norm);
+  return spec;
+}
+
+CaseSpec load(const std::string& text, const std::string& file, const fs::path& dir,
+              const std::vector<Override>& overrides, const Registries& registries) {
+  YAML::Node raw = parse_text(text, file);
+  for (const auto& o : overrides)
+    apply_override(raw, o, file);
+  try {
+    return build(raw, Source{file, dir, &registries}, true);
+  } catch (const CaseError& e) {
+    // An error at (or inside, or above) an overridden key is the override's.
+    for (auto o = overrides.rbegin(); o != overrides.rend(); ++o)
+      if (e.key() == o->key || starts_with_key(e.key(), o->key) || starts_with_key(o->key, e.key()))
+        throw CaseError(override_source(file, *o), e.key(), e.value(), e.problem());
+    throw;
+  }
+}
+
+} // namespace
+
+CaseError::CaseError(std::string file, std::string key, std::string value, std::string problem)
+    : std::runtime_error(message(file, key, value, problem)), file_(std::move(file)),
+      key_(std::move(key)), value_(std::move(value)), problem_(std::move(problem)) {}
+
+Override parse_override(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos)
+    throw CaseError("--set", "", "",
+                    "'" + text + "' is not key=value (e.g. material.poissons_ratio=0.3)");
+  Override o{trim(text.substr(0, eq)), trim(text.substr(eq + 1))};
+  if (o.key.empty())
+    throw CaseError("--set", "", "",
+                    "'" + text +
+                        "' has an empty key: expected key=value (e.g. "
+                        "material.poissons_ratio=0.3)");
+  for (const auto& part : schema::split(o.key, '.'))
+    if (part.empty()) throw CaseError("--set", o.key, o.value, "empty component in the dotted key");
+  return o;
+}
+
+CaseSpec load_case(const std::string& path, const std::vector<Override>& overrides,
+                   const Registries& registries) {
+  std::error_code ec;
+  if (!fs::exists(path, ec))
+    throw CaseError(path, "", "", "cannot open the case file: no such file");
+  if (fs::is_directory(path, ec))
+    throw CaseError(path, "", "", "cannot open the case file: it is a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw CaseError(path, "", "",
+                    std::string("cannot read the case file: ") + std::strerror(errno));
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw CaseError(path, "", "", "cannot read the case file: read error");
+  return load(text.str(), path, fs::path(path).parent_path(), overrides, registries);
+}
+
+CaseSpec load_case_from_string(const std::string& yaml_text, const std::string& file,
+                               const std::vector<Override>& overrides,
+                               const Registries& registries) {
+  return load(yaml_text, file, fs::path(file).parent_path(), overrides, registries);
+}
+
+std::vector<Variant> expand_sweeps(const CaseSpec& spec) {
+  if (spec.sweeps.empty()) return {Variant{"base", {}}};
+  std::vector<Variant> variants;
+  for (const auto& sweep : spec.sweeps) {
+    std::size_t n_variants = 1;
+    for (const auto& axis : sweep.axes)
+      n_variants *= axis.second.size();
+    for (std::size_t v = 0; v < n_variants; ++v) {
+      std::vector<std::size_t> digit(sweep.axes.size());
+      std::size_t rest = v;
+      for (std::size_t a = sweep.axes.size(); a-- > 0;) { // last axis fastest
+        digit[a] = rest % sweep.axes[a].second.size();
+        rest /= sweep.axes[a].second.size();
+      }
+      Variant variant;
+      for (std::size_t a = 0; a < sweep.axes.size(); ++a) {
+        const auto& [key, values] = sweep.axes[a];
+        const std::string& value = values[digit[a]];
+        const auto dot = key.rfind('.');
+        variant.id += (a > 0 ? "," : "") + (dot == std::string::npos ? key : key.substr(dot + 1)) +
+                      "=" + value;
+        variant.overrides.push_back(Override{key, value});
+      }
+      variants.push_back(std::move(variant));
+    }
+  }
+  return variants;
+}
+
+std::string describe_schema() {
+  return schema::describe(nullptr);
+}
+std::string describe_schema(const Registries& registries) {
+  return schema::describe(&registries);
+}
+
+double apparent_youngs_modulus(const Material& m) {
+  const double nu = m.poissons_ratio;
+  return m.plane_state == PlaneState::plane_strain ? m.youngs_modulus / (1.0 - nu * nu)
+                                                   : m.youngs_modulus;
+}
+
+double apparent_poissons_ratio(const Material& m) {
+  const double nu = m.poissons_ratio;
+  return m.plane_state == PlaneState::plane_strain ? nu / (1.0 - nu) : nu;
+}
+
+std::string to_string(PlaneState s) {
+  return s == PlaneState::plane_strain ? "plane-strain" : "plane-stress";
+}
+
+} // namespace psm::cases

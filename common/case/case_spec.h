@@ -1,0 +1,202 @@
+#pragma once
+// A case: one YAML file under cases/, read by both solvers through load_case().
+// The schema (every key with its default, range and help) is declared once, in schema.cpp;
+// `psm describe` prints it and docs/case-schema.md is generated from it.
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace psm::cases {
+
+/// Bad input in a case file or an override. what() is the full message; the parts are kept
+/// for tests and tools. The message always names the file, the key, the value and the valid
+/// range or names, as "<file>: <key> = <value>: <problem>" (" = <value>" omitted where there is
+/// none, e.g. a missing key), e.g.
+///   cases/x.yaml: material.poissons_ratio = 0.5: out of range: plane-strain needs -1 < nu < 0.5
+/// An error caused by an override names it in the file part: "cases/x.yaml (--set k=v): ...".
+class CaseError : public std::runtime_error {
+public:
+  CaseError(std::string file, std::string key, std::string value, std::string problem);
+  const std::string& file() const { return file_; }
+  const std::string& key() const { return key_; }
+  const std::string& value() const { return value_; }
+  const std::string& problem() const { return problem_; }
+
+private:
+  std::string file_, key_, value_, problem_;
+};
+
+enum class PlaneState { plane_stress, plane_strain };
+
+struct Geometry {
+  enum class Kind { rectangle, dogbone, gmsh };
+  Kind kind = Kind::rectangle;
+  double width = 0.1;  ///< rectangle [m]
+  double height = 0.2; ///< rectangle [m]
+  // dog-bone [m]
+  double total_length = 0.150;
+  double grip_width = 0.050;
+  double gauge_width = 0.025;
+  double gauge_length = 0.050;
+  double fillet_radius = 0.025;
+  std::string mesh_file;  ///< gmsh: path, resolved relative to the case file
+  double thickness = 1.0; ///< t [m]
+
+  bool operator==(const Geometry&) const = default;
+};
+
+struct Particles {
+  std::string distribution = "hex"; ///< a name of mesh::distribution_registry()
+  double spacing = 0.005;           ///< h [m]
+  std::uint64_t seed = 1;
+  std::string renumbering = "hilbert"; ///< hilbert | none
+
+  bool operator==(const Particles&) const = default;
+};
+
+struct Material {
+  double density = 2500.0;      ///< rho [kg/m^3]
+  double youngs_modulus = 38e9; ///< E [Pa]
+  double poissons_ratio = 0.23; ///< nu [-]
+  PlaneState plane_state = PlaneState::plane_strain;
+
+  bool operator==(const Material&) const = default;
+};
+
+struct Model {
+  std::string calibration = "exact"; ///< a name of the solver's calibration registry
+  std::string features = "elastic";  ///< elastic (failure, contact: later issues)
+
+  bool operator==(const Model&) const = default;
+};
+
+/// Which particles a condition acts on. Sides are those of the mesh's bounding box (nodes within
+/// 1e-9 of the box size of the extreme coordinate); corners are the node nearest to the corner;
+/// `point` is the node nearest to `point`.
+struct Selector {
+  std::string where =
+      "bottom"; ///< bottom|top|left|right|bottom-left|bottom-right|top-left|top-right|point
+  double x = 0.0, y = 0.0; ///< for `point`
+
+  bool operator==(const Selector&) const = default;
+};
+
+/// Prescribed displacement: a component is constrained when has_ux / has_uy.
+struct BoundaryCondition {
+  Selector on;
+  bool has_ux = false, has_uy = false;
+  double ux = 0.0, uy = 0.0; ///< [m]
+
+  bool operator==(const BoundaryCondition&) const = default;
+};
+
+/// Uniform traction on the boundary edges of a side [Pa], tension positive (outward normal
+/// pulling is positive): compression 1 MPa on the top side is traction [0, -1e6].
+struct Load {
+  Selector on;
+  double traction_x = 0.0, traction_y = 0.0;
+
+  bool operator==(const Load&) const = default;
+};
+
+struct ExplicitSettings {
+  std::string damping = "local";    ///< local (Cundall non-viscous) | viscous | none
+  double damping_coefficient = 0.7; ///< local: alpha in [0, 1); viscous: ratio of critical
+  double time_step_safety = 0.9;    ///< dt = safety * dt_crit(estimated), (0, 2]
+  double time_step = 0.0;           ///< [s]; 0 = from the eigenvalue estimate
+  long max_steps = 2000000;
+  double tolerance = 1e-9; ///< unbalanced-force ratio that declares equilibrium
+  long check_interval = 100;
+
+  bool operator==(const ExplicitSettings&) const = default;
+};
+
+struct Solver {
+  std::string method = "auto"; ///< auto | static | explicit (auto: static for an elastic scene)
+  std::string force_kernel = "element"; ///< element (assembled 6x6) | springs (nine springs)
+  int threads = 0;                      ///< 0 = OpenMP default
+  ExplicitSettings explicit_settings;
+
+  bool operator==(const Solver&) const = default;
+};
+
+struct Outputs {
+  bool apparent_moduli = false; ///< E2, nu2 from the mean side displacements (five-distributions)
+  bool cst_comparison = false;  ///< u_x against the CST FEM on the same mesh (elastic-block)
+  bool fields = true;           ///< VTU + CSV of the displacement field
+
+  bool operator==(const Outputs&) const = default;
+};
+
+/// One sweep: the cartesian product of its axes; each axis is a key and a list of values.
+struct Sweep {
+  std::vector<std::pair<std::string, std::vector<std::string>>> axes;
+
+  bool operator==(const Sweep&) const = default;
+};
+
+struct CaseSpec {
+  std::string file; ///< the case file it was read from (for messages)
+  std::string name;
+  std::string description;
+  std::string expected; ///< the expected answer with derivation and units (header text)
+  Geometry geometry;
+  Particles particles;
+  Material material;
+  Model model;
+  std::vector<BoundaryCondition> boundary_conditions;
+  std::vector<Load> loads;
+  Solver solver;
+  Outputs outputs;
+  std::vector<Sweep> sweeps;
+  std::string effective_yaml; ///< every parameter, defaults filled in, overrides applied
+
+  bool operator==(const CaseSpec&) const = default;
+};
+
+/// `--set key=value`, e.g. material.poissons_ratio=0.3 or loads.0.traction=[0,-2e6].
+struct Override {
+  std::string key;
+  std::string value;
+
+  bool operator==(const Override&) const = default;
+};
+Override parse_override(const std::string& text); ///< throws CaseError
+
+/// Names that other components own; the loader checks against them so that messages list the
+/// valid names from the registries themselves.
+struct Registries {
+  std::vector<std::string> calibrations; ///< empty: calibration names are not checked (the FEM)
+};
+
+/// Reads, applies the overrides to the YAML tree, then validates (so an override is checked exactly
+/// like the file) and checks every value of every sweep axis. Throws CaseError.
+CaseSpec load_case(const std::string& path, const std::vector<Override>& overrides,
+                   const Registries& registries);
+/// Same, from text; `file` is the name used in messages.
+CaseSpec load_case_from_string(const std::string& yaml_text, const std::string& file,
+                               const std::vector<Override>& overrides,
+                               const Registries& registries);
+
+/// The variants of a case: one override list per point of each sweep (in file order, last axis
+/// fastest), with a short id such as "distribution=hex,calibration=exact,spacing=0.005".
+struct Variant {
+  std::string id;
+  std::vector<Override> overrides;
+
+  bool operator==(const Variant&) const = default;
+};
+std::vector<Variant> expand_sweeps(const CaseSpec& spec);
+
+/// Every key with type, default, range and help, as Markdown.
+std::string describe_schema();
+/// Same, listing the calibration names of `registries`.
+std::string describe_schema(const Registries& registries);
+
+double apparent_youngs_modulus(const Material& m); ///< E2 = E/(1-nu^2) plane strain, else E
+double apparent_poissons_ratio(const Material& m); ///< nu2 = nu/(1-nu) plane strain, else nu
+std::string to_string(PlaneState s);
+
+} // namespace psm::cases

@@ -1,0 +1,185 @@
+#include "common/case/scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include <Eigen/Dense>
+
+#include "common/mesh/distributions.h"
+#include "common/mesh/io.h"
+
+namespace psm::cases {
+
+mesh::Domain build_domain(const Geometry& g) {
+  switch (g.kind) {
+  case Geometry::Kind::rectangle: return mesh::Domain::rectangle(0.0, 0.0, g.width, g.height);
+  case Geometry::Kind::dogbone:
+    return mesh::Domain::dogbone(g.total_length, g.grip_width, g.gauge_width, g.gauge_length,
+                                 g.fillet_radius);
+  case Geometry::Kind::gmsh: break;
+  }
+  throw std::logic_error("build_domain: a gmsh geometry has no analytic domain");
+}
+
+mesh::Mesh build_mesh(const CaseSpec& spec) {
+  if (spec.geometry.kind == Geometry::Kind::gmsh) {
+    mesh::Mesh m = mesh::read_gmsh(spec.geometry.mesh_file);
+    if (spec.particles.renumbering == "hilbert") mesh::renumber(m, mesh::Renumbering::hilbert);
+    return m;
+  }
+  mesh::ParticleOptions opt;
+  const std::optional<mesh::Distribution> d = mesh::find_distribution(spec.particles.distribution);
+  if (!d) {
+    std::string names;
+    for (const std::string& n : mesh::distribution_names()) names += (names.empty() ? "" : ", ") + n;
+    throw CaseError(spec.file, "particles.distribution", spec.particles.distribution,
+                    "unknown distribution (valid: " + names + ")");
+  }
+  opt.distribution = *d;
+  opt.spacing = spec.particles.spacing;
+  opt.seed = spec.particles.seed;
+  opt.renumbering =
+      spec.particles.renumbering == "none" ? mesh::Renumbering::none : mesh::Renumbering::hilbert;
+  return mesh::generate(build_domain(spec.geometry), opt);
+}
+
+namespace {
+
+mesh::BoundingBox bounding_box(const mesh::Mesh& m) {
+  mesh::BoundingBox b{std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
+                      std::numeric_limits<double>::lowest(), std::numeric_limits<double>::lowest()};
+  for (const mesh::Point& p : m.points) {
+    b.x_min = std::min(b.x_min, p.x), b.x_max = std::max(b.x_max, p.x);
+    b.y_min = std::min(b.y_min, p.y), b.y_max = std::max(b.y_max, p.y);
+  }
+  return b;
+}
+
+int nearest_node(const mesh::Mesh& m, double x, double y) {
+  int best = 0;
+  double best_d = std::numeric_limits<double>::max();
+  for (int i = 0; i < m.n_points(); ++i) {
+    const double d = std::hypot(m.points[i].x - x, m.points[i].y - y);
+    if (d < best_d) best_d = d, best = i;
+  }
+  return best;
+}
+
+}  // namespace
+
+std::vector<int> select_nodes(const mesh::Mesh& m, const Selector& s, const std::string& file,
+                              const std::string& key) {
+  const mesh::BoundingBox b = bounding_box(m);
+  const double tol = 1e-9 * std::max(b.width(), b.height());
+  std::vector<int> nodes;
+  const auto side = [&](auto&& on_side) {
+    for (int i = 0; i < m.n_points(); ++i)
+      if (on_side(m.points[i])) nodes.push_back(i);
+  };
+  const std::string& w = s.where;
+  if (w == "bottom") side([&](const mesh::Point& p) { return p.y <= b.y_min + tol; });
+  else if (w == "top") side([&](const mesh::Point& p) { return p.y >= b.y_max - tol; });
+  else if (w == "left") side([&](const mesh::Point& p) { return p.x <= b.x_min + tol; });
+  else if (w == "right") side([&](const mesh::Point& p) { return p.x >= b.x_max - tol; });
+  else if (w == "bottom-left") nodes.push_back(nearest_node(m, b.x_min, b.y_min));
+  else if (w == "bottom-right") nodes.push_back(nearest_node(m, b.x_max, b.y_min));
+  else if (w == "top-left") nodes.push_back(nearest_node(m, b.x_min, b.y_max));
+  else if (w == "top-right") nodes.push_back(nearest_node(m, b.x_max, b.y_max));
+  else if (w == "point") nodes.push_back(nearest_node(m, s.x, s.y));
+  else
+    throw CaseError(file, key + ".on", w,
+                    "unknown selector (valid: bottom, top, left, right, bottom-left, "
+                    "bottom-right, top-left, top-right, point)");
+  if (nodes.empty()) throw CaseError(file, key + ".on", w, "selects no particle of the mesh");
+  return nodes;
+}
+
+std::vector<mesh::BoundaryEdge> select_edges(const mesh::Mesh& m, const Selector& s,
+                                             const std::string& file, const std::string& key) {
+  const std::vector<int> nodes = select_nodes(m, s, file, key);
+  std::vector<char> picked(m.n_points(), 0);
+  for (int n : nodes) picked[n] = 1;
+  std::vector<mesh::BoundaryEdge> edges;
+  for (const mesh::BoundaryEdge& e : mesh::boundary_edges(m))
+    if (picked[e.a] && picked[e.b]) edges.push_back(e);
+  if (edges.empty())
+    throw CaseError(file, key + ".on", s.where, "selects no boundary edge to carry a traction");
+  return edges;
+}
+
+Constraints build_constraints(const CaseSpec& spec, const mesh::Mesh& m) {
+  std::vector<std::pair<int, double>> dofs;
+  for (size_t k = 0; k < spec.boundary_conditions.size(); ++k) {
+    const BoundaryCondition& bc = spec.boundary_conditions[k];
+    const std::string key = "boundary_conditions." + std::to_string(k);
+    for (int n : select_nodes(m, bc.on, spec.file, key)) {
+      if (bc.has_ux) dofs.emplace_back(2 * n, bc.ux);
+      if (bc.has_uy) dofs.emplace_back(2 * n + 1, bc.uy);
+    }
+  }
+  // Later conditions override earlier ones on the same dof.
+  std::stable_sort(dofs.begin(), dofs.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  Constraints c;
+  for (size_t i = 0; i < dofs.size(); ++i) {
+    if (i + 1 < dofs.size() && dofs[i + 1].first == dofs[i].first) continue;
+    c.dofs.push_back(dofs[i].first);
+    c.values.push_back(dofs[i].second);
+  }
+  return c;
+}
+
+void check_rigid_modes(const CaseSpec& spec, const mesh::Mesh& m, const Constraints& c) {
+  // Rows: constrained dofs; columns: translation x, translation y, rotation about the centroid.
+  const mesh::BoundingBox b = bounding_box(m);
+  const double xc = 0.5 * (b.x_min + b.x_max), yc = 0.5 * (b.y_min + b.y_max);
+  const double scale = std::max(b.width(), b.height());
+  Eigen::MatrixXd r(c.dofs.size(), 3);
+  for (size_t k = 0; k < c.dofs.size(); ++k) {
+    const int node = c.dofs[k] / 2, comp = c.dofs[k] % 2;
+    const mesh::Point& p = m.points[node];
+    r(k, 0) = comp == 0 ? 1.0 : 0.0;
+    r(k, 1) = comp == 1 ? 1.0 : 0.0;
+    r(k, 2) = comp == 0 ? -(p.y - yc) / scale : (p.x - xc) / scale;
+  }
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(r);
+  lu.setThreshold(1e-10);
+  if (c.dofs.empty() || lu.rank() < 3) {
+    std::string free_modes;
+    Eigen::MatrixXd kernel = Eigen::MatrixXd::Identity(3, 3);
+    if (!c.dofs.empty()) kernel = lu.kernel();
+    for (int j = 0; j < kernel.cols(); ++j) {
+      const Eigen::Vector3d k = kernel.col(j);
+      std::string mode;
+      if (std::abs(k[2]) > 1e-8) mode = "rotation";
+      else if (std::abs(k[0]) > 1e-8 && std::abs(k[1]) > 1e-8) mode = "translation";
+      else mode = std::abs(k[0]) > 1e-8 ? "translation in x" : "translation in y";
+      free_modes += (free_modes.empty() ? "" : ", ") + mode;
+    }
+    std::ostringstream value;
+    value << c.dofs.size() << " constrained components";
+    throw CaseError(spec.file, "boundary_conditions", value.str(),
+                    "leave a rigid-body mode free (" + free_modes +
+                        "): constrain ux and uy so that no translation or rotation is free");
+  }
+}
+
+std::vector<double> build_load_vector(const CaseSpec& spec, const mesh::Mesh& m) {
+  std::vector<double> f(2 * static_cast<size_t>(m.n_points()), 0.0);
+  const double t = spec.geometry.thickness;
+  for (size_t k = 0; k < spec.loads.size(); ++k) {
+    const Load& load = spec.loads[k];
+    for (const mesh::BoundaryEdge& e : select_edges(m, load.on, spec.file, "loads." + std::to_string(k))) {
+      const double len = std::hypot(m.points[e.b].x - m.points[e.a].x, m.points[e.b].y - m.points[e.a].y);
+      for (int n : {e.a, e.b}) {  // consistent nodal forces of a uniform traction on a P1 edge
+        f[2 * n] += 0.5 * t * len * load.traction_x;
+        f[2 * n + 1] += 0.5 * t * len * load.traction_y;
+      }
+    }
+  }
+  return f;
+}
+
+}  // namespace psm::cases

@@ -1,0 +1,40 @@
+#pragma once
+// From a case to what both solvers discretise: the mesh, the particles each boundary condition
+// and load acts on, and the check that the conditions leave no rigid-body mode.
+#include <vector>
+
+#include "common/case/case_spec.h"
+#include "common/mesh/mesh.h"
+
+namespace psm::cases {
+
+/// The domain of a rectangle or dog-bone geometry (not for gmsh).
+mesh::Domain build_domain(const Geometry& g);
+
+/// The mesh of a case: generated from the particle distribution, or read from the Gmsh file.
+mesh::Mesh build_mesh(const CaseSpec& spec);
+
+/// Nodes a selector picks, sorted. Throws CaseError (key `key`) when it picks none.
+std::vector<int> select_nodes(const mesh::Mesh& mesh, const Selector& s, const std::string& file,
+                              const std::string& key);
+/// Boundary edges whose both nodes the selector picks (for tractions).
+std::vector<mesh::BoundaryEdge> select_edges(const mesh::Mesh& mesh, const Selector& s,
+                                             const std::string& file, const std::string& key);
+
+/// Constrained degrees of freedom (2*node + component) with their prescribed values.
+struct Constraints {
+  std::vector<int> dofs;       ///< sorted, unique
+  std::vector<double> values;  ///< prescribed displacement of each
+};
+Constraints build_constraints(const CaseSpec& spec, const mesh::Mesh& mesh);
+
+/// Throws CaseError (key `boundary_conditions`) when the constraints leave a rigid-body mode
+/// (translation in x, in y, or the rotation) free: checked by the rank of the three rigid modes
+/// restricted to the constrained degrees of freedom.
+void check_rigid_modes(const CaseSpec& spec, const mesh::Mesh& mesh, const Constraints& c);
+
+/// Consistent nodal forces of the loads (uniform traction on each selected edge: t*L/2 to each
+/// end), 2 per node, interleaved x, y [N].
+std::vector<double> build_load_vector(const CaseSpec& spec, const mesh::Mesh& mesh);
+
+}  // namespace psm::cases

@@ -1,0 +1,386 @@
+// The case schema, declared once: every key with its type, default (taken from the default-
+// constructed structs of case_spec.h, so the two cannot drift apart), range or valid names, and
+// a help line; the lookup of a dotted key and the Markdown description. The walk that checks a
+// tree against it is in schema_check.cpp.
+#include "common/case/schema.h"
+
+#include "common/mesh/distributions.h"
+
+#include <limits>
+
+namespace psm::cases::schema {
+namespace {
+
+// The model features: one registry, so that later issues add "failure", "contact" here.
+const std::vector<std::string> feature_registry = {"elastic"};
+
+const std::vector<std::string> geometry_kinds = {"rectangle", "dogbone", "gmsh"};
+const std::vector<std::string> selectors = {"bottom",   "top",         "left",
+                                            "right",    "bottom-left", "bottom-right",
+                                            "top-left", "top-right",   "point"};
+
+Bound above(double v) {
+  return {v, true};
+}
+Bound at_least(double v) {
+  return {v, false};
+}
+Bound below(double v) {
+  return {v, true};
+}
+Bound at_most(double v) {
+  return {v, false};
+}
+
+Key real_key(std::string name, double def, std::string help, std::optional<Bound> min = {},
+             std::optional<Bound> max = {}) {
+  Key k = make_key(std::move(name), Type::real, std::move(help));
+  k.default_value = format_double(def);
+  k.min = min;
+  k.max = max;
+  return k;
+}
+
+Key int_key(std::string name, long long def, std::string help, std::optional<Bound> min = {},
+            std::optional<Bound> max = {}) {
+  Key k = make_key(std::move(name), Type::integer, std::move(help));
+  k.default_value = std::to_string(def);
+  k.min = min;
+  k.max = max;
+  return k;
+}
+
+Key bool_key(std::string name, bool def, std::string help) {
+  Key k = make_key(std::move(name), Type::boolean, std::move(help));
+  k.default_value = def ? "true" : "false";
+  return k;
+}
+
+Key string_key(std::string name, std::string def, std::string help) {
+  Key k = make_key(std::move(name), Type::string, std::move(help));
+  k.default_value = std::move(def);
+  return k;
+}
+
+Key enum_key(std::string name, std::string def, std::vector<std::string> names, std::string help,
+             Names from = Names::fixed) {
+  Key k = make_key(std::move(name), Type::enumeration, std::move(help));
+  k.default_value = std::move(def);
+  k.names = std::move(names);
+  k.names_from = from;
+  return k;
+}
+
+Key map_key(std::string name, std::string help, std::vector<Key> children) {
+  Key k = make_key(std::move(name), Type::map, std::move(help));
+  k.children = std::move(children);
+  return k;
+}
+
+Key required(Key k) {
+  k.default_value.reset();
+  k.required = true;
+  return k;
+}
+
+Key when(Key k, std::string sibling, std::vector<std::string> values, bool only = false) {
+  k.when_key = std::move(sibling);
+  k.when_values = std::move(values);
+  k.only_when = only;
+  return k;
+}
+
+Key real_pair(std::string name, std::string help) {
+  Key k = make_key(std::move(name), Type::real_list, std::move(help));
+  k.n_items = 2;
+  k.children = {make_key("item", Type::real, "a component")};
+  return k;
+}
+
+Key selector_key(std::string help) {
+  Key k = required(enum_key("on", "", selectors, std::move(help)));
+  return k;
+}
+
+Key point_key() {
+  return when(real_pair("point", "[x, y] [m]: the particle nearest to it (only for on: point)"),
+              "on", {"point"}, true);
+}
+
+std::string kind_name(Geometry::Kind kind) {
+  return geometry_kinds[static_cast<int>(kind)];
+}
+
+Key build_root() {
+  const Geometry g;
+  const Particles p;
+  const Material m;
+  const Model model;
+  const Solver s;
+  const ExplicitSettings& x = s.explicit_settings;
+  const Outputs o;
+  const auto positive = above(0.0);
+
+  Key geometry = map_key(
+      "geometry", "the domain",
+      {enum_key("type", kind_name(g.kind), geometry_kinds,
+                "rectangle (width x height) | dogbone (the dog-bone keys) | gmsh (mesh_file)"),
+       when(real_key("width", g.width, "rectangle width [m]", positive), "type", {"rectangle"}),
+       when(real_key("height", g.height, "rectangle height [m]", positive), "type", {"rectangle"}),
+       real_key("total_length", g.total_length, "dog-bone total length [m]", positive),
+       real_key("grip_width", g.grip_width, "dog-bone grip width [m]", positive),
+       real_key("gauge_width", g.gauge_width, "dog-bone gauge width [m], < grip_width", positive),
+       real_key("gauge_length", g.gauge_length, "dog-bone gauge length [m], < total_length",
+                positive),
+       real_key("fillet_radius", g.fillet_radius,
+                "dog-bone radius of the arcs joining gauge and grips [m]", positive),
+       when(string_key("mesh_file", g.mesh_file,
+                       "gmsh: the .msh file, relative to the case file's directory"),
+            "type", {"gmsh"}),
+       real_key("thickness", g.thickness, "out-of-plane thickness t [m]", positive)});
+
+  Key particles =
+      map_key("particles", "how the particles are made",
+              {enum_key("distribution", p.distribution, {},
+                        "the particle distribution (cases.md D1-D5)", Names::distributions),
+               real_key("spacing", p.spacing, "particle spacing h [m]", positive),
+               int_key("seed", static_cast<long long>(p.seed),
+                       "seed of the random distributions (same seed, same particles everywhere)",
+                       at_least(0)),
+               enum_key("renumbering", p.renumbering, {"hilbert", "none"},
+                        "particle order in memory: along a Hilbert curve, or as generated")});
+
+  Key nu = real_key("poissons_ratio", m.poissons_ratio, "Poisson's ratio nu [-]");
+  nu.range_note = "plane-strain: (-1, 0.5); plane-stress: (-1, 1)";
+  Key material =
+      map_key("material", "linear elastic material (default rock-38 of cases.md)",
+              {real_key("density", m.density, "density rho [kg/m^3]", positive),
+               real_key("youngs_modulus", m.youngs_modulus, "Young's modulus E [Pa]", positive), nu,
+               enum_key("plane_state", to_string(m.plane_state), {"plane-strain", "plane-stress"},
+                        "the 2D idealisation")});
+
+  Key model_key =
+      map_key("model", "the particle-spring model",
+              {enum_key("calibration", model.calibration, {},
+                        "how the nine springs of a triangle are calibrated", Names::calibrations),
+               enum_key("features", model.features, {},
+                        "which physics: elastic (later: failure, contact)", Names::features)});
+
+  Key bcs = make_key("boundary_conditions", Type::list,
+                     "prescribed displacements; each needs at least one of ux, uy");
+  bcs.required = true;
+  bcs.n_items = 1;
+  bcs.children = {selector_key("which particles: a side, a corner, or the one nearest to point"),
+                  make_key("ux", Type::real, "prescribed x displacement [m]"),
+                  make_key("uy", Type::real, "prescribed y displacement [m]"), point_key()};
+
+  Key loads = make_key("loads", Type::list, "uniform tractions on the boundary edges of a side");
+  loads.children = {
+      selector_key("which boundary edges (both ends selected)"),
+      required(real_pair("traction", "[tx, ty] [Pa], tension positive: compression 1 MPa on "
+                                     "top is [0, -1e6]")),
+      point_key()};
+
+  Key explicit_settings = map_key(
+      "explicit", "the explicit (dynamic relaxation) solver",
+      {enum_key("damping", x.damping, {"local", "viscous", "none"},
+                "local (Cundall non-viscous) | viscous | none"),
+       real_key("damping_coefficient", x.damping_coefficient,
+                "local: alpha; viscous: ratio of critical damping", at_least(0), below(1)),
+       real_key("time_step_safety", x.time_step_safety,
+                "dt = safety * dt_crit (estimated from the largest eigenvalue)", positive,
+                at_most(2)),
+       real_key("time_step", x.time_step, "dt [s]; 0 = from the eigenvalue estimate", at_least(0)),
+       int_key("max_steps", x.max_steps, "stop (with an error) after this many steps", at_least(1)),
+       real_key("tolerance", x.tolerance, "unbalanced-force ratio that declares equilibrium",
+                positive, below(1)),
+       int_key("check_interval", x.check_interval, "steps between equilibrium checks",
+               at_least(1))});
+
+  Key threads = int_key("threads", s.threads, "OpenMP threads; 0 = OpenMP default", at_least(0),
+                        at_most(std::numeric_limits<int>::max()));
+  threads.range_note = ">= 0 (and fits an int)";
+  Key solver =
+      map_key("solver", "how the equilibrium is found",
+              {enum_key("method", s.method, {"auto", "static", "explicit"},
+                        "auto (static for an elastic scene) | static | explicit"),
+               enum_key("force_kernel", s.force_kernel, {"element", "springs"},
+                        "element (assembled 6x6 per triangle) | springs (the nine springs)"),
+               threads, explicit_settings});
+
+  Key outputs = map_key("outputs", "what a run writes besides its summary",
+                        {bool_key("apparent_moduli", o.apparent_moduli,
+                                  "E2, nu2 from the mean side displacements (five-distributions)"),
+                         bool_key("cst_comparison", o.cst_comparison,
+                                  "u_x against the CST FEM on the same mesh (elastic-block)"),
+                         bool_key("fields", o.fields, "VTU + CSV of the displacement field")});
+
+  Key sweeps = make_key("sweeps", Type::sweeps,
+                        "each a map: dotted key -> list of values; the variants are the cartesian "
+                        "product, last axis fastest");
+
+  Key case_name = required(string_key("case", "", "the case's name (the file's stem)"));
+  case_name.non_empty = true;
+  return map_key("", "",
+                 {case_name, string_key("description", "", "one paragraph: what the case is"),
+                  string_key("expected", "", "the expected answer with its derivation and units"),
+                  geometry, particles, material, model_key, bcs, loads, solver, outputs, sweeps});
+}
+
+} // namespace
+
+const Key& root() {
+  static const Key schema = build_root();
+  return schema;
+}
+
+const std::vector<std::string>& feature_names() {
+  return feature_registry;
+}
+
+std::vector<std::string> valid_names(const Key& key, const Registries* registries) {
+  switch (key.names_from) {
+  case Names::fixed:
+    return key.names;
+  case Names::calibrations:
+    return registries ? registries->calibrations : std::vector<std::string>{};
+  case Names::distributions:
+    return mesh::distribution_names();
+  case Names::features:
+    return feature_registry;
+  }
+  return {};
+}
+
+const Key* resolve(const std::vector<std::string>& parts, std::string& problem) {
+  const Key* key = &root();
+  bool in_item = false; // past the index of a list
+  std::string path;
+  for (const auto& part : parts) {
+    const std::string here = path.empty() ? "the top level" : path;
+    if (key->type == Type::list && !in_item) {
+      if (!is_index(part)) {
+        problem = path + " is a list: expected an item index (0, 1, ...), got '" + part + "'";
+        return nullptr;
+      }
+      in_item = true;
+    } else if (key->type == Type::real_list) {
+      if (!is_index(part) || std::stoul(part) >= key->n_items) {
+        problem = path + " is a list of " + std::to_string(key->n_items) +
+                  " numbers: expected an index 0 to " + std::to_string(key->n_items - 1) +
+                  ", got '" + part + "'";
+        return nullptr;
+      }
+      key = &key->children[0];
+    } else if (key->type == Type::map || key->type == Type::list) {
+      std::vector<std::string> names;
+      const Key* child = nullptr;
+      for (const auto& c : key->children) {
+        names.push_back(c.name);
+        if (c.name == part) child = &c;
+      }
+      if (!child) {
+        problem = "unknown key '" + part + "';" + suggestion(part, names) + " valid keys in " +
+                  here + ": " + join(names);
+        return nullptr;
+      }
+      key = child;
+      in_item = false;
+    } else {
+      problem = path + " has no keys or items of its own";
+      return nullptr;
+    }
+    path += (path.empty() ? "" : ".") + part;
+  }
+  return key;
+}
+
+std::string range_text(const Key& k) {
+  if (!k.range_note.empty()) return k.range_note;
+  const auto v = [](const Bound& b) { return format_double(b.value); };
+  if (k.min && k.max)
+    return std::string("in ") + (k.min->open ? "(" : "[") + v(*k.min) + ", " + v(*k.max) +
+           (k.max->open ? ")" : "]");
+  if (k.min) return (k.min->open ? "> " : ">= ") + v(*k.min);
+  if (k.max) return (k.max->open ? "< " : "<= ") + v(*k.max);
+  return "";
+}
+
+// ---- the description -----------------------------------------------------------------------
+namespace {
+
+std::string child_path(const std::string& path, const std::string& name) {
+  return path.empty() ? name : path + "." + name;
+}
+
+std::string type_name(const Key& k) {
+  switch (k.type) {
+  case Type::real:
+    return "number";
+  case Type::integer:
+    return "integer";
+  case Type::boolean:
+    return "bool";
+  case Type::string:
+    return "string";
+  case Type::enumeration:
+    return "name";
+  case Type::map:
+    return "map";
+  case Type::list:
+    return "list of maps";
+  case Type::real_list:
+    return "list of " + std::to_string(k.n_items) + " numbers";
+  case Type::sweeps:
+    return "list of {key: [values]}";
+  }
+  return "";
+}
+
+std::string cell(std::string text) {
+  std::string out;
+  for (char c : text)
+    out += c == '|' ? std::string("\\|") : std::string(1, c);
+  return out;
+}
+
+void describe_rows(const Key& k, const std::string& path, const Registries* registries,
+                   std::string& out) {
+  for (const auto& c : k.children) {
+    const std::string p = child_path(path, c.name);
+    std::string def = c.required               ? "*required*"
+                      : c.type == Type::map    ? ""
+                      : c.type == Type::list   ? "[]"
+                      : c.type == Type::sweeps ? "[]"
+                      : c.default_value        ? "`" + *c.default_value + "`"
+                                               : "(none)";
+    if (c.type == Type::string && c.default_value && c.default_value->empty()) def = "`\"\"`";
+    const std::string condition = c.when_key + " = " + join(c.when_values, " or ");
+    if (c.only_when)
+      def += "; only when " + condition + ", then required";
+    else if (!c.when_key.empty())
+      def += "; required when " + condition;
+    std::string range = range_text(c);
+    if (c.type == Type::enumeration) {
+      const auto names = valid_names(c, registries);
+      range = names.empty() ? "a name of the solver's calibration registry" : join(names);
+    }
+    if (c.type == Type::list && c.n_items > 0)
+      range = "at least " + std::to_string(c.n_items) + " item(s)";
+    if (c.non_empty) range = "not empty";
+    out += "| `" + p + "` | " + type_name(c) + " | " + cell(def) + " | " + cell(range) + " | " +
+           cell(c.help) + " |\n";
+    if (c.type == Type::map) describe_rows(c, p, registries, out);
+    if (c.type == Type::list) describe_rows(c, p + ".<i>", registries, out);
+  }
+}
+
+} // namespace
+
+std::string describe(const Registries* registries) {
+  std::string out = "| key | type | default | range / names | help |\n|---|---|---|---|---|\n";
+  describe_rows(root(), "", registries, out);
+  return out;
+}
+
+} // namespace psm::cases::schema

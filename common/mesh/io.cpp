@@ -1,0 +1,444 @@
+#include "common/mesh/io.h"
+
+#include "common/io/atomic_file.h"
+#include "common/mesh/mesh_detail.h"
+
+#include <array>
+#include <cctype>
+#include <charconv>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace psm::mesh {
+
+namespace {
+
+/// Reads a text file line by line, split into whitespace-separated tokens, and formats errors
+/// as "file:line: problem".
+class LineReader {
+public:
+  explicit LineReader(const std::string& path) : path_(path), in_(path) {
+    if (!in_) throw MeshError(path + ": cannot open the file");
+  }
+
+  /// The next non-empty line's tokens; false at the end of the file.
+  bool next(std::vector<std::string_view>& tokens) {
+    while (std::getline(in_, line_)) {
+      ++line_no_;
+      if (!line_.empty() && line_.back() == '\r') line_.pop_back();
+      tokens.clear();
+      std::size_t i = 0;
+      while (i < line_.size()) {
+        while (i < line_.size() && std::isspace(static_cast<unsigned char>(line_[i])))
+          ++i;
+        const std::size_t start = i;
+        while (i < line_.size() && !std::isspace(static_cast<unsigned char>(line_[i])))
+          ++i;
+        if (i > start) tokens.emplace_back(line_.data() + start, i - start);
+      }
+      if (!tokens.empty()) return true;
+    }
+    return false;
+  }
+
+  /// Like next(), but the end of the file is an error inside `section` ("... expected what").
+  void require(std::vector<std::string_view>& tokens, const std::string& section,
+               const std::string& what) {
+    if (!next(tokens)) throw error("unexpected end of file in " + section + ", expected " + what);
+  }
+
+  MeshError error(const std::string& problem) const {
+    return MeshError(path_ + ":" + std::to_string(line_no_) + ": " + problem);
+  }
+  int line_no() const { return line_no_; }
+  const std::string& path() const { return path_; }
+
+  long long integer(std::string_view t, const std::string& what) const {
+    long long v = 0;
+    const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (r.ec != std::errc() || r.ptr != t.data() + t.size())
+      throw error("expected an integer (" + what + "), found '" + std::string(t) + "'");
+    return v;
+  }
+  double real(std::string_view t, const std::string& what) const {
+    double v = 0;
+    const auto r = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (r.ec != std::errc() || r.ptr != t.data() + t.size())
+      throw error("expected a number (" + what + "), found '" + std::string(t) + "'");
+    return v;
+  }
+  void expect_count(const std::vector<std::string_view>& t, std::size_t n,
+                    const std::string& what) const {
+    if (t.size() < n)
+      throw error("expected " + std::to_string(n) + " values (" + what + "), found " +
+                  std::to_string(t.size()));
+  }
+  /// A count from the file: must be >= 0 and not absurd (guards allocations).
+  long long count(std::string_view t, const std::string& what) const {
+    const long long n = integer(t, what);
+    if (n < 0 || n > 2'000'000'000LL)
+      throw error("bad count " + std::to_string(n) + " (" + what + ")");
+    return n;
+  }
+
+private:
+  std::string path_;
+  std::ifstream in_;
+  std::string line_;
+  int line_no_ = 0;
+};
+
+struct RawNode {
+  double x, y, z;
+  int line;
+  long long tag;
+};
+
+struct RawMesh {
+  std::unordered_map<long long, int> node_index; ///< gmsh tag -> position in nodes
+  std::vector<RawNode> nodes;
+  std::vector<std::array<long long, 3>> triangles; ///< gmsh node tags
+  std::vector<int> region;
+  std::vector<int> triangle_line;
+  bool has_nodes = false, has_elements = false;
+};
+
+void end_section(LineReader& r, std::vector<std::string_view>& t, const std::string& name,
+                 const std::string& count_note) {
+  r.require(t, "$" + name, "$End" + name);
+  if (t[0] != "$End" + name)
+    throw r.error("expected $End" + name + " (" + count_note + "), found '" + std::string(t[0]) +
+                  "'");
+}
+
+void add_node(LineReader& r, RawMesh& m, long long tag, double x, double y, double z) {
+  if (!m.node_index.emplace(tag, static_cast<int>(m.nodes.size())).second)
+    throw r.error("node tag " + std::to_string(tag) + " appears twice");
+  m.nodes.push_back({x, y, z, r.line_no(), tag});
+}
+
+void read_nodes_v2(LineReader& r, RawMesh& m) {
+  std::vector<std::string_view> t;
+  r.require(t, "$Nodes", "the number of nodes");
+  const long long n = r.count(t[0], "number of nodes");
+  for (long long i = 0; i < n; ++i) {
+    r.require(t, "$Nodes", "node " + std::to_string(i + 1) + " of " + std::to_string(n));
+    if (t[0].front() == '$')
+      throw r.error("expected node " + std::to_string(i + 1) + " of " + std::to_string(n) +
+                    " (the count is too large?), found '" + std::string(t[0]) + "'");
+    r.expect_count(t, 4, "node tag x y z");
+    add_node(r, m, r.integer(t[0], "node tag"), r.real(t[1], "x"), r.real(t[2], "y"),
+             r.real(t[3], "z"));
+  }
+  end_section(r, t, "Nodes", "the count says " + std::to_string(n) + " nodes");
+}
+
+void read_nodes_v4(LineReader& r, RawMesh& m) {
+  std::vector<std::string_view> t;
+  r.require(t, "$Nodes", "numEntityBlocks numNodes minNodeTag maxNodeTag");
+  r.expect_count(t, 4, "numEntityBlocks numNodes minNodeTag maxNodeTag");
+  const long long n_blocks = r.count(t[0], "numEntityBlocks");
+  const long long n_nodes = r.count(t[1], "numNodes");
+  long long n_read = 0;
+  for (long long b = 0; b < n_blocks; ++b) {
+    r.require(t, "$Nodes", "an entity block header");
+    r.expect_count(t, 4, "entityDim entityTag parametric numNodesInBlock");
+    const long long n = r.count(t[3], "numNodesInBlock");
+    if (n_read + n > n_nodes)
+      throw r.error("the blocks hold more nodes than numNodes = " + std::to_string(n_nodes));
+    std::vector<long long> tags; // no reserve(n): n comes from the file
+    for (long long i = 0; i < n; ++i) {
+      r.require(t, "$Nodes", "a node tag");
+      if (t.size() != 1)
+        throw r.error("expected one node tag, found " + std::to_string(t.size()) + " values");
+      tags.push_back(r.integer(t[0], "node tag"));
+    }
+    for (long long i = 0; i < n; ++i) {
+      r.require(t, "$Nodes", "the coordinates of node " + std::to_string(tags[i]));
+      r.expect_count(t, 3, "x y z");
+      add_node(r, m, tags[i], r.real(t[0], "x"), r.real(t[1], "y"), r.real(t[2], "z"));
+    }
+    n_read += n;
+  }
+  if (n_read != n_nodes)
+    throw r.error("the blocks hold " + std::to_string(n_read) + " nodes, numNodes says " +
+                  std::to_string(n_nodes));
+  end_section(r, t, "Nodes", "after " + std::to_string(n_blocks) + " blocks");
+}
+
+void add_triangle(LineReader& r, RawMesh& m, const std::vector<std::string_view>& t,
+                  std::size_t first, int region) {
+  r.expect_count(t, first + 3, "a 3-node triangle's element tag and nodes");
+  std::array<long long, 3> tri;
+  for (int k = 0; k < 3; ++k)
+    tri[k] = r.integer(t[first + k], "node tag");
+  m.triangles.push_back(tri);
+  m.region.push_back(region);
+  m.triangle_line.push_back(r.line_no());
+}
+
+void read_elements_v2(LineReader& r, RawMesh& m) {
+  std::vector<std::string_view> t;
+  r.require(t, "$Elements", "the number of elements");
+  const long long n = r.count(t[0], "number of elements");
+  for (long long i = 0; i < n; ++i) {
+    r.require(t, "$Elements", "element " + std::to_string(i + 1) + " of " + std::to_string(n));
+    if (t[0].front() == '$')
+      throw r.error("expected element " + std::to_string(i + 1) + " of " + std::to_string(n) +
+                    " (the count is too large?), found '" + std::string(t[0]) + "'");
+    r.expect_count(t, 3, "elm-number elm-type number-of-tags");
+    const long long type = r.integer(t[1], "element type");
+    const long long n_tags = r.count(t[2], "number of tags");
+    r.expect_count(t, 3 + static_cast<std::size_t>(n_tags), "the element's tags");
+    if (type != 2) continue; // only 3-node triangles are particles' triangles
+    const int physical = n_tags > 0 ? static_cast<int>(r.integer(t[3], "physical tag")) : 0;
+    add_triangle(r, m, t, 3 + static_cast<std::size_t>(n_tags), physical);
+  }
+  end_section(r, t, "Elements", "the count says " + std::to_string(n) + " elements");
+}
+
+void read_elements_v4(LineReader& r, RawMesh& m, const std::map<std::pair<int, int>, int>& phys) {
+  std::vector<std::string_view> t;
+  r.require(t, "$Elements", "numEntityBlocks numElements minElementTag maxElementTag");
+  r.expect_count(t, 4, "numEntityBlocks numElements minElementTag maxElementTag");
+  const long long n_blocks = r.count(t[0], "numEntityBlocks");
+  const long long n_elements = r.count(t[1], "numElements");
+  long long n_read = 0;
+  for (long long b = 0; b < n_blocks; ++b) {
+    r.require(t, "$Elements", "an entity block header");
+    r.expect_count(t, 4, "entityDim entityTag elementType numElementsInBlock");
+    const int dim = static_cast<int>(r.integer(t[0], "entityDim"));
+    const int tag = static_cast<int>(r.integer(t[1], "entityTag"));
+    const long long type = r.integer(t[2], "elementType");
+    const long long n = r.count(t[3], "numElementsInBlock");
+    if (n_read + n > n_elements)
+      throw r.error("the blocks hold more elements than numElements = " +
+                    std::to_string(n_elements));
+    const auto it = phys.find({dim, tag});
+    const int physical = it != phys.end() ? it->second : 0;
+    for (long long i = 0; i < n; ++i) {
+      r.require(t, "$Elements", "an element of block " + std::to_string(b + 1));
+      if (t[0].front() == '$')
+        throw r.error("expected an element of block " + std::to_string(b + 1) + ", found '" +
+                      std::string(t[0]) + "'");
+      if (type == 2) add_triangle(r, m, t, 1, physical);
+    }
+    n_read += n;
+  }
+  if (n_read != n_elements)
+    throw r.error("the blocks hold " + std::to_string(n_read) + " elements, numElements says " +
+                  std::to_string(n_elements));
+  end_section(r, t, "Elements", "after " + std::to_string(n_blocks) + " blocks");
+}
+
+/// $Entities (4.1): the first physical tag of each entity, keyed by (dimension, tag).
+void read_entities(LineReader& r, std::map<std::pair<int, int>, int>& phys) {
+  std::vector<std::string_view> t;
+  r.require(t, "$Entities", "numPoints numCurves numSurfaces numVolumes");
+  r.expect_count(t, 4, "numPoints numCurves numSurfaces numVolumes");
+  long long n[4];
+  for (int d = 0; d < 4; ++d)
+    n[d] = r.count(t[d], "number of entities");
+  for (int d = 0; d < 4; ++d)
+    for (long long i = 0; i < n[d]; ++i) {
+      r.require(t, "$Entities", "an entity of dimension " + std::to_string(d));
+      // A point: tag x y z; others: tag minX minY minZ maxX maxY maxZ; then the physical tags.
+      const std::size_t at = d == 0 ? 4 : 7;
+      r.expect_count(t, at + 1, "entity tag, bounding box, numPhysicalTags");
+      const long long n_phys = r.count(t[at], "numPhysicalTags");
+      r.expect_count(t, at + 1 + static_cast<std::size_t>(n_phys), "the physical tags");
+      if (n_phys > 0)
+        phys[{d, static_cast<int>(r.integer(t[0], "entity tag"))}] =
+            static_cast<int>(r.integer(t[at + 1], "physical tag"));
+    }
+  end_section(r, t, "Entities", "after the entities");
+}
+
+void skip_section(LineReader& r, std::string_view name) {
+  const std::string section(name), end = "$End" + std::string(name.substr(1));
+  std::vector<std::string_view> t;
+  do
+    r.require(t, section, end);
+  while (t[0] != end);
+}
+
+} // namespace
+
+Mesh read_gmsh(const std::string& path) {
+  LineReader r(path);
+  std::vector<std::string_view> t;
+  if (!r.next(t) || t[0] != "$MeshFormat")
+    throw r.error("expected $MeshFormat at the start of a Gmsh .msh file");
+  r.require(t, "$MeshFormat", "version file-type data-size");
+  r.expect_count(t, 3, "version file-type data-size");
+  const std::string version(t[0]);
+  const long long file_type = r.integer(t[1], "file-type");
+  if (file_type != 0) throw r.error("binary .msh not supported, save as ASCII");
+  const bool v2 = version.rfind("2.", 0) == 0, v4 = version == "4.1";
+  if (!v2 && !v4)
+    throw r.error("unsupported .msh version " + version + ", expected 2.2 or 4.1 (ASCII)");
+  skip_section(r, "$MeshFormat");
+
+  RawMesh m;
+  std::map<std::pair<int, int>, int> phys;
+  while (r.next(t)) {
+    const std::string_view s = t[0];
+    if (s == "$Nodes") {
+      if (m.has_nodes) throw r.error("a second $Nodes section");
+      v2 ? read_nodes_v2(r, m) : read_nodes_v4(r, m);
+      m.has_nodes = true;
+    } else if (s == "$Elements") {
+      if (!m.has_nodes) throw r.error("$Elements before $Nodes");
+      if (m.has_elements) throw r.error("a second $Elements section");
+      v2 ? read_elements_v2(r, m) : read_elements_v4(r, m, phys);
+      m.has_elements = true;
+    } else if (s == "$Entities" && v4) {
+      read_entities(r, phys);
+    } else if (!s.empty() && s[0] == '$' && s.rfind("$End", 0) != 0) {
+      skip_section(r, s); // $PhysicalNames and anything else we do not need
+    } else {
+      throw r.error("expected a section ($Nodes, $Elements, ...), found '" + std::string(s) + "'");
+    }
+  }
+  if (!m.has_nodes) throw r.error("end of file without a $Nodes section");
+  if (!m.has_elements) throw r.error("end of file without an $Elements section");
+  if (m.triangles.empty())
+    throw r.error("no 3-node triangles (element type 2) in the $Elements section");
+
+  // Nodes used by triangles, kept in file order and renumbered from 0.
+  std::vector<int> used(m.nodes.size(), -1);
+  std::vector<std::array<int, 3>> tris(m.triangles.size());
+  for (std::size_t e = 0; e < m.triangles.size(); ++e)
+    for (int k = 0; k < 3; ++k) {
+      const auto it = m.node_index.find(m.triangles[e][k]);
+      if (it == m.node_index.end())
+        throw MeshError(path + ":" + std::to_string(m.triangle_line[e]) +
+                        ": triangle refers to unknown node tag " +
+                        std::to_string(m.triangles[e][k]));
+      tris[e][k] = it->second;
+      used[it->second] = 0;
+    }
+  Mesh mesh;
+  detail::SourceLabels labels; // errors name the file's lines and node tags
+  std::optional<RawNode> first;
+  for (std::size_t i = 0; i < m.nodes.size(); ++i) {
+    if (used[i] < 0) continue;
+    const RawNode& n = m.nodes[i];
+    if (!first) first = n;
+    if (n.z != first->z) {
+      std::ostringstream s;
+      s.precision(17);
+      s << path << ":" << n.line << ": node has z = " << n.z << " but the node on line "
+        << first->line << " has z = " << first->z << "; expected a planar mesh (all z equal)";
+      throw MeshError(s.str());
+    }
+    used[i] = mesh.n_points();
+    mesh.points.push_back({n.x, n.y});
+    labels.node_tag.push_back(n.tag);
+  }
+  for (auto& tri : tris)
+    for (int& v : tri)
+      v = used[v];
+  mesh.triangles = std::move(tris);
+  mesh.region = std::move(m.region);
+  mesh.origin = "gmsh:" + path;
+  labels.triangle_line = std::move(m.triangle_line);
+  detail::validate_and_orient(mesh, path, 1e-10, labels);
+  return mesh;
+}
+
+namespace {
+
+std::string xml_escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+    case '&':
+      out += "&amp;";
+      break;
+    case '<':
+      out += "&lt;";
+      break;
+    case '>':
+      out += "&gt;";
+      break;
+    case '"':
+      out += "&quot;";
+      break;
+    default:
+      out += c;
+    }
+  }
+  return out;
+}
+
+/// A field as a VTK data array; 2-component vectors get z = 0, so ParaView sees vectors.
+void write_field(std::ostream& out, const Field& f, std::size_t n_entities, const char* kind) {
+  if (f.n_components < 1 || f.values.size() != n_entities * f.n_components)
+    throw std::invalid_argument("write_vtu: " + std::string(kind) + " field '" + f.name + "' has " +
+                                std::to_string(f.values.size()) + " values, expected " +
+                                std::to_string(f.n_components) + " x " +
+                                std::to_string(n_entities));
+  const int n_out = f.n_components == 2 ? 3 : f.n_components;
+  out << "        <DataArray type=\"Float64\" Name=\"" << xml_escape(f.name)
+      << "\" NumberOfComponents=\"" << n_out << "\" format=\"ascii\">\n";
+  for (std::size_t i = 0; i < n_entities; ++i) {
+    out << "         ";
+    for (int c = 0; c < f.n_components; ++c)
+      out << ' ' << f.values[i * f.n_components + c];
+    if (f.n_components == 2) out << " 0";
+    out << '\n';
+  }
+  out << "        </DataArray>\n";
+}
+
+} // namespace
+
+void write_vtu(const std::string& path, const Mesh& mesh, const std::vector<Field>& point_fields,
+               const std::vector<Field>& cell_fields) {
+  const std::size_t n_points = mesh.points.size(), n_cells = mesh.triangles.size();
+  psm::io::AtomicFile file(path);
+  std::ostream& out = file.stream();
+  out << "<?xml version=\"1.0\"?>\n"
+         "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
+         "header_type=\"UInt64\">\n"
+         "  <UnstructuredGrid>\n"
+      << "    <Piece NumberOfPoints=\"" << n_points << "\" NumberOfCells=\"" << n_cells << "\">\n";
+  out << "      <PointData>\n";
+  for (const Field& f : point_fields)
+    write_field(out, f, n_points, "point");
+  out << "      </PointData>\n      <CellData>\n";
+  if (mesh.region.size() == n_cells) {
+    out << "        <DataArray type=\"Int32\" Name=\"region\" format=\"ascii\">\n";
+    for (int r : mesh.region)
+      out << "          " << r << '\n';
+    out << "        </DataArray>\n";
+  }
+  for (const Field& f : cell_fields)
+    write_field(out, f, n_cells, "cell");
+  out << "      </CellData>\n      <Points>\n"
+         "        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  for (const Point& p : mesh.points)
+    out << "          " << p.x << ' ' << p.y << " 0\n";
+  out << "        </DataArray>\n      </Points>\n      <Cells>\n"
+         "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+  for (const auto& t : mesh.triangles)
+    out << "          " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+  out << "        </DataArray>\n"
+         "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+  for (std::size_t c = 0; c < n_cells; ++c)
+    out << "          " << 3 * (c + 1) << '\n';
+  out << "        </DataArray>\n"
+         "        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
+  for (std::size_t c = 0; c < n_cells; ++c)
+    out << "          5\n"; // VTK_TRIANGLE
+  out << "        </DataArray>\n      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n"
+         "</VTKFile>\n";
+  file.commit();
+}
+
+} // namespace psm::mesh

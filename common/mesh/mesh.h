@@ -1,0 +1,62 @@
+#pragma once
+// The particle/triangle mesh shared by both solvers: particles are the triangles' nodes.
+#include <array>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "common/mesh/geometry.h"
+
+namespace psm::mesh {
+
+/// Error in a mesh (degenerate or inverted triangle, malformed mesh file). The message names the
+/// file (if any), the triangle or line, the value and what was expected.
+class MeshError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Mesh {
+  std::vector<Point> points;                  ///< particle centres (the triangles' nodes)
+  std::vector<std::array<int, 3>> triangles;  ///< node indices, counter-clockwise
+  std::vector<int> region;                    ///< per triangle material region (0 by default)
+  std::string origin;                         ///< how it was made ("hex h=0.005", "gmsh:file")
+
+  int n_points() const { return static_cast<int>(points.size()); }
+  int n_triangles() const { return static_cast<int>(triangles.size()); }
+  double signed_area(int t) const;
+};
+
+/// One boundary edge (an edge used by exactly one triangle), from node a to node b so that the
+/// domain lies to its left, and the triangle it belongs to.
+struct BoundaryEdge {
+  int a, b, triangle;
+};
+std::vector<BoundaryEdge> boundary_edges(const Mesh& mesh);
+
+/// Checks every triangle: zero or tiny area (|A| < rel_tol * mean area) is "degenerate", a
+/// clockwise triangle in a counter-clockwise mesh is "inverted"; if every triangle is clockwise
+/// the whole mesh is reoriented. Also rejects out-of-range node indices and unused points.
+/// Throws MeshError naming `source`, the triangle index, its nodes and its area.
+void validate_and_orient(Mesh& mesh, const std::string& source, double rel_tol = 1e-10);
+
+struct MeshQuality {
+  int n_points = 0;
+  int n_triangles = 0;
+  double min_angle_deg = 0.0;
+  double max_angle_deg = 0.0;
+  double obtuse_fraction = 0.0;  ///< share of triangles with an angle > 90 degrees (+1e-9)
+  double min_edge = 0.0;
+  double max_edge = 0.0;
+  double mean_edge = 0.0;
+};
+MeshQuality quality(const Mesh& mesh);
+std::string to_string(const MeshQuality& q);  ///< one line for logs and summaries
+
+enum class Renumbering { none, hilbert };
+/// Reorders particles along a Hilbert curve and triangles by their centroid's Hilbert index,
+/// so that neighbours in space are neighbours in memory. Returns new_index[old_index] of points.
+std::vector<int> renumber(Mesh& mesh, Renumbering kind);
+
+}  // namespace psm::mesh

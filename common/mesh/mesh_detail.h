@@ -1,0 +1,18 @@
+#pragma once
+// validate_and_orient with the file's own names for triangles and nodes (used by read_gmsh).
+#include "common/mesh/mesh.h"
+
+#include <string>
+#include <vector>
+
+namespace psm::mesh::detail {
+
+struct SourceLabels {
+  std::vector<int> triangle_line;  ///< line of each triangle in the file (empty: none)
+  std::vector<long long> node_tag; ///< the file's tag of each point (empty: the index)
+};
+
+void validate_and_orient(Mesh& mesh, const std::string& source, double rel_tol,
+                         const SourceLabels& labels);
+
+} // namespace psm::mesh::detail

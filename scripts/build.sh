@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Configures and builds psmbench (Release) into build/ (or $PSM_BUILD_DIR). Extra arguments go
+# to cmake's configure step, e.g. scripts/build.sh -DPSM_SANITIZE=ON.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${PSM_BUILD_DIR:-$root/build}
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release "$@" > "$build.configure.log" 2>&1 ||
+  { cat "$build.configure.log"; exit 1; }
+cmake --build "$build" -j"$(nproc)"

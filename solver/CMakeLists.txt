@@ -1,0 +1,45 @@
+# The particle-spring solver. Depends on common (case + mesh), never on deal.II.
+add_library(psm_solver
+  src/elasticity.cpp
+  src/calibration.cpp
+  src/calibration_fit8.cpp
+  src/triangle_springs.cpp
+  src/spring_model.cpp
+  src/static_solver.cpp
+  src/time_step.cpp
+  src/explicit_solver.cpp
+  src/measures.cpp
+  src/run_case.cpp
+  src/summary.cpp
+  src/sweep.cpp)
+target_include_directories(psm_solver PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(psm_solver PUBLIC psm_case psm_mesh Eigen3::Eigen OpenMP::OpenMP_CXX)
+
+add_executable(psm app/psm.cpp)
+target_link_libraries(psm PRIVATE psm_solver)
+
+add_executable(psm_solver_tests
+  tests/test_triangle.cpp
+  tests/test_patch.cpp
+  tests/test_static.cpp
+  tests/test_explicit.cpp
+  tests/test_acceptance.cpp)
+target_link_libraries(psm_solver_tests PRIVATE psm_solver GTest::gtest_main)
+target_compile_definitions(psm_solver_tests PRIVATE PSM_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
+gtest_discover_tests(psm_solver_tests PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+
+if(PSM_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(psm_bench bench/bench_forces.cpp)
+  target_link_libraries(psm_bench PRIVATE psm_solver benchmark::benchmark)
+endif()
+
+# Build identity in every summary (commit at configure time, compiler flags).
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE PSM_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT PSM_GIT_COMMIT)
+  set(PSM_GIT_COMMIT "unknown")
+endif()
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _psm_bt)
+set_source_files_properties(src/run_case.cpp PROPERTIES COMPILE_DEFINITIONS
+  "PSM_GIT_COMMIT=\"${PSM_GIT_COMMIT}\";PSM_CXX_FLAGS=\"${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_psm_bt}}\"")

@@ -1,0 +1,134 @@
+// psm: the particle-spring solver's command line.
+//   psm run CASE.yaml [--set key=value]... [--out DIR] [--threads N]
+//   psm sweep CASE.yaml [--set key=value]... [--out DIR] [--threads N]
+//   psm mesh CASE.yaml [--set key=value]... [--out FILE.vtu]
+//   psm describe
+// Exit status: 0 success, 1 a run failed (solver, stability guard), 2 bad input or usage.
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <omp.h>
+
+#include "common/case/scene.h"
+#include "common/mesh/distributions.h"
+#include "common/mesh/io.h"
+#include "solver/src/calibration.h"
+#include "solver/src/explicit_solver.h"
+#include "solver/src/run_case.h"
+
+namespace {
+
+using namespace psm;
+
+constexpr const char* kUsage =
+    "usage:\n"
+    "  psm run CASE.yaml [--set key=value]... [--out DIR] [--threads N]\n"
+    "      one run of the case as written (plus overrides); results in DIR\n"
+    "  psm sweep CASE.yaml [--set key=value]... [--out DIR] [--threads N]\n"
+    "      every variant of the case's sweeps, DIR/<variant>/ each, DIR/table.{csv,md}\n"
+    "  psm mesh CASE.yaml [--set key=value]... [--out FILE.vtu]\n"
+    "      the case's particles and triangles, their quality, optionally as VTU\n"
+    "  psm describe\n"
+    "      every case-file key with its type, default, range and help\n";
+
+struct Args {
+  std::string command, case_file, out;
+  std::vector<cases::Override> overrides;
+  int threads = 0;
+};
+
+Args parse(int argc, char** argv) {
+  Args a;
+  if (argc < 2) throw std::invalid_argument("no command");
+  a.command = argv[1];
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
+      return argv[++i];
+    };
+    if (arg == "--set") a.overrides.push_back(cases::parse_override(value()));
+    else if (arg == "--out") a.out = value();
+    else if (arg == "--threads") {
+      const std::string v = value();
+      try {
+        a.threads = std::stoi(v);
+      } catch (const std::exception&) {
+        throw std::invalid_argument("--threads " + v + ": not a whole number");
+      }
+      if (a.threads < 1) throw std::invalid_argument("--threads " + v + ": must be >= 1");
+    } else if (!arg.empty() && arg[0] == '-') throw std::invalid_argument("unknown option " + arg);
+    else if (a.case_file.empty()) a.case_file = arg;
+    else throw std::invalid_argument("unexpected argument " + arg);
+  }
+  if (a.command != "describe" && a.case_file.empty())
+    throw std::invalid_argument("missing CASE.yaml");
+  return a;
+}
+
+void print_summary(const spring::Summary& s) {
+  for (const auto& [k, v] : s.entries()) std::cout << "  " << k << ": " << spring::Summary::format(v) << "\n";
+}
+
+int run(const Args& a) {
+  if (a.threads > 0) omp_set_num_threads(a.threads);
+  if (a.command == "describe") {
+    std::cout << cases::describe_schema() << "\nCalibrations (model.calibration):\n";
+    for (const spring::CalibrationInfo& c : spring::calibration_registry())
+      std::cout << "  " << c.name << ": " << c.help << "\n";
+    std::cout << "\nDistributions (particles.distribution):\n";
+    for (const mesh::DistributionInfo& d : mesh::distribution_registry())
+      std::cout << "  " << d.name << " (" << d.label << "): " << d.help << "\n";
+    return 0;
+  }
+  if (a.command == "run") {
+    const cases::CaseSpec spec = cases::load_case(a.case_file, a.overrides, spring::solver_registries());
+    spring::CaseRun r(spec, a.out);
+    r.run();
+    std::cout << spec.name << (a.out.empty() ? "" : " -> " + a.out) << "\n";
+    print_summary(r.summary());
+    return 0;
+  }
+  if (a.command == "sweep") {
+    const std::vector<spring::Summary> all = spring::run_sweep(a.case_file, a.overrides, a.out, true);
+    int n_failed = 0;
+    for (const spring::Summary& s : all)
+      if (const auto* v = s.find("status"); v && spring::Summary::format(*v) != "ok") ++n_failed;
+    std::cout << all.size() - n_failed << " of " << all.size() << " variants ok"
+              << (a.out.empty() ? "" : "; table in " + a.out + "/table.md") << "\n";
+    return n_failed ? 1 : 0;
+  }
+  if (a.command == "mesh") {
+    const cases::CaseSpec spec = cases::load_case(a.case_file, a.overrides, spring::solver_registries());
+    const mesh::Mesh m = cases::build_mesh(spec);
+    std::cout << m.origin << ": " << mesh::to_string(mesh::quality(m)) << "\n";
+    if (!a.out.empty()) mesh::write_vtu(a.out, m, {}, {});
+    return 0;
+  }
+  throw std::invalid_argument("unknown command '" + a.command + "'");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(parse(argc, argv));
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "psm: " << e.what() << "\n" << kUsage;
+    return 2;
+  } catch (const cases::CaseError& e) {
+    std::cerr << "psm: " << e.what() << "\n";
+    return 2;
+  } catch (const mesh::MeshError& e) {
+    std::cerr << "psm: " << e.what() << "\n";
+    return 2;
+  } catch (const spring::StabilityError& e) {
+    std::cerr << "psm: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "psm: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,100 @@
+// Throughput of the explicit step (internal forces + central-difference update) in
+// triangle-updates per second, and time of the static solve, on the hex lattice of a
+// 0.1 x 0.2 m rectangle at spacings giving about 1e4, 1e5 and 1e6 triangles.
+//   psm_bench --benchmark_filter=Step       (threads: the second argument)
+//   psm_bench --benchmark_filter=Static
+#include <cmath>
+#include <map>
+#include <memory>
+
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+#include "common/mesh/distributions.h"
+#include "solver/src/explicit_solver.h"
+#include "solver/src/static_solver.h"
+
+namespace {
+
+using namespace psm;
+
+// Spacing for about n triangles on the 0.1 x 0.2 rectangle (hex: 2 triangles per h^2 sqrt3/2).
+double spacing_for(double n_triangles) {
+  return std::sqrt(0.02 * 2.0 / (n_triangles * std::sqrt(3.0) / 2.0));
+}
+
+const mesh::Mesh& lattice(long n_triangles, mesh::Renumbering renumbering) {
+  static std::map<std::pair<long, int>, std::unique_ptr<mesh::Mesh>> cache;
+  std::unique_ptr<mesh::Mesh>& m = cache[{n_triangles, static_cast<int>(renumbering)}];
+  if (!m) {
+    mesh::ParticleOptions opt;
+    opt.distribution = mesh::Distribution::hex;
+    opt.spacing = spacing_for(static_cast<double>(n_triangles));
+    opt.renumbering = renumbering;
+    m = std::make_unique<mesh::Mesh>(mesh::generate(mesh::Domain::rectangle(0, 0, 0.1, 0.2), opt));
+  }
+  return *m;
+}
+
+cases::Constraints bottom_fixed(const mesh::Mesh& m) {
+  cases::Constraints c;
+  for (int n = 0; n < m.n_points(); ++n)
+    if (m.points[n].y < 1e-12) c.dofs.push_back(2 * n), c.dofs.push_back(2 * n + 1);
+  c.values.assign(c.dofs.size(), 0.0);
+  return c;
+}
+
+void run_steps(benchmark::State& state, spring::ForceKernel kernel, mesh::Renumbering renumbering) {
+  const mesh::Mesh& m = lattice(state.range(0), renumbering);
+  omp_set_num_threads(static_cast<int>(state.range(1)));
+  const spring::SpringModel model(m, cases::Material{}, 1.0,
+                                  spring::StiffnessSource{false, spring::Calibration::exact},
+                                  kernel);
+  const std::vector<double> f_ext(model.n_dofs(), 1.0);
+  const cases::Constraints c = bottom_fixed(m);
+  spring::CentralDifference cd(model, c, f_ext, spring::Damping::local, 0.7, 1e-9, {}, {});
+  for (auto _ : state) {
+    const spring::CentralDifference::StepStats s = cd.step();
+    benchmark::DoNotOptimize(s.unbalanced2);
+  }
+  state.counters["triangles"] = model.n_triangles();
+  state.counters["colors"] = model.n_colors();
+  state.counters["tri_updates_per_s"] = benchmark::Counter(
+      static_cast<double>(model.n_triangles()), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+void BM_StepElement(benchmark::State& s) { run_steps(s, spring::ForceKernel::element, mesh::Renumbering::hilbert); }
+void BM_StepSprings(benchmark::State& s) { run_steps(s, spring::ForceKernel::springs, mesh::Renumbering::hilbert); }
+// Without renumbering the lattice keeps its row-by-row generation order (CGAL's spatial sort
+// inside the triangulation still scrambles the triangles): the cost of poor locality.
+void BM_StepElementNoRenumbering(benchmark::State& s) { run_steps(s, spring::ForceKernel::element, mesh::Renumbering::none); }
+
+void thread_args(benchmark::internal::Benchmark* b) {
+  for (long n : {10000L, 100000L, 1000000L})
+    for (long threads : {1L, 2L}) b->Args({n, threads});
+}
+BENCHMARK(BM_StepElement)->Apply(thread_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_StepSprings)->Apply(thread_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_StepElementNoRenumbering)->Args({1000000, 1})->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+// Static solve (assembly + sparse Cholesky) at about 1e4 and 1e5 degrees of freedom.
+void BM_Static(benchmark::State& state) {
+  const long n_dofs = state.range(0);
+  const mesh::Mesh& m = lattice(n_dofs, mesh::Renumbering::hilbert);  // ~n_dofs triangles ~ n_dofs dofs
+  const spring::SpringModel model(m, cases::Material{}, 1.0,
+                                  spring::StiffnessSource{false, spring::Calibration::exact});
+  std::vector<double> f(model.n_dofs(), 0.0);
+  for (int n = 0; n < m.n_points(); ++n)
+    if (m.points[n].y > 0.2 - 1e-12) f[2 * n + 1] = -1.0;
+  const cases::Constraints c = bottom_fixed(m);
+  for (auto _ : state) {
+    const spring::StaticResult r = spring::solve_static(model, c, f);
+    benchmark::DoNotOptimize(r.u.data());
+  }
+  state.counters["dofs"] = model.n_dofs();
+}
+BENCHMARK(BM_Static)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,94 @@
+#include "solver/src/calibration.h"
+
+#include <cmath>
+
+namespace psm::spring {
+
+const std::vector<CalibrationInfo>& calibration_registry() {
+  static const std::vector<CalibrationInfo> registry = {
+      {Calibration::exact, "exact",
+       "per-pair closed form (spring-model.md): the nine springs equal the CST on every triangle"},
+      {Calibration::paper, "paper",
+       "Eq. 15 (equilateral) / Eq. 16 (arbitrary) as printed, typos fixed; approximate and "
+       "indefinite on right and obtuse triangles"},
+      {Calibration::paper_fit8, "paper-fit8",
+       "the paper's 8 coefficients per triangle, best fit: rotation-free, bulk and coupling "
+       "exact, the rest least squares"},
+  };
+  return registry;
+}
+
+std::optional<Calibration> find_calibration(std::string_view name) {
+  for (const CalibrationInfo& c : calibration_registry())
+    if (c.name == name) return c.id;
+  return std::nullopt;
+}
+
+std::vector<std::string> calibration_names() {
+  std::vector<std::string> names;
+  for (const CalibrationInfo& c : calibration_registry()) names.emplace_back(c.name);
+  return names;
+}
+
+std::string_view name_of(Calibration c) {
+  for (const CalibrationInfo& info : calibration_registry())
+    if (info.id == c) return info.name;
+  return "?";
+}
+
+double cot_opposite(const Corners& x, int i) {
+  const mesh::Point& a = x[i];
+  const mesh::Point& b = x[(i + 1) % 3];
+  const mesh::Point& c = x[(i + 2) % 3];
+  const double two_a = std::abs((b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y));
+  return ((a.x - c.x) * (b.x - c.x) + (a.y - c.y) * (b.y - c.y)) / two_a;
+}
+
+TriangleSprings calibrate(Calibration c, const Corners& x, const Elasticity& d, double t) {
+  switch (c) {
+  case Calibration::exact: return calibrate_exact(x, d, t);
+  case Calibration::paper: return calibrate_paper(x, d, t);
+  case Calibration::paper_fit8: return calibrate_paper_fit8(x, d, t);
+  }
+  return calibrate_exact(x, d, t);
+}
+
+TriangleSprings calibrate_exact(const Corners& x, const Elasticity& d, double t) {
+  TriangleSprings ts;
+  const std::array<double, 3> cot = {cot_opposite(x, 0), cot_opposite(x, 1), cot_opposite(x, 2)};
+  for (int i = 0; i < 3; ++i) {
+    SpringPair p = pair_geometry(x, i);
+    const double others = cot[(i + 1) % 3] + cot[(i + 2) % 3];
+    p.kn = 0.5 * t * d.d11 * cot[i];             // spring-model.md: exact calibration
+    p.ks = 0.5 * t * d.d33 * cot[i];             // spring-model.md: exact calibration
+    p.kp = 0.25 * t * d.d12 * cot[i] * others;   // spring-model.md: exact calibration
+    p.ksh = 0.25 * t * d.d33 * cot[i] * others;  // spring-model.md: exact calibration
+    ts.pair[i] = p;
+  }
+  return ts;
+}
+
+TriangleSprings calibrate_paper(const Corners& x, const Elasticity& d, double t) {
+  // Eq. 16 written with D: E t/(1-nu^2) = t D11, E t/(2(1+nu)) = t D33, nu E t/(1-nu^2) = t D12;
+  // for plane strain D already carries Eq. 17's E2, nu2.
+  std::array<double, 3> len{};
+  for (int i = 0; i < 3; ++i)
+    len[i] = std::hypot(x[(i + 1) % 3].x - x[i].x, x[(i + 1) % 3].y - x[i].y);
+  const double perimeter = len[0] + len[1] + len[2];
+  const double two_a = 2.0 * triangle_area(x);
+  TriangleSprings ts;
+  for (int i = 0; i < 3; ++i) {
+    SpringPair p = pair_geometry(x, i);
+    const double d_i = len[i], h_i = two_a / d_i;
+    const double shape = (h_i / d_i) *
+                         (1.0 / 3.0 + len[(i + 1) % 3] * len[(i + 2) % 3] / (perimeter * d_i));
+    p.kn = 0.5 * t * d.d11 * shape;  // Eq. 16, k_in
+    p.ks = 0.5 * t * d.d33 * shape;  // Eq. 16, k_is
+    p.kp = t * d.d12 / 6.0;          // Eq. 16 (printed as K_3s): K_p = nu E t / (6 (1 - nu^2))
+    p.ksh = t * d.d33 / 6.0;         // Eq. 16: K_s = E t / (12 (1 + nu))
+    ts.pair[i] = p;
+  }
+  return ts;
+}
+
+}  // namespace psm::spring

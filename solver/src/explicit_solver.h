@@ -1,0 +1,107 @@
+#pragma once
+// Central differences (leapfrog) with damping for a ForceOperator: the time integrator knows
+// nothing of springs. Loads and prescribed displacements are applied at t = 0 and held; the run
+// stops at equilibrium (unbalanced-force ratio below the tolerance) or at max_steps.
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "common/case/scene.h"
+#include "solver/src/spring_model.h"
+
+namespace psm::spring {
+
+enum class Damping {
+  none,
+  local,   ///< Cundall's non-viscous local damping: F - alpha |F| sign(v), per dof
+  viscous  ///< mass-proportional, c = 2 xi omega, omega from the Rayleigh quotient of u
+           ///< (Underwood's adaptive dynamic relaxation)
+};
+Damping parse_damping(const std::string& name);
+
+/// The solver's stability guard fired (energy growth or a non-finite value).
+class StabilityError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+struct EnergySample {
+  long step = 0;
+  double kinetic = 0.0;        ///< 1/2 v(n-1/2).M v(n+1/2): conserved with the strain energy
+  double kinetic_plain = 0.0;  ///< 1/2 v(n+1/2).M v(n+1/2)
+  double strain = 0.0;         ///< 1/2 u.K u
+  double external_work = 0.0;  ///< f_ext.u
+  double residual_ratio = 0.0;
+};
+
+struct ExplicitOptions {
+  Damping damping = Damping::local;
+  double damping_coefficient = 0.7;
+  /// 0: safety * critical step from the eigenvalue estimate (times 1/sqrt(1 + alpha) with local
+  /// damping, which makes the highest mode stiffer by 1 + alpha).
+  double time_step = 0.0;
+  double time_step_safety = 0.9;
+  long max_steps = 2000000;
+  double tolerance = 1e-9;  ///< unbalanced-force ratio for equilibrium
+  long check_interval = 100;
+  bool stop_at_equilibrium = true;
+  /// The guard fires when 1/2 v.M v + 1/2 u.K u exceeds growth_limit times the energy put in
+  /// (initial energy + |external work|). A stable leapfrog run at 0.95 of the critical step
+  /// stays below about 10x (the high modes' kinetic energy is over-counted by 1/(1-(w dt/2)^2)).
+  double growth_limit = 100.0;
+  bool record_energy = false;
+};
+
+struct ExplicitResult {
+  std::vector<double> u, v;
+  long steps = 0;
+  double time_step = 0.0;
+  double critical_time_step = 0.0;  ///< estimated, 2/sqrt(lambda_max)
+  double lambda_max = 0.0;
+  bool converged = false;
+  double residual_ratio = 0.0;
+  double seconds = 0.0;
+  std::vector<EnergySample> energy;
+};
+
+/// One leapfrog integrator for an operator: v(n+1/2) = v(n-1/2) + dt M^-1 (f_ext - f(u_n) + damping),
+/// u(n+1) = u(n) + dt v(n+1/2). Prescribed dofs keep their values.
+class CentralDifference {
+public:
+  CentralDifference(const ForceOperator& op, const cases::Constraints& constraints,
+                    const std::vector<double>& f_ext, Damping damping, double damping_coefficient,
+                    double time_step, std::vector<double> u0, std::vector<double> v0);
+  struct StepStats {
+    double unbalanced2 = 0.0;     ///< |f_ext - f(u_n)|^2 over the free dofs
+    double kinetic_shadow = 0.0;  ///< 1/2 v(n-1/2).M v(n+1/2)
+  };
+  StepStats step();
+  /// Viscous damping: c = 2 xi omega with omega^2 = u.K u / u.M u (Underwood).
+  void update_viscous_coefficient(double fallback_omega);
+  const std::vector<double>& u() const { return u_; }
+  const std::vector<double>& v() const { return v_; }
+  const std::vector<double>& f() const { return f_; }  ///< dPi/du at the current u
+  std::vector<double>& u() { return u_; }
+  std::vector<double>& v() { return v_; }
+
+private:
+  const ForceOperator& op_;
+  const std::vector<double>& f_ext_;
+  const std::vector<double>& m_;
+  std::vector<char> fixed_;
+  Damping damping_;
+  double alpha_;
+  double dt_;
+  double c_viscous_ = 0.0;
+  std::vector<double> u_, v_, f_;
+};
+
+/// u0, v0: initial displacement and velocity (empty = zero); prescribed dofs are set to their
+/// values. Throws StabilityError with a message naming the step, the energy growth, the time
+/// step, the estimated critical step and the key to change.
+ExplicitResult run_explicit(const ForceOperator& op, const cases::Constraints& constraints,
+                            const std::vector<double>& f_ext, const ExplicitOptions& options,
+                            std::vector<double> u0 = {}, std::vector<double> v0 = {});
+
+}  // namespace psm::spring

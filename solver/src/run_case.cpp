@@ -1,0 +1,187 @@
+#include "solver/src/run_case.h"
+
+#include <chrono>
+#include <filesystem>
+#include <sstream>
+
+#include <omp.h>
+
+#include "common/io/atomic_file.h"
+#include "common/mesh/io.h"
+#include "solver/src/explicit_solver.h"
+#include "solver/src/measures.h"
+#include "solver/src/static_solver.h"
+
+#ifndef PSM_GIT_COMMIT
+#define PSM_GIT_COMMIT "unknown"
+#endif
+#ifndef PSM_CXX_FLAGS
+#define PSM_CXX_FLAGS ""
+#endif
+
+namespace psm::spring {
+
+cases::Registries solver_registries() { return {calibration_names()}; }
+
+std::string build_identity() {
+  std::ostringstream s;
+  s << "commit " << PSM_GIT_COMMIT << ", " << "g++ " << __VERSION__ << ", flags '"
+    << PSM_CXX_FLAGS << "'";
+  return s.str();
+}
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+CaseRun::CaseRun(cases::CaseSpec spec, std::string out_dir, std::string variant_id)
+    : spec_(std::move(spec)), out_dir_(std::move(out_dir)), variant_id_(std::move(variant_id)) {}
+
+void CaseRun::setup_system() {
+  mesh_ = cases::build_mesh(spec_);
+  constraints_ = cases::build_constraints(spec_, mesh_);
+  cases::check_rigid_modes(spec_, mesh_, constraints_);
+  f_ext_ = cases::build_load_vector(spec_, mesh_);
+  const mesh::MeshQuality q = mesh::quality(mesh_);
+  summary_.set("case", spec_.name);
+  summary_.set("variant", variant_id_);
+  summary_.set("solver_code", std::string("particle-spring"));
+  summary_.set("distribution", spec_.geometry.kind == cases::Geometry::Kind::gmsh
+                                   ? std::string("gmsh")
+                                   : spec_.particles.distribution);
+  summary_.set("spacing", spec_.particles.spacing);
+  summary_.set("seed", static_cast<long>(spec_.particles.seed));
+  summary_.set("plane_state", cases::to_string(spec_.material.plane_state));
+  summary_.set("n_particles", static_cast<long>(q.n_points));
+  summary_.set("n_triangles", static_cast<long>(q.n_triangles));
+  summary_.set("min_angle_deg", q.min_angle_deg);
+  summary_.set("max_angle_deg", q.max_angle_deg);
+  summary_.set("obtuse_fraction", q.obtuse_fraction);
+}
+
+void CaseRun::assemble_system() {
+  const std::optional<Calibration> cal = find_calibration(spec_.model.calibration);
+  if (!cal) throw std::logic_error("calibration not validated by the loader");
+  model_ = std::make_unique<SpringModel>(mesh_, spec_.material, spec_.geometry.thickness,
+                                         StiffnessSource{false, *cal},
+                                         parse_force_kernel(spec_.solver.force_kernel));
+  summary_.set("calibration", spec_.model.calibration);
+  summary_.set("criterion", std::string("none (elastic)"));
+  summary_.set("n_indefinite_triangles", static_cast<long>(model_->n_indefinite_triangles()));
+}
+
+void CaseRun::solve() {
+  // Model only what the scene needs: an elastic scene is solved statically unless the case asks
+  // for the explicit solver.
+  const bool use_explicit = spec_.solver.method == "explicit";
+  const StaticResult st = solve_static(*model_, constraints_, f_ext_);
+  summary_.set("factorization", st.factorization);
+  summary_.set("static_relative_residual", st.relative_residual);
+  summary_.set("static_solve_seconds", st.assemble_seconds + st.solve_seconds);
+  if (use_explicit) {
+    const cases::ExplicitSettings& es = spec_.solver.explicit_settings;
+    ExplicitOptions opt;
+    opt.damping = parse_damping(es.damping);
+    opt.damping_coefficient = es.damping_coefficient;
+    opt.time_step = es.time_step;
+    opt.time_step_safety = es.time_step_safety;
+    opt.max_steps = es.max_steps;
+    opt.tolerance = es.tolerance;
+    opt.check_interval = es.check_interval;
+    ExplicitResult ex;
+    try {
+      ex = run_explicit(*model_, constraints_, f_ext_, opt);
+    } catch (const StabilityError& e) {
+      throw StabilityError(spec_.file + ": " + e.what());
+    }
+
+    u_ = ex.u;
+    summary_.set("method", std::string("explicit"));
+    summary_.set("explicit_steps", ex.steps);
+    summary_.set("explicit_time_step", ex.time_step);
+    summary_.set("explicit_critical_time_step", ex.critical_time_step);
+    summary_.set("explicit_converged", ex.converged);
+    summary_.set("explicit_residual_ratio", ex.residual_ratio);
+    summary_.set("explicit_seconds", ex.seconds);
+    summary_.set("explicit_triangle_updates_per_second",
+                 ex.seconds > 0 ? static_cast<double>(ex.steps) * model_->n_triangles() / ex.seconds
+                                : 0.0);
+    summary_.set("explicit_vs_static", max_relative_difference(ex.u, st.u));
+    if (!ex.converged)
+    {
+      std::ostringstream msg;
+      msg << spec_.file << ": explicit solver did not reach equilibrium: unbalanced-force ratio "
+          << ex.residual_ratio << " > solver.explicit.tolerance = " << es.tolerance << " after "
+          << "solver.explicit.max_steps = " << es.max_steps
+          << " steps (raise max_steps, or use solver.method: static for an elastic scene)";
+      throw std::runtime_error(msg.str());
+    }
+  } else {
+    u_ = st.u;
+    summary_.set("method", std::string("static"));
+  }
+  if (spec_.outputs.apparent_moduli) {
+    const ApparentModuli a = apparent_moduli(spec_, mesh_, u_);
+    summary_.set("E2", a.e2);
+    summary_.set("E2_exact", a.e2_exact);
+    summary_.set("E2_error", a.e2_error);
+    summary_.set("nu2", a.nu2);
+    summary_.set("nu2_exact", a.nu2_exact);
+    summary_.set("nu2_error", a.nu2_error);
+  }
+  if (spec_.outputs.cst_comparison) {
+    const SpringModel cst(mesh_, spec_.material, spec_.geometry.thickness, StiffnessSource{true});
+    u_cst_ = solve_static(cst, constraints_, f_ext_).u;
+    const FieldDifference dx = component_difference(u_, u_cst_, 0);
+    double max_ux = 0.0;
+    for (size_t i = 0; i < u_cst_.size(); i += 2) max_ux = std::max(max_ux, std::abs(u_cst_[i]));
+    summary_.set("cst_max_abs_ux", max_ux);
+    summary_.set("ux_max_diff_rel", dx.max_relative);
+    summary_.set("ux_rms_diff_rel", dx.rms_relative);
+  }
+}
+
+void CaseRun::output_results() {
+  summary_.set("build", build_identity());
+  summary_.set("threads", static_cast<long>(omp_get_max_threads()));
+  if (out_dir_.empty()) return;
+  std::filesystem::create_directories(out_dir_);
+  io::write_file_atomic(out_dir_ + "/params.yaml", spec_.effective_yaml);
+  if (spec_.outputs.fields) {
+    io::AtomicFile csv(out_dir_ + "/field.csv");
+    csv.stream() << "particle,x,y,ux,uy" << (u_cst_.empty() ? "" : ",ux_cst,uy_cst") << "\n";
+    for (int i = 0; i < mesh_.n_points(); ++i) {
+      csv.stream() << i << ',' << mesh_.points[i].x << ',' << mesh_.points[i].y << ','
+                   << u_[2 * i] << ',' << u_[2 * i + 1];
+      if (!u_cst_.empty()) csv.stream() << ',' << u_cst_[2 * i] << ',' << u_cst_[2 * i + 1];
+      csv.stream() << '\n';
+    }
+    csv.commit();
+    std::vector<mesh::Field> point_fields = {{"displacement", 2, u_}};
+    if (!u_cst_.empty()) {
+      point_fields.push_back({"displacement_cst", 2, u_cst_});
+      std::vector<double> diff(u_.size());
+      for (size_t i = 0; i < u_.size(); ++i) diff[i] = u_[i] - u_cst_[i];
+      point_fields.push_back({"difference", 2, diff});
+    }
+    mesh::write_vtu(out_dir_ + "/mesh.vtu", mesh_, point_fields, {});
+  }
+  io::write_file_atomic(out_dir_ + "/summary.json", summary_.to_json());
+}
+
+void CaseRun::run() {
+  const auto t0 = std::chrono::steady_clock::now();
+  setup_system();
+  summary_.set("setup_seconds", seconds_since(t0));
+  const auto t1 = std::chrono::steady_clock::now();
+  assemble_system();
+  solve();
+  summary_.set("solve_seconds", seconds_since(t1));
+  summary_.set("wall_seconds", seconds_since(t0));
+  summary_.set("status", std::string("ok"));
+  output_results();
+}
+
+}  // namespace psm::spring

@@ -1,0 +1,58 @@
+#pragma once
+// One run of a case with the particle-spring solver, in stages with plain names (as in the
+// deal.II tutorials): setup_system, assemble_system, solve, output_results, run.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/case/case_spec.h"
+#include "common/case/scene.h"
+#include "common/mesh/mesh.h"
+#include "solver/src/spring_model.h"
+#include "solver/src/summary.h"
+
+namespace psm::spring {
+
+/// The calibration registry as the case loader wants it.
+cases::Registries solver_registries();
+
+class CaseRun {
+public:
+  /// out_dir empty: nothing is written.
+  CaseRun(cases::CaseSpec spec, std::string out_dir, std::string variant_id = "base");
+
+  void setup_system();     ///< mesh, its quality, constraints (rigid-mode check), loads
+  void assemble_system();  ///< nine springs per triangle, lumped masses
+  void solve();            ///< static or explicit, and the oracles the outputs ask for
+  void output_results();   ///< params.yaml, summary.json, field.csv, mesh.vtu
+  void run();              ///< all four, timed
+
+  const Summary& summary() const { return summary_; }
+  const mesh::Mesh& mesh() const { return mesh_; }
+  const std::vector<double>& displacement() const { return u_; }
+  const SpringModel& model() const { return *model_; }
+
+private:
+  cases::CaseSpec spec_;
+  std::string out_dir_;
+  std::string variant_id_;
+  mesh::Mesh mesh_;
+  cases::Constraints constraints_;
+  std::vector<double> f_ext_;
+  std::unique_ptr<SpringModel> model_;
+  std::vector<double> u_;
+  std::vector<double> u_cst_;  ///< CST oracle on the same mesh (cst_comparison)
+  Summary summary_;
+};
+
+/// Runs every variant of the case's sweeps into out_dir/<variant id>/ and writes
+/// out_dir/table.csv and out_dir/table.md (one row per variant). Returns the summaries.
+/// A variant that fails is recorded (status = failed, error = message) and the others go on.
+std::vector<Summary> run_sweep(const std::string& case_file,
+                               const std::vector<cases::Override>& overrides,
+                               const std::string& out_dir, bool verbose);
+
+/// Build identity for summaries: git commit, compiler, flags.
+std::string build_identity();
+
+}  // namespace psm::spring

@@ -1,0 +1,89 @@
+#pragma once
+// The particle-spring system of a whole mesh: nine springs per triangle, lumped masses (Eq. 7),
+// and the internal-force operator f = dPi/du that the integrators and solvers use.
+#include <array>
+#include <string>
+#include <vector>
+
+#include <Eigen/Sparse>
+
+#include "common/case/case_spec.h"
+#include "common/mesh/mesh.h"
+#include "solver/src/calibration.h"
+
+namespace psm::spring {
+
+/// What a time integrator needs of a mechanical system (MFEM style: the integrator does not
+/// know what it integrates). Degrees of freedom are interleaved (x, y) per particle.
+class ForceOperator {
+public:
+  virtual ~ForceOperator() = default;
+  virtual int n_dofs() const = 0;
+  /// f = dPi/du (the negative of the internal restoring force), overwritten.
+  virtual void internal_forces(const double* u, double* f) const = 0;
+  virtual double strain_energy(const double* u) const = 0;
+  virtual const std::vector<double>& lumped_mass() const = 0;  ///< per dof [kg]
+};
+
+enum class ForceKernel {
+  element,  ///< the triangle's 6x6 stiffness assembled once from its nine springs (default)
+  springs   ///< the nine springs evaluated one by one (spring-model.md gradient)
+};
+ForceKernel parse_force_kernel(const std::string& name);
+
+/// Which stiffness the triangles carry: a calibration, or the CST itself (the FEM oracle).
+struct StiffnessSource {
+  bool cst_oracle = false;
+  Calibration calibration = Calibration::exact;
+};
+
+/// Below this many triangles (or dofs) the loops run on one thread: the fork and the colour
+/// barriers cost more than they save. The schedule, and so the bits, are the same either way.
+inline constexpr int kParallelThreshold = 4096;
+
+class SpringModel : public ForceOperator {
+public:
+  SpringModel(const mesh::Mesh& mesh, const cases::Material& material, double thickness,
+              StiffnessSource source, ForceKernel kernel = ForceKernel::element,
+              int chunk_size = 256);
+
+  int n_dofs() const override { return 2 * n_nodes_; }
+  int n_nodes() const { return n_nodes_; }
+  int n_triangles() const { return static_cast<int>(triangles_.size()); }
+  void internal_forces(const double* u, double* f) const override;
+  double strain_energy(const double* u) const override;
+  const std::vector<double>& lumped_mass() const override { return mass_; }
+
+  ForceKernel kernel() const { return kernel_; }
+  void set_kernel(ForceKernel k) { kernel_ = k; }
+  const TriangleSprings& springs(int t) const { return springs_[t]; }
+  const std::array<int, 3>& triangle(int t) const { return triangles_[t]; }
+  Matrix6 element_stiffness(int t) const;
+  /// Triangles whose 6x6 stiffness has a negative eigenvalue (indefinite element).
+  int n_indefinite_triangles() const { return n_indefinite_; }
+  int n_colors() const { return static_cast<int>(color_chunks_.size()); }
+
+  /// Global stiffness K (n_dofs x n_dofs), compressed.
+  Eigen::SparseMatrix<double> assemble_stiffness() const;
+
+private:
+  void build_schedule(int chunk_size);
+  void forces_element(int t_begin, int t_end, const double* u, double* f) const;
+  void forces_springs(int t_begin, int t_end, const double* u, double* f) const;
+
+  int n_nodes_ = 0;
+  ForceKernel kernel_;
+  std::vector<std::array<int, 3>> triangles_;
+  std::vector<TriangleSprings> springs_;
+  std::vector<double> packed_;  ///< upper triangle of each 6x6, 21 per triangle, row-major
+  std::vector<double> mass_;
+  int n_indefinite_ = 0;
+  // Conflict-free schedule: chunks of consecutive triangles, coloured so that two chunks of one
+  // colour share no particle. Colours run in order, the chunks of a colour in parallel, so the
+  // sum at each particle is formed in the same order for any number of threads (bitwise
+  // reproducible).
+  std::vector<int> chunk_begin_;  ///< n_chunks + 1 offsets
+  std::vector<std::vector<int>> color_chunks_;
+};
+
+}  // namespace psm::spring

@@ -1,0 +1,27 @@
+#pragma once
+// Critical time step of central differences, 2 / sqrt(lambda_max(M^-1 K)), from a Lanczos
+// estimate of the largest eigenvalue of M^-1/2 K M^-1/2 on the free degrees of freedom.
+// spring-model.md: the element rule h_min / c_p is loose (0.54-0.83 h/c_p is exact); the
+// global estimate allows up to 3x larger safe steps on irregular meshes.
+#include <vector>
+
+#include "solver/src/spring_model.h"
+
+namespace psm::spring {
+
+struct EigenEstimate {
+  double lambda_max = 0.0;  ///< Ritz value + residual bound: an upper estimate [1/s^2]
+  double ritz_value = 0.0;  ///< largest Ritz value (a lower bound)
+  int iterations = 0;
+};
+
+/// Lanczos without reorthogonalisation (the extreme Ritz value is unaffected by ghosts);
+/// constrained dofs (is_constrained[i] != 0) are removed. Deterministic start vector.
+EigenEstimate estimate_max_eigenvalue(const ForceOperator& op,
+                                      const std::vector<char>& is_constrained,
+                                      int max_iterations = 300, double tolerance = 1e-8);
+
+/// dt_crit = 2 / sqrt(lambda_max).
+double critical_time_step(const EigenEstimate& e);
+
+}  // namespace psm::spring

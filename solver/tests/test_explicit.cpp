@@ -1,0 +1,142 @@
+// The explicit solver: energy conservation without damping, the stability guard, and damped
+// explicit against the static solution (its oracle).
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "common/mesh/distributions.h"
+#include "solver/src/explicit_solver.h"
+#include "solver/src/static_solver.h"
+#include "solver/src/time_step.h"
+
+namespace psm::spring {
+namespace {
+
+struct Scene {
+  mesh::Mesh mesh;
+  std::unique_ptr<SpringModel> model;
+  cases::Constraints fixed_bottom;
+  std::vector<double> load_top;
+};
+
+Scene make_scene(mesh::Distribution d, double h) {
+  Scene s;
+  mesh::ParticleOptions opt;
+  opt.distribution = d;
+  opt.spacing = h;
+  opt.seed = 2;
+  s.mesh = mesh::generate(mesh::Domain::rectangle(0, 0, 0.05, 0.1), opt);
+  s.model = std::make_unique<SpringModel>(s.mesh, cases::Material{}, 1.0,
+                                          StiffnessSource{false, Calibration::exact});
+  s.load_top.assign(s.model->n_dofs(), 0.0);
+  for (int n = 0; n < s.mesh.n_points(); ++n) {
+    if (s.mesh.points[n].y < 1e-12) {
+      s.fixed_bottom.dofs.push_back(2 * n), s.fixed_bottom.dofs.push_back(2 * n + 1);
+    }
+    if (s.mesh.points[n].y > 0.1 - 1e-12) s.load_top[2 * n + 1] = -1e3;
+  }
+  s.fixed_bottom.values.assign(s.fixed_bottom.dofs.size(), 0.0);
+  return s;
+}
+
+std::vector<double> disturbance(const Scene& s) {
+  std::vector<double> u(s.model->n_dofs());
+  for (int i = 0; i < s.model->n_dofs(); ++i) u[i] = 1e-6 * std::sin(78.233 * i + 0.5);
+  return u;
+}
+
+// Requirement: with no damping and no load after an initial disturbance, the total energy shall
+// neither grow nor decay over 1e4 steps at 0.95 of the estimated critical step: its maximum over
+// the last tenth within 1 % of its maximum over the first tenth.
+TEST(Explicit, UndampedEnergyIsConservedBelowTheCriticalStep) {
+  const Scene s = make_scene(mesh::Distribution::jitter, 0.005);
+  ExplicitOptions opt;
+  opt.damping = Damping::none;
+  opt.time_step_safety = 0.95;
+  opt.max_steps = 10000;
+  opt.check_interval = 10;
+  opt.stop_at_equilibrium = false;
+  opt.record_energy = true;
+  const ExplicitResult r = run_explicit(*s.model, s.fixed_bottom,
+                                        std::vector<double>(s.model->n_dofs(), 0.0), opt,
+                                        disturbance(s));
+  ASSERT_EQ(r.steps, 10000);
+  const size_t n = r.energy.size(), tenth = n / 10;
+  double first = 0, last = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const double e = r.energy[i].kinetic + r.energy[i].strain;
+    if (i < tenth) first = std::max(first, e);
+    if (i >= n - tenth) last = std::max(last, e);
+  }
+  EXPECT_GT(first, 0.0);
+  EXPECT_NEAR(last / first, 1.0, 0.01);
+}
+
+// Requirement: at 1.05 of the estimated critical step the solver shall detect the growth and stop
+// with a clear message naming the time step and the key to change, never a NaN.
+TEST(Explicit, AboveTheCriticalStepTheGuardFires) {
+  const Scene s = make_scene(mesh::Distribution::jitter, 0.005);
+  ExplicitOptions opt;
+  opt.damping = Damping::none;
+  opt.time_step_safety = 1.05;
+  opt.max_steps = 10000;
+  opt.stop_at_equilibrium = false;
+  try {
+    run_explicit(*s.model, s.fixed_bottom, std::vector<double>(s.model->n_dofs(), 0.0), opt,
+                 disturbance(s));
+    FAIL() << "no StabilityError at 1.05 dt_crit";
+  } catch (const StabilityError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("unstable at step"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("solver.explicit.time_step_safety"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("dt/dt_crit = 1.05"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find("nan"), std::string::npos) << msg;
+  }
+}
+
+// The Lanczos estimate is close to the true largest eigenvalue (dense check on a small mesh) and
+// never below it by more than round-off.
+TEST(Explicit, EigenvalueEstimateMatchesDenseSolve) {
+  const Scene s = make_scene(mesh::Distribution::packed, 0.01);
+  std::vector<char> fixed(s.model->n_dofs(), 0);
+  for (int d : s.fixed_bottom.dofs) fixed[d] = 1;
+  const EigenEstimate est = estimate_max_eigenvalue(*s.model, fixed);
+  const Eigen::MatrixXd k = Eigen::MatrixXd(s.model->assemble_stiffness());
+  std::vector<int> free;
+  for (int i = 0; i < s.model->n_dofs(); ++i)
+    if (!fixed[i]) free.push_back(i);
+  Eigen::MatrixXd a(free.size(), free.size());
+  const std::vector<double>& m = s.model->lumped_mass();
+  for (size_t i = 0; i < free.size(); ++i)
+    for (size_t j = 0; j < free.size(); ++j)
+      a(i, j) = k(free[i], free[j]) / std::sqrt(m[free[i]] * m[free[j]]);
+  const double exact = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(a).eigenvalues().maxCoeff();
+  EXPECT_GE(est.lambda_max, exact * (1 - 1e-10));
+  EXPECT_NEAR(est.lambda_max / exact, 1.0, 1e-4);
+}
+
+// Requirement: damped explicit (local and viscous damping) shall equal the static solution within
+// 1e-4 relative.
+TEST(Explicit, DampedExplicitEqualsStatic) {
+  for (mesh::Distribution d : {mesh::Distribution::hex, mesh::Distribution::packed}) {
+    const Scene s = make_scene(d, 0.005);
+    const StaticResult st = solve_static(*s.model, s.fixed_bottom, s.load_top);
+    for (Damping damping : {Damping::local, Damping::viscous}) {
+      ExplicitOptions opt;
+      opt.damping = damping;
+      opt.damping_coefficient = damping == Damping::local ? 0.7 : 0.9;
+      opt.tolerance = 1e-9;
+      const ExplicitResult r = run_explicit(*s.model, s.fixed_bottom, s.load_top, opt);
+      EXPECT_TRUE(r.converged);
+      double max_diff = 0, max_u = 0;
+      for (int i = 0; i < s.model->n_dofs(); ++i) {
+        max_diff = std::max(max_diff, std::abs(r.u[i] - st.u[i]));
+        max_u = std::max(max_u, std::abs(st.u[i]));
+      }
+      EXPECT_LT(max_diff / max_u, 1e-4) << "damping " << static_cast<int>(damping);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace psm::spring

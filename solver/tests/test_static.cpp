@@ -1,0 +1,119 @@
+// The static solver and the global operator on tiny systems checked by hand.
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include "common/mesh/distributions.h"
+#include "solver/src/static_solver.h"
+
+namespace psm::spring {
+namespace {
+
+mesh::Mesh unit_square() {
+  mesh::Mesh m;
+  m.points = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  m.triangles = {{0, 1, 2}, {0, 2, 3}};
+  m.region = {0, 0};
+  return m;
+}
+
+// Requirement: a two-triangle square under uniaxial stress sigma (plane stress, nu free to
+// contract) shall give u_x = sigma/E x and u_y = -nu sigma/E y exactly (the CST is exact here).
+TEST(Static, TwoTriangleSquareUnderUniaxialStress) {
+  const mesh::Mesh m = unit_square();
+  cases::Material mat;
+  mat.youngs_modulus = 1000.0;
+  mat.poissons_ratio = 0.25;
+  mat.plane_state = cases::PlaneState::plane_stress;
+  const SpringModel model(m, mat, 1.0, StiffnessSource{false, Calibration::exact});
+  // Left side: u_x = 0; node 0 also u_y = 0. Right side pulled by sigma = 2 Pa: 1 N per node.
+  cases::Constraints c{{0, 1, 6}, {0.0, 0.0, 0.0}};
+  std::vector<double> f(8, 0.0);
+  f[2] = 1.0, f[4] = 1.0;
+  const StaticResult r = solve_static(model, c, f);
+  EXPECT_EQ(r.factorization, "cholesky");
+  EXPECT_NEAR(r.u[2], 2.0 / 1000.0, 1e-15);  // node 1 (1, 0)
+  EXPECT_NEAR(r.u[4], 2.0 / 1000.0, 1e-15);  // node 2 (1, 1)
+  EXPECT_NEAR(r.u[5], -0.25 * 2.0 / 1000.0, 1e-15);
+  EXPECT_NEAR(r.u[7], -0.25 * 2.0 / 1000.0, 1e-15);
+  // Reactions balance the load.
+  EXPECT_NEAR(r.reactions[0] + r.reactions[6], -2.0, 1e-12);
+}
+
+// Requirement: internal forces shall sum to zero (momentum) and carry no moment (angular
+// momentum) for the exact calibration, for any displacement; the springs kernel shall equal the
+// element kernel.
+TEST(Static, OperatorInvariantsAndKernels) {
+  mesh::ParticleOptions opt;
+  opt.distribution = mesh::Distribution::packed;
+  opt.spacing = 0.01;
+  const mesh::Mesh m = mesh::generate(mesh::Domain::rectangle(0, 0, 0.1, 0.2), opt);
+  const SpringModel model(m, cases::Material{}, 1.0, StiffnessSource{false, Calibration::exact});
+  std::vector<double> u(model.n_dofs()), f(model.n_dofs()), g(model.n_dofs());
+  for (int i = 0; i < model.n_dofs(); ++i) u[i] = 1e-5 * std::sin(12.9898 * i);
+  model.internal_forces(u.data(), f.data());
+  double fx = 0, fy = 0, moment = 0, scale = 0;
+  for (int n = 0; n < m.n_points(); ++n) {
+    fx += f[2 * n], fy += f[2 * n + 1];
+    moment += m.points[n].x * f[2 * n + 1] - m.points[n].y * f[2 * n];
+    scale += std::abs(f[2 * n]) + std::abs(f[2 * n + 1]);
+  }
+  EXPECT_LT(std::abs(fx), 1e-12 * scale);
+  EXPECT_LT(std::abs(fy), 1e-12 * scale);
+  EXPECT_LT(std::abs(moment), 1e-12 * scale * 0.2);
+
+  SpringModel springs(m, cases::Material{}, 1.0, StiffnessSource{false, Calibration::exact},
+                      ForceKernel::springs);
+  springs.internal_forces(u.data(), g.data());
+  for (int i = 0; i < model.n_dofs(); ++i) EXPECT_NEAR(f[i], g[i], 1e-11 * scale / m.n_points());
+
+}
+
+// Requirement: one and two threads shall give the same internal forces bit for bit (the
+// conflict-free colour schedule fixes the order of the sums at each particle).
+TEST(Static, ThreadCountDoesNotChangeTheBits) {
+  mesh::ParticleOptions opt;
+  opt.distribution = mesh::Distribution::packed;
+  opt.spacing = 0.002;
+  const mesh::Mesh m = mesh::generate(mesh::Domain::rectangle(0, 0, 0.1, 0.2), opt);
+  const SpringModel model(m, cases::Material{}, 1.0, StiffnessSource{false, Calibration::exact});
+  ASSERT_GE(model.n_triangles(), kParallelThreshold);  // really runs on two threads
+  std::vector<double> u(model.n_dofs()), f(model.n_dofs()), g(model.n_dofs());
+  for (int i = 0; i < model.n_dofs(); ++i) u[i] = 1e-5 * std::sin(12.9898 * i);
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  model.internal_forces(u.data(), g.data());
+  omp_set_num_threads(2);
+  model.internal_forces(u.data(), f.data());
+  omp_set_num_threads(threads);
+  for (int i = 0; i < model.n_dofs(); ++i) ASSERT_EQ(f[i], g[i]) << "dof " << i;
+  EXPECT_GT(model.n_colors(), 1);
+}
+
+// Requirement: where a calibration makes the stiffness indefinite the static solver shall say so
+// and still solve (sparse LU), with a small residual. A flat obtuse triangle (angle 169 degrees)
+// with Eq. 16 springs, one node fixed and one roller, has an indefinite reduced stiffness
+// (eigenvalue -2.4e9 N/m, measured). On the five distributions Eq. 16 makes single elements
+// indefinite but the assembled stiffness stayed positive definite.
+TEST(Static, IndefiniteStiffnessIsReportedAndSolved) {
+  mesh::Mesh m;
+  m.points = {{0, 0}, {2, 0}, {1, 0.1}};
+  m.triangles = {{0, 1, 2}};
+  m.region = {0};
+  const SpringModel model(m, cases::Material{}, 1.0, StiffnessSource{false, Calibration::paper});
+  EXPECT_EQ(model.n_indefinite_triangles(), 1);
+  const cases::Constraints c{{0, 1, 3}, {0.0, 0.0, 0.0}};
+  std::vector<double> f(6, 0.0);
+  f[4] = 1e3, f[5] = -2e3;
+  const StaticResult r = solve_static(model, c, f);
+  EXPECT_FALSE(r.positive_definite);
+  EXPECT_NE(r.factorization.find("not positive definite"), std::string::npos);
+  EXPECT_LT(r.relative_residual, 1e-12);
+  // The exact calibration on the same triangle is positive definite.
+  const SpringModel exact(m, cases::Material{}, 1.0, StiffnessSource{false, Calibration::exact});
+  EXPECT_TRUE(solve_static(exact, c, f).positive_definite);
+}
+
+}  // namespace
+}  // namespace psm::spring

@@ -1,0 +1,210 @@
+// One triangle checked by hand: the calibrations against the CST (spring-model.md).
+#include <cmath>
+#include <cstdint>
+
+#include <Eigen/Eigenvalues>
+#include <gtest/gtest.h>
+
+#include "solver/src/calibration.h"
+#include "solver/src/elasticity.h"
+#include "solver/src/triangle_springs.h"
+
+namespace psm::spring {
+namespace {
+
+using cases::PlaneState;
+
+// Small portable generator for reproducible random triangles.
+struct Rng {
+  std::uint64_t s;
+  double next() {
+    s += 0x9E3779B97F4A7C15ull;
+    std::uint64_t z = s;
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return static_cast<double>((z ^ (z >> 31)) >> 11) * 0x1.0p-53;
+  }
+};
+
+Corners random_triangle(Rng& rng) {
+  while (true) {
+    Corners x;
+    for (mesh::Point& p : x) p = {rng.next() * 2 - 1, rng.next() * 2 - 1};
+    // Non-degenerate: every angle above 1 degree.
+    bool ok = true;
+    for (int i = 0; i < 3; ++i) {
+      const double c = cot_opposite(x, i);
+      if (!(std::abs(c) < 1.0 / std::tan(M_PI / 180.0))) ok = false;
+    }
+    if (ok) return x;
+  }
+}
+
+double rel_frobenius(const Matrix6& a, const Matrix6& b) { return (a - b).norm() / b.norm(); }
+
+Corners equilateral(double side, double angle, bool clockwise) {
+  Corners x;
+  for (int i = 0; i < 3; ++i) {
+    const double phi = angle + (clockwise ? -1 : 1) * 2.0 * M_PI * i / 3.0;
+    x[i] = {0.3 + side / std::sqrt(3.0) * std::cos(phi), -0.2 + side / std::sqrt(3.0) * std::sin(phi)};
+  }
+  return x;
+}
+
+// Requirement: the exact calibration shall equal t A B^T D B to 1e-12 (relative) on 1000 random
+// non-degenerate triangles, both plane states and either node order.
+TEST(Triangle, ExactEqualsCstOnRandomTriangles) {
+  Rng rng{42};
+  for (PlaneState state : {PlaneState::plane_stress, PlaneState::plane_strain}) {
+    const Elasticity d = make_elasticity(38e9, 0.23, state);
+    double worst = 0.0;
+    for (int k = 0; k < 1000; ++k) {
+      Corners x = random_triangle(rng);
+      if (k % 2) std::swap(x[1], x[2]);  // clockwise half of the time
+      const double t = 0.5 + rng.next();
+      worst = std::max(worst, rel_frobenius(stiffness(calibrate_exact(x, d, t)), cst_stiffness(x, d, t)));
+    }
+    EXPECT_LT(worst, 1e-12) << cases::to_string(state);
+  }
+}
+
+// Requirement: Eq. 15 (the paper calibration on an equilateral triangle) shall be exact in any
+// orientation and node order.
+TEST(Triangle, PaperIsExactOnEquilateralTriangles) {
+  Rng rng{7};
+  const Elasticity d = make_elasticity(38e9, 0.23, PlaneState::plane_strain);
+  for (int k = 0; k < 50; ++k) {
+    const Corners x = equilateral(0.01 + rng.next(), 2 * M_PI * rng.next(), k % 2 == 1);
+    EXPECT_LT(rel_frobenius(stiffness(calibrate_paper(x, d, 1.0)), cst_stiffness(x, d, 1.0)), 1e-12);
+    EXPECT_LT(rel_frobenius(stiffness(calibrate_paper_fit8(x, d, 1.0)), cst_stiffness(x, d, 1.0)), 1e-10);
+  }
+}
+
+// Eq. 15 in closed form: kn = Et h / (3 d (1 - nu^2)), ks = Et h / (6 d (1 + nu)),
+// Kp = nu E t / (6 (1 - nu^2)), Ks = E t / (12 (1 + nu)) (plane stress).
+TEST(Triangle, ExactReducesToEquation15) {
+  const double e = 38e9, nu = 0.23, t = 1.0;
+  const Elasticity d = make_elasticity(e, nu, PlaneState::plane_stress);
+  const TriangleSprings s = calibrate_exact(equilateral(0.02, 0.3, false), d, t);
+  const double h_over_d = std::sqrt(3.0) / 2.0;
+  for (const SpringPair& p : s.pair) {
+    EXPECT_NEAR(p.kn, e * t * h_over_d / (3 * (1 - nu * nu)), 1e-6 * p.kn);
+    EXPECT_NEAR(p.ks, e * t * h_over_d / (6 * (1 + nu)), 1e-6 * p.ks);
+    EXPECT_NEAR(p.kp, nu * e * t / (6 * (1 - nu * nu)), 1e-6 * p.kp);
+    EXPECT_NEAR(p.ksh, e * t / (12 * (1 + nu)), 1e-6 * p.ksh);
+  }
+}
+
+Vector6 rigid_mode(const Corners& x, int mode) {
+  Vector6 u = Vector6::Zero();
+  for (int i = 0; i < 3; ++i) {
+    if (mode == 0) u[2 * i] = 1.0;
+    if (mode == 1) u[2 * i + 1] = 1.0;
+    if (mode == 2) u[2 * i] = -x[i].y, u[2 * i + 1] = x[i].x;
+  }
+  return u;
+}
+
+// Requirement: translations and the rotation shall be zero-energy modes of the exact calibration;
+// the paper's Eq. 16 shall make rotation cost energy off the equilateral triangle.
+TEST(Triangle, RigidModesCostNoEnergy) {
+  Rng rng{3};
+  const Elasticity d = make_elasticity(38e9, 0.23, PlaneState::plane_strain);
+  for (int k = 0; k < 200; ++k) {
+    const Corners x = random_triangle(rng);
+    const TriangleSprings s = calibrate_exact(x, d, 1.0);
+    const Matrix6 kk = stiffness(s);
+    for (int mode = 0; mode < 3; ++mode) {
+      const Vector6 u = rigid_mode(x, mode);
+      EXPECT_LT((kk * u).norm(), 1e-12 * kk.norm() * u.norm()) << "mode " << mode;
+    }
+  }
+  const Corners right = {mesh::Point{0, 0}, mesh::Point{1, 0}, mesh::Point{0, 1}};
+  const Matrix6 kp = stiffness(calibrate_paper(right, d, 1.0));
+  const Vector6 r = rigid_mode(right, 2);
+  EXPECT_GT(r.dot(kp * r), 1e-3 * kp.norm() * r.squaredNorm());
+  for (int mode = 0; mode < 2; ++mode)
+    EXPECT_LT((kp * rigid_mode(right, mode)).norm(), 1e-12 * kp.norm());
+}
+
+// Requirement: the internal forces shall equal a central finite difference of the energy.
+TEST(Triangle, ForcesAreTheEnergyGradient) {
+  Rng rng{11};
+  const Elasticity d = make_elasticity(38e9, 0.3, PlaneState::plane_stress);
+  for (Calibration c : {Calibration::exact, Calibration::paper, Calibration::paper_fit8}) {
+    for (int k = 0; k < 20; ++k) {
+      const Corners x = random_triangle(rng);
+      const TriangleSprings s = calibrate(c, x, d, 1.0);
+      Vector6 u;
+      for (int i = 0; i < 6; ++i) u[i] = 1e-3 * (rng.next() - 0.5);
+      const Vector6 g = energy_gradient(s, u);
+      EXPECT_LT((g - stiffness(s) * u).norm(), 1e-12 * g.norm() + 1e-300);
+      const double h = 1e-7;
+      for (int i = 0; i < 6; ++i) {
+        Vector6 up = u, um = u;
+        up[i] += h, um[i] -= h;
+        const double fd = (strain_energy(s, up) - strain_energy(s, um)) / (2 * h);
+        EXPECT_NEAR(g[i], fd, 1e-6 * g.cwiseAbs().maxCoeff()) << "calibration " << name_of(c);
+      }
+    }
+  }
+}
+
+// spring-model.md facts about Eq. 16, measured: relative Frobenius error 0.26 on 45-45-90,
+// 0.61 on 30-30-120 and 1.97 on a 10 degree needle; indefinite on right and obtuse triangles.
+TEST(Triangle, PaperEquation16IsApproximate) {
+  const Elasticity d = make_elasticity(1.0, 0.25, PlaneState::plane_stress);
+  const Corners right = {mesh::Point{0, 0}, mesh::Point{1, 0}, mesh::Point{0, 1}};
+  const double c30 = std::cos(M_PI / 6), s30 = std::sin(M_PI / 6);
+  const Corners obtuse = {mesh::Point{0, 0}, mesh::Point{2 * c30, 0}, mesh::Point{c30, s30}};
+  const double err_right = rel_frobenius(stiffness(calibrate_paper(right, d, 1)), cst_stiffness(right, d, 1));
+  const double err_obtuse = rel_frobenius(stiffness(calibrate_paper(obtuse, d, 1)), cst_stiffness(obtuse, d, 1));
+  const double s5 = std::sin(M_PI / 36), c5 = std::cos(M_PI / 36);
+  const Corners needle = {mesh::Point{0, 0}, mesh::Point{2 * s5, 0}, mesh::Point{s5, c5}};
+  const double err_needle = rel_frobenius(stiffness(calibrate_paper(needle, d, 1)), cst_stiffness(needle, d, 1));
+  EXPECT_NEAR(err_right, 0.26, 0.01);
+  EXPECT_NEAR(err_obtuse, 0.61, 0.01);
+  EXPECT_NEAR(err_needle, 1.97, 0.01);
+  std::printf("Eq. 16 relative Frobenius error: 45-45-90 %.3f, 30-30-120 %.3f\n", err_right, err_obtuse);
+  const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Matrix6>(stiffness(calibrate_paper(obtuse, d, 1))).eigenvalues();
+  EXPECT_LT(ev[0], -1e-6);  // indefinite
+  // The exact calibration is positive semi-definite with exactly three zero modes.
+  const Eigen::VectorXd ee = Eigen::SelfAdjointEigenSolver<Matrix6>(stiffness(calibrate_exact(obtuse, d, 1))).eigenvalues();
+  EXPECT_GT(ee[0], -1e-12);
+  EXPECT_GT(ee[3], 1e-3);
+}
+
+// spring-model.md: on an obtuse triangle the exact fit puts negative kn, ks, Ks on the edge
+// opposite the obtuse angle; zero on the hypotenuse of a right triangle.
+TEST(Triangle, ExactSpringsOppositeObtuseAngleAreNegative) {
+  const Elasticity d = make_elasticity(1.0, 0.25, PlaneState::plane_stress);
+  const Corners obtuse = {mesh::Point{0, 0}, mesh::Point{2, 0}, mesh::Point{1, 0.3}};
+  const TriangleSprings s = calibrate_exact(obtuse, d, 1);
+  EXPECT_LT(s.pair[0].kn, 0);  // edge 0-1 is opposite vertex 2, the obtuse one
+  EXPECT_LT(s.pair[0].ks, 0);
+  EXPECT_LT(s.pair[0].ksh, 0);
+  EXPECT_GT(s.pair[1].kn, 0);
+  const Corners right = {mesh::Point{0, 0}, mesh::Point{1, 0}, mesh::Point{0, 1}};
+  EXPECT_NEAR(calibrate_exact(right, d, 1).pair[1].kn, 0.0, 1e-15);  // hypotenuse 1-2
+}
+
+// paper-fit8 keeps rotation free of energy wherever its constraints are consistent, and is
+// exact on isosceles triangles (spring-model.md: 8 coefficients suffice there).
+TEST(Triangle, Fit8IsExactOnIsoscelesAndBetterThanEq16) {
+  const Elasticity d = make_elasticity(38e9, 0.23, PlaneState::plane_strain);
+  const Corners iso = {mesh::Point{0, 0}, mesh::Point{1, 0}, mesh::Point{0.5, 0.3}};
+  EXPECT_LT(rel_frobenius(stiffness(calibrate_paper_fit8(iso, d, 1)), cst_stiffness(iso, d, 1)), 1e-9);
+  Rng rng{5};
+  for (int k = 0; k < 100; ++k) {
+    const Corners x = random_triangle(rng);
+    const double e_fit = rel_frobenius(stiffness(calibrate_paper_fit8(x, d, 1)), cst_stiffness(x, d, 1));
+    const double e_16 = rel_frobenius(stiffness(calibrate_paper(x, d, 1)), cst_stiffness(x, d, 1));
+    EXPECT_LE(e_fit, e_16 + 1e-12);
+    const Matrix6 kf = stiffness(calibrate_paper_fit8(x, d, 1));
+    const Vector6 r = rigid_mode(x, 2);
+    EXPECT_LT(std::abs(r.dot(kf * r)), 1e-12 * kf.norm() * r.squaredNorm());
+  }
+}
+
+}  // namespace
+}  // namespace psm::spring
