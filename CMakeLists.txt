@@ -4,7 +4,7 @@ project(psmbench VERSION 0.1.0 LANGUAGES CXX)
 # psmbench: a verification-first benchmark suite for the particle-spring method of
 # Feng, Liu, Lin and Li (2022). Dependency direction (one way):
 #   common (case + mesh)  <-  solver (particle-spring)  <-  verification
-#   common                <-  reference_fem (deal.II, optional)
+#   common                <-  reference_fem (deal.II; not built yet)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -17,7 +17,6 @@ endif()
 option(PSM_NATIVE "Compile for the build machine's CPU (-march=native); off keeps results portable" OFF)
 option(PSM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(PSM_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
-option(PSM_BUILD_FEM "Build the deal.II reference (needs deal.II 9.4)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -47,6 +46,4 @@ include(GoogleTest)
 add_subdirectory(common)
 add_subdirectory(solver)
 add_subdirectory(verification)
-if(PSM_BUILD_FEM)
-  add_subdirectory(reference_fem)
-endif()
+# reference_fem/ (deal.II) joins here with its issue; nothing links deal.II yet.

@@ -5,7 +5,7 @@
 #   scripts/setup.sh --fem      also deal.II 9.4 for reference_fem/ (large)
 set -euo pipefail
 packages=(build-essential cmake ccache libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev
-          libyaml-cpp-dev libgtest-dev libbenchmark-dev gnuplot-nox)
+          libyaml-cpp-dev libmetis-dev libgtest-dev libbenchmark-dev gnuplot-nox)
 [[ "${1:-}" == "--fem" ]] && packages+=(libdeal.ii-dev)
 missing=()
 for p in "${packages[@]}"; do

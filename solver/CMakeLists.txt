@@ -13,7 +13,11 @@ add_library(psm_solver
   src/summary.cpp
   src/sweep.cpp)
 target_include_directories(psm_solver PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(psm_solver PUBLIC psm_case psm_mesh Eigen3::Eigen OpenMP::OpenMP_CXX)
+find_library(METIS_LIBRARY metis REQUIRED)
+find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
+target_include_directories(psm_solver PRIVATE ${METIS_INCLUDE_DIR})
+target_link_libraries(psm_solver PUBLIC psm_case psm_mesh Eigen3::Eigen OpenMP::OpenMP_CXX
+                      PRIVATE ${METIS_LIBRARY})
 
 add_executable(psm app/psm.cpp)
 target_link_libraries(psm PRIVATE psm_solver)
@@ -34,12 +38,13 @@ if(PSM_BUILD_BENCHMARKS)
   target_link_libraries(psm_bench PRIVATE psm_solver benchmark::benchmark)
 endif()
 
-# Build identity in every summary (commit at configure time, compiler flags).
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE PSM_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT PSM_GIT_COMMIT)
-  set(PSM_GIT_COMMIT "unknown")
-endif()
+# Build identity in every summary: the commit, refreshed at build time, and the flags.
+add_custom_target(psm_build_info
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/psm_build_info.h
+          -P ${PROJECT_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/psm_build_info.h)
+add_dependencies(psm_solver psm_build_info)
+target_include_directories(psm_solver PRIVATE ${CMAKE_BINARY_DIR}/generated)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _psm_bt)
 set_source_files_properties(src/run_case.cpp PROPERTIES COMPILE_DEFINITIONS
-  "PSM_GIT_COMMIT=\"${PSM_GIT_COMMIT}\";PSM_CXX_FLAGS=\"${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_psm_bt}}\"")
+  "PSM_CXX_FLAGS=\"${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_psm_bt}}\"")

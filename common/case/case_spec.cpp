@@ -188,10 +188,30 @@ void check_cross(YAML::Node norm, const YAML::Node& raw, const Source& src) {
   }
 
   const YAML::Node bcs = n["boundary_conditions"];
-  for (std::size_t i = 0; i < bcs.size(); ++i)
-    if (!bcs[i]["ux"].IsDefined() && !bcs[i]["uy"].IsDefined())
-      fail("boundary_conditions." + std::to_string(i), "",
-           "needs at least one of ux, uy (a prescribed displacement)");
+  bool controlled = false;
+  for (std::size_t i = 0; i < bcs.size(); ++i) {
+    const std::string key = "boundary_conditions." + std::to_string(i);
+    const YAML::Node b = bcs[i];
+    if (!b["ux"].IsDefined() && !b["uy"].IsDefined() && !b["vx"].IsDefined() &&
+        !b["vy"].IsDefined())
+      fail(key, "", "needs at least one of ux, uy, vx, vy (a prescribed displacement)");
+    for (const std::string c : {"x", "y"})
+      if (b["u" + c].IsDefined() && b["v" + c].IsDefined())
+        fail(key + ".v" + c, b["v" + c].Scalar(),
+             "conflicts with u" + c + ": a component is either fixed or controlled");
+    controlled = controlled || b["vx"].IsDefined() || b["vy"].IsDefined();
+  }
+  const YAML::Node loading = n["loading"];
+  if (controlled && !(number(loading["duration"]) > 0.0))
+    fail("loading.duration", loading["duration"].Scalar(),
+         "must be > 0 where a boundary condition has vx or vy (displacement control)");
+  if (n["model"]["features"].Scalar() == "failure" && n["solver"]["method"].Scalar() == "static")
+    fail("solver.method", "static",
+         "a failure scene is solved explicitly (valid with model.features = failure: auto, "
+         "explicit)");
+  if (n["outputs"]["curve"].Scalar() != "none" && !controlled && n["loads"].size() == 0)
+    fail("outputs.curve", n["outputs"]["curve"].Scalar(),
+         "a curve needs a loading: a boundary condition with vx/vy, or a load");
 }
 
 Selector selector(const YAML::Node& item) {
@@ -238,9 +258,19 @@ CaseSpec fill(const YAML::Node& n) {
   spec.material.plane_state = m["plane_state"].Scalar() == "plane-stress"
                                   ? PlaneState::plane_stress
                                   : PlaneState::plane_strain;
+  spec.material.tensile_strength = number(m["tensile_strength"]);
+  spec.material.cohesion = number(m["cohesion"]);
+  spec.material.friction_angle = number(m["friction_angle"]);
+  spec.material.flow_rule = m["flow_rule"].Scalar();
+  spec.material.dilation_angle = number(m["dilation_angle"]);
+  spec.material.sliding_friction_angle = number(m["sliding_friction_angle"]);
+  spec.material.tensile_fracture_energy = number(m["tensile_fracture_energy"]);
+  spec.material.shear_fracture_energy = number(m["shear_fracture_energy"]);
 
   spec.model.calibration = n["model"]["calibration"].Scalar();
   spec.model.features = n["model"]["features"].Scalar();
+  spec.model.criterion = n["model"]["criterion"].Scalar();
+  spec.model.particle_stress = n["model"]["particle_stress"].Scalar();
 
   for (const auto& item : n["boundary_conditions"]) {
     BoundaryCondition bc;
@@ -249,6 +279,10 @@ CaseSpec fill(const YAML::Node& n) {
     bc.has_uy = item["uy"].IsDefined();
     if (bc.has_ux) bc.ux = number(item["ux"]);
     if (bc.has_uy) bc.uy = number(item["uy"]);
+    bc.has_vx = item["vx"].IsDefined();
+    bc.has_vy = item["vy"].IsDefined();
+    if (bc.has_vx) bc.vx = number(item["vx"]);
+    if (bc.has_vy) bc.vy = number(item["vy"]);
     spec.boundary_conditions.push_back(bc);
   }
   for (const auto& item : n["loads"]) {
@@ -258,6 +292,11 @@ CaseSpec fill(const YAML::Node& n) {
     load.traction_y = number(item["traction"][1]);
     spec.loads.push_back(load);
   }
+
+  const YAML::Node l = n["loading"];
+  spec.loading.duration = number(l["duration"]);
+  spec.loading.increments = static_cast<long>(whole(l["increments"]));
+  spec.loading.stop_after_drop = number(l["stop_after_drop"]);
 
   const YAML::Node s = n["solver"];
   spec.solver.method = s["method"].Scalar();
@@ -277,6 +316,8 @@ CaseSpec fill(const YAML::Node& n) {
   spec.outputs.apparent_moduli = flag(o["apparent_moduli"]);
   spec.outputs.cst_comparison = flag(o["cst_comparison"]);
   spec.outputs.fields = flag(o["fields"]);
+  spec.outputs.curve = o["curve"].Scalar();
+  spec.outputs.curve_points = static_cast<long>(whole(o["curve_points"]));
 
   for (const auto& sweep : n["sweeps"]) {
     Sweep sw;

@@ -61,13 +61,24 @@ struct Material {
   double youngs_modulus = 38e9; ///< E [Pa]
   double poissons_ratio = 0.23; ///< nu [-]
   PlaneState plane_state = PlaneState::plane_strain;
+  // Strength (read where model.features is failure; defaults: rock-38 of cases.md section 3).
+  double tensile_strength = 3e6;         ///< sigma_t [Pa]
+  double cohesion = 3e6;                 ///< c [Pa]
+  double friction_angle = 30.0;          ///< phi [degrees], static / internal friction
+  std::string flow_rule = "associated";  ///< associated | non-associated (FEM plasticity)
+  double dilation_angle = 30.0;          ///< [degrees], non-associated flow only
+  double sliding_friction_angle = 30.0;  ///< psi [degrees], sliding after failure (Eq. 33)
+  double tensile_fracture_energy = 0.0;  ///< G_ft [J/m^2]
+  double shear_fracture_energy = 0.0;    ///< G_fc [J/m^2]
 
   bool operator==(const Material&) const = default;
 };
 
 struct Model {
   std::string calibration = "exact"; ///< a name of the solver's calibration registry
-  std::string features = "elastic";  ///< elastic (failure, contact: later issues)
+  std::string features = "elastic";  ///< elastic | failure (contact follows failure)
+  std::string criterion = "particle-stress";    ///< particle-stress (Eq. 28-32) | conventional
+  std::string particle_stress = "cst-average";  ///< cst-average | eq28
 
   bool operator==(const Model&) const = default;
 };
@@ -83,13 +94,26 @@ struct Selector {
   bool operator==(const Selector&) const = default;
 };
 
-/// Prescribed displacement: a component is constrained when has_ux / has_uy.
+/// Prescribed displacement: a component is constrained when has_ux / has_uy (a fixed value) or
+/// has_vx / has_vy (displacement control: u = v t, from 0, over loading.duration).
 struct BoundaryCondition {
   Selector on;
   bool has_ux = false, has_uy = false;
   double ux = 0.0, uy = 0.0; ///< [m]
+  bool has_vx = false, has_vy = false;
+  double vx = 0.0, vy = 0.0; ///< [m/s]
 
   bool operator==(const BoundaryCondition&) const = default;
+};
+
+/// The loading history of displacement-controlled cases (boundary conditions with vx / vy).
+struct Loading {
+  double duration = 0.0;        ///< [s]; a vx/vy condition ends at v * duration
+  long increments = 100;        ///< load increments of a static incremental (FEM) solve
+  double stop_after_drop = 0.0; ///< stop once the force fell below this fraction of its peak
+                                ///< after the peak (0: run the whole duration)
+
+  bool operator==(const Loading&) const = default;
 };
 
 /// Uniform traction on the boundary edges of a side [Pa], tension positive (outward normal
@@ -115,7 +139,7 @@ struct ExplicitSettings {
 
 struct Solver {
   std::string method = "auto"; ///< auto | static | explicit (auto: static for an elastic scene)
-  std::string force_kernel = "element"; ///< element (assembled 6x6) | springs (nine springs)
+  std::string force_kernel = "auto"; ///< a name of the solver's force-kernel registry
   int threads = 0;                      ///< 0 = OpenMP default
   ExplicitSettings explicit_settings;
 
@@ -126,6 +150,9 @@ struct Outputs {
   bool apparent_moduli = false; ///< E2, nu2 from the mean side displacements (five-distributions)
   bool cst_comparison = false;  ///< u_x against the CST FEM on the same mesh (elastic-block)
   bool fields = true;           ///< VTU + CSV of the displacement field
+  std::string curve = "none";   ///< none | bottom | top | left | right: reaction force on that
+                                ///< side against its displacement (y for bottom/top, x else)
+  long curve_points = 200;      ///< samples of the curve over the loading
 
   bool operator==(const Outputs&) const = default;
 };
@@ -148,6 +175,7 @@ struct CaseSpec {
   Model model;
   std::vector<BoundaryCondition> boundary_conditions;
   std::vector<Load> loads;
+  Loading loading;
   Solver solver;
   Outputs outputs;
   std::vector<Sweep> sweeps;
@@ -169,6 +197,7 @@ Override parse_override(const std::string& text); ///< throws CaseError
 /// valid names from the registries themselves.
 struct Registries {
   std::vector<std::string> calibrations; ///< empty: calibration names are not checked (the FEM)
+  std::vector<std::string> force_kernels; ///< empty: not checked (the FEM)
 };
 
 /// Reads, applies the overrides to the YAML tree, then validates (so an override is checked exactly

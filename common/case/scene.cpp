@@ -110,23 +110,30 @@ std::vector<mesh::BoundaryEdge> select_edges(const mesh::Mesh& m, const Selector
 }
 
 Constraints build_constraints(const CaseSpec& spec, const mesh::Mesh& m) {
-  std::vector<std::pair<int, double>> dofs;
+  struct Prescribed {
+    int dof;
+    double value, velocity;
+  };
+  std::vector<Prescribed> dofs;
   for (size_t k = 0; k < spec.boundary_conditions.size(); ++k) {
     const BoundaryCondition& bc = spec.boundary_conditions[k];
     const std::string key = "boundary_conditions." + std::to_string(k);
     for (int n : select_nodes(m, bc.on, spec.file, key)) {
-      if (bc.has_ux) dofs.emplace_back(2 * n, bc.ux);
-      if (bc.has_uy) dofs.emplace_back(2 * n + 1, bc.uy);
+      if (bc.has_ux) dofs.push_back({2 * n, bc.ux, 0.0});
+      if (bc.has_uy) dofs.push_back({2 * n + 1, bc.uy, 0.0});
+      if (bc.has_vx) dofs.push_back({2 * n, 0.0, bc.vx});
+      if (bc.has_vy) dofs.push_back({2 * n + 1, 0.0, bc.vy});
     }
   }
   // Later conditions override earlier ones on the same dof.
   std::stable_sort(dofs.begin(), dofs.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
+                   [](const Prescribed& a, const Prescribed& b) { return a.dof < b.dof; });
   Constraints c;
   for (size_t i = 0; i < dofs.size(); ++i) {
-    if (i + 1 < dofs.size() && dofs[i + 1].first == dofs[i].first) continue;
-    c.dofs.push_back(dofs[i].first);
-    c.values.push_back(dofs[i].second);
+    if (i + 1 < dofs.size() && dofs[i + 1].dof == dofs[i].dof) continue;
+    c.dofs.push_back(dofs[i].dof);
+    c.values.push_back(dofs[i].value);
+    c.velocities.push_back(dofs[i].velocity);
   }
   return c;
 }

@@ -23,8 +23,9 @@ std::vector<mesh::BoundaryEdge> select_edges(const mesh::Mesh& mesh, const Selec
 
 /// Constrained degrees of freedom (2*node + component) with their prescribed values.
 struct Constraints {
-  std::vector<int> dofs;       ///< sorted, unique
-  std::vector<double> values;  ///< prescribed displacement of each
+  std::vector<int> dofs;           ///< sorted, unique
+  std::vector<double> values;      ///< prescribed displacement of each at t = 0 [m]
+  std::vector<double> velocities;  ///< displacement control (vx/vy): u = value + v t [m/s]
 };
 Constraints build_constraints(const CaseSpec& spec, const mesh::Mesh& mesh);
 

@@ -12,7 +12,7 @@ namespace psm::cases::schema {
 namespace {
 
 // The model features: one registry, so that later issues add "failure", "contact" here.
-const std::vector<std::string> feature_registry = {"elastic"};
+const std::vector<std::string> feature_registry = {"elastic", "failure"};
 
 const std::vector<std::string> geometry_kinds = {"rectangle", "dogbone", "gmsh"};
 const std::vector<std::string> selectors = {"bottom",   "top",         "left",
@@ -157,22 +157,61 @@ Key build_root() {
               {real_key("density", m.density, "density rho [kg/m^3]", positive),
                real_key("youngs_modulus", m.youngs_modulus, "Young's modulus E [Pa]", positive), nu,
                enum_key("plane_state", to_string(m.plane_state), {"plane-strain", "plane-stress"},
-                        "the 2D idealisation")});
+                        "the 2D idealisation"),
+               real_key("tensile_strength", m.tensile_strength, "sigma_t [Pa] (failure)",
+                        at_least(0)),
+               real_key("cohesion", m.cohesion, "c [Pa] (failure)", at_least(0)),
+               real_key("friction_angle", m.friction_angle,
+                        "phi [degrees], static / internal friction (failure)", at_least(0),
+                        below(90)),
+               enum_key("flow_rule", m.flow_rule, {"associated", "non-associated"},
+                        "FEM plasticity: dilation angle = friction angle, or dilation_angle"),
+               real_key("dilation_angle", m.dilation_angle,
+                        "[degrees], used with flow_rule: non-associated", at_least(0), below(90)),
+               real_key("sliding_friction_angle", m.sliding_friction_angle,
+                        "psi [degrees], Coulomb sliding of a broken spring (Eq. 33)", at_least(0),
+                        below(90)),
+               real_key("tensile_fracture_energy", m.tensile_fracture_energy,
+                        "G_ft [J/m^2] (0: strength criterion only)", at_least(0)),
+               real_key("shear_fracture_energy", m.shear_fracture_energy,
+                        "G_fc [J/m^2] (0: strength criterion only)", at_least(0))});
 
   Key model_key =
       map_key("model", "the particle-spring model",
               {enum_key("calibration", model.calibration, {},
                         "how the nine springs of a triangle are calibrated", Names::calibrations),
                enum_key("features", model.features, {},
-                        "which physics: elastic (later: failure, contact)", Names::features)});
+                        "which physics: elastic | failure (springs break; freed particles are "
+                        "searched for contact)",
+                        Names::features),
+               enum_key("criterion", model.criterion, {"particle-stress", "conventional"},
+                        "failure: particle-stress (Eq. 28-32) | conventional (Eq. 18)"),
+               enum_key("particle_stress", model.particle_stress, {"cst-average", "eq28"},
+                        "particle stress of the particle-stress criterion: area-weighted CST "
+                        "stresses (exact for uniform strain) | Eq. 28 (sign fixed)")});
 
   Key bcs = make_key("boundary_conditions", Type::list,
-                     "prescribed displacements; each needs at least one of ux, uy");
+                     "prescribed displacements; each needs at least one of ux, uy, vx, vy");
   bcs.required = true;
   bcs.n_items = 1;
   bcs.children = {selector_key("which particles: a side, a corner, or the one nearest to point"),
                   make_key("ux", Type::real, "prescribed x displacement [m]"),
-                  make_key("uy", Type::real, "prescribed y displacement [m]"), point_key()};
+                  make_key("uy", Type::real, "prescribed y displacement [m]"),
+                  make_key("vx", Type::real,
+                           "displacement control: x velocity [m/s], u_x = vx t (not with ux)"),
+                  make_key("vy", Type::real,
+                           "displacement control: y velocity [m/s], u_y = vy t (not with uy)"),
+                  point_key()};
+  const Loading l;
+  Key loading = map_key(
+      "loading", "the history of displacement-controlled cases (conditions with vx / vy)",
+      {real_key("duration", l.duration, "[s]: a vx/vy condition ends at v * duration",
+                at_least(0)),
+       int_key("increments", l.increments, "load increments of a static incremental solve (FEM)",
+               at_least(1)),
+       real_key("stop_after_drop", l.stop_after_drop,
+                "stop once the force fell below this fraction of its peak after it (0: never)",
+                at_least(0), below(1))});
 
   Key loads = make_key("loads", Type::list, "uniform tractions on the boundary edges of a side");
   loads.children = {
@@ -204,8 +243,10 @@ Key build_root() {
       map_key("solver", "how the equilibrium is found",
               {enum_key("method", s.method, {"auto", "static", "explicit"},
                         "auto (static for an elastic scene) | static | explicit"),
-               enum_key("force_kernel", s.force_kernel, {"element", "springs"},
-                        "element (assembled 6x6 per triangle) | springs (the nine springs)"),
+               enum_key("force_kernel", s.force_kernel, {},
+                        "how the internal forces are evaluated (names: the solver's kernel "
+                        "registry; auto picks the fastest that is exact for the calibration)",
+                        Names::force_kernels),
                threads, explicit_settings});
 
   Key outputs = map_key("outputs", "what a run writes besides its summary",
@@ -213,7 +254,12 @@ Key build_root() {
                                   "E2, nu2 from the mean side displacements (five-distributions)"),
                          bool_key("cst_comparison", o.cst_comparison,
                                   "u_x against the CST FEM on the same mesh (elastic-block)"),
-                         bool_key("fields", o.fields, "VTU + CSV of the displacement field")});
+                         bool_key("fields", o.fields, "VTU + CSV of the displacement field"),
+                         enum_key("curve", o.curve, {"none", "bottom", "top", "left", "right"},
+                                  "reaction force on that side against its displacement (y for "
+                                  "bottom/top, x for left/right), as curve.csv"),
+                         int_key("curve_points", o.curve_points,
+                                 "samples of the curve over the loading", at_least(2))});
 
   Key sweeps = make_key("sweeps", Type::sweeps,
                         "each a map: dotted key -> list of values; the variants are the cartesian "
@@ -224,7 +270,8 @@ Key build_root() {
   return map_key("", "",
                  {case_name, string_key("description", "", "one paragraph: what the case is"),
                   string_key("expected", "", "the expected answer with its derivation and units"),
-                  geometry, particles, material, model_key, bcs, loads, solver, outputs, sweeps});
+                  geometry, particles, material, model_key, bcs, loads, loading, solver, outputs,
+                  sweeps});
 }
 
 } // namespace
@@ -244,6 +291,8 @@ std::vector<std::string> valid_names(const Key& key, const Registries* registrie
     return key.names;
   case Names::calibrations:
     return registries ? registries->calibrations : std::vector<std::string>{};
+  case Names::force_kernels:
+    return registries ? registries->force_kernels : std::vector<std::string>{};
   case Names::distributions:
     return mesh::distribution_names();
   case Names::features:

@@ -25,7 +25,7 @@ enum class Type {
 };
 
 /// Where an enumeration's valid names come from: the registry itself, never a copy.
-enum class Names { fixed, calibrations, distributions, features };
+enum class Names { fixed, calibrations, force_kernels, distributions, features };
 
 struct Bound {
   double value = 0.0;

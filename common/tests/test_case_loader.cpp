@@ -16,7 +16,7 @@ namespace {
 namespace fs = std::filesystem;
 
 const Registries& registries() {
-  static const Registries r{{"exact", "paper", "paper-fit8"}};
+  static const Registries r{{"exact", "paper", "paper-fit8"}, {"auto", "element", "springs", "cst"}};
   return r;
 }
 
@@ -187,7 +187,7 @@ TEST(CaseLoaderKeys, UnknownNestedKeySuggests) {
 
 TEST(CaseLoaderKeys, UnknownKeyInAListItem) {
   expect_error(changed("    ux: 0", "    ux: 0\n    uz: 0"), "boundary_conditions.1.uz", "0",
-               {"did you mean", "valid keys in boundary_conditions.1: on, ux, uy, point"});
+               {"did you mean", "valid keys in boundary_conditions.1: on, ux, uy, vx, vy, point"});
 }
 
 TEST(CaseLoaderKeys, UnknownKeyFarFromAnyHasNoSuggestion) {
@@ -356,8 +356,8 @@ TEST(CaseLoaderNames, UnknownNamesListTheRegistry) {
       {"unknown name", "valid names: hex, grid, mesh, packed, jitter", "did you mean 'hex'"});
   expect_error(changed("calibration: exact", "calibration: exakt"), "model.calibration", "exakt",
                {"valid names: exact, paper, paper-fit8", "did you mean 'exact'"});
-  expect_error(changed("calibration: exact", "calibration: exact\n  features: failure"),
-               "model.features", "failure", {"valid names: elastic"});
+  expect_error(changed("calibration: exact", "calibration: exact\n  features: fracture"),
+               "model.features", "fracture", {"valid names: elastic, failure"});
   expect_error(changed("plane_state: plane-strain", "plane_state: strain"), "material.plane_state",
                "strain", {"valid names: plane-strain, plane-stress"});
   expect_error(changed("type: rectangle", "type: circle"), "geometry.type", "circle",
@@ -369,6 +369,9 @@ TEST(CaseLoaderNames, UnknownNamesListTheRegistry) {
                {"valid names: auto, static, explicit"});
   expect_error(changed("damping: local", "damping: cundall"), "solver.explicit.damping", "cundall",
                {"valid names: local, viscous, none"});
+  // Force-kernel names come from the solver's registry (passed in).
+  expect_error(changed("method: auto", "method: auto\n  force_kernel: fast"), "solver.force_kernel",
+               "fast", {"valid names: auto, element, springs, cst"});
 }
 
 TEST(CaseLoaderNames, WithoutACalibrationRegistryAnyCalibrationIsAccepted) {
@@ -749,3 +752,50 @@ TEST(CaseLoaderSchema, ErrorMessageFormat) {
 
 } // namespace
 } // namespace psm::cases
+
+namespace psm::cases {
+namespace {
+
+// Requirement: displacement control shall need a loading duration, and a component shall not be
+// both fixed and controlled; a failure scene shall not be solved statically.
+TEST(CaseLoaderLoading, DisplacementControlIsChecked) {
+  const Registries reg{{"exact", "paper", "paper-fit8"}, {"auto", "element", "springs", "cst"}};
+  const std::string base = std::string(PSM_CASES_DIR) + "/five-distributions.yaml";
+  const auto error_of = [&](std::vector<Override> o) -> std::string {
+    try {
+      load_case(base, o, reg);
+    } catch (const CaseError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string no_duration = error_of({{"boundary_conditions.1.vx", "0.01"}});
+  EXPECT_NE(no_duration.find("boundary_conditions.1.vx"), std::string::npos) << no_duration;
+  EXPECT_NE(no_duration.find("conflicts with ux"), std::string::npos) << no_duration;
+  const std::string controlled = error_of({{"loads", "[]"}, {"boundary_conditions.0.vy", "0.01"}});
+  EXPECT_NE(controlled.find("conflicts with uy"), std::string::npos) << controlled;
+  const std::string duration =
+      error_of({{"loads", "[]"}, {"boundary_conditions", "[{on: bottom, uy: 0}, {on: "
+                                                         "bottom-left, ux: 0}, {on: top, vy: -0.01}]"}});
+  EXPECT_NE(duration.find("loading.duration"), std::string::npos) << duration;
+  const CaseSpec ok = load_case(base,
+                                {{"loads", "[]"},
+                                 {"boundary_conditions", "[{on: bottom, uy: 0}, {on: bottom-left, "
+                                                         "ux: 0}, {on: top, vy: -0.01}]"},
+                                 {"loading.duration", "0.001"},
+                                 {"model.features", "failure"},
+                                 {"outputs.curve", "top"}},
+                                reg);
+  ASSERT_EQ(ok.boundary_conditions.size(), 3u);
+  EXPECT_TRUE(ok.boundary_conditions[2].has_vy);
+  EXPECT_DOUBLE_EQ(ok.boundary_conditions[2].vy, -0.01);
+  EXPECT_DOUBLE_EQ(ok.loading.duration, 0.001);
+  EXPECT_EQ(ok.outputs.curve, "top");
+  EXPECT_DOUBLE_EQ(ok.material.cohesion, 3e6);
+  const std::string failure_static =
+      error_of({{"model.features", "failure"}, {"solver.method", "static"}});
+  EXPECT_NE(failure_static.find("solver.method"), std::string::npos) << failure_static;
+}
+
+}  // namespace
+}  // namespace psm::cases

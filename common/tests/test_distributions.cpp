@@ -152,6 +152,22 @@ TEST_P(EveryDistribution, DogboneAtTwoAndAHalfMillimetres) {
   std::printf("  [dog-bone %s] %s\n", m.origin.c_str(), to_string(q).c_str());
 }
 
+TEST_P(EveryDistribution, DiskIsCoveredAllAround) {
+  // A convex curved boundary: the hex rows cross its top and bottom at a shallow angle, where
+  // extra boundary particles are needed.
+  const double h = 0.005, r = 0.05, pi = 3.14159265358979323846;
+  const Domain d({Arc{{0.0, 0.0}, r, 0.0, pi}, Arc{{0.0, 0.0}, r, pi, 2 * pi}});
+  const Mesh m = make(d, GetParam(), h);
+  EXPECT_NEAR(total_area(m), d.area(), 0.005 * d.area());
+  double longest = 0;
+  for (const BoundaryEdge& e : boundary_edges(m)) {
+    EXPECT_LT(d.distance_to_boundary(m.points[e.a]), 1e-12 * 2 * r);
+    longest = std::max(longest, length(m, e.a, e.b));
+  }
+  EXPECT_LT(longest, 1.6 * h);
+  EXPECT_GT(quality(m).min_angle_deg, 10.0);
+}
+
 TEST_P(EveryDistribution, SameSeedSameMesh) {
   const Mesh a = make(rectangle(), GetParam(), 0.005, 7);
   const Mesh b = make(rectangle(), GetParam(), 0.005, 7);

@@ -8,7 +8,7 @@
 namespace psm::cases {
 namespace {
 
-const Registries kRegistries{{"exact", "paper", "paper-fit8"}};
+const Registries kRegistries{{"exact", "paper", "paper-fit8"}, {"auto", "element", "springs", "cst"}};
 
 CaseSpec five_distributions(std::vector<Override> overrides = {}) {
   return load_case(std::string(PSM_CASES_DIR) + "/five-distributions.yaml", overrides, kRegistries);

@@ -64,18 +64,37 @@ void run_steps(benchmark::State& state, spring::ForceKernel kernel, mesh::Renumb
 }
 
 void BM_StepElement(benchmark::State& s) { run_steps(s, spring::ForceKernel::element, mesh::Renumbering::hilbert); }
+void BM_StepCst(benchmark::State& s) { run_steps(s, spring::ForceKernel::cst, mesh::Renumbering::hilbert); }
 void BM_StepSprings(benchmark::State& s) { run_steps(s, spring::ForceKernel::springs, mesh::Renumbering::hilbert); }
 // Without renumbering the lattice keeps its row-by-row generation order (CGAL's spatial sort
 // inside the triangulation still scrambles the triangles): the cost of poor locality.
-void BM_StepElementNoRenumbering(benchmark::State& s) { run_steps(s, spring::ForceKernel::element, mesh::Renumbering::none); }
+void BM_StepCstNoRenumbering(benchmark::State& s) { run_steps(s, spring::ForceKernel::cst, mesh::Renumbering::none); }
 
 void thread_args(benchmark::internal::Benchmark* b) {
   for (long n : {10000L, 100000L, 1000000L})
     for (long threads : {1L, 2L}) b->Args({n, threads});
 }
 BENCHMARK(BM_StepElement)->Apply(thread_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_StepCst)->Apply(thread_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_StepSprings)->Apply(thread_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
-BENCHMARK(BM_StepElementNoRenumbering)->Args({1000000, 1})->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_StepCstNoRenumbering)->Args({1000000, 1})->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+// The force evaluation alone (no integration), for comparison with the step.
+void BM_ForcesCst(benchmark::State& state) {
+  const mesh::Mesh& m = lattice(state.range(0), mesh::Renumbering::hilbert);
+  omp_set_num_threads(static_cast<int>(state.range(1)));
+  const spring::SpringModel model(m, cases::Material{}, 1.0,
+                                  spring::StiffnessSource{false, spring::Calibration::exact},
+                                  spring::ForceKernel::cst);
+  std::vector<double> u(model.n_dofs(), 1e-6), f(model.n_dofs());
+  for (auto _ : state) {
+    model.internal_forces(u.data(), f.data());
+    benchmark::DoNotOptimize(f.data());
+  }
+  state.counters["tri_updates_per_s"] = benchmark::Counter(
+      static_cast<double>(model.n_triangles()), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_ForcesCst)->Apply(thread_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 // Static solve (assembly + sparse Cholesky) at about 1e4 and 1e5 degrees of freedom.
 void BM_Static(benchmark::State& state) {

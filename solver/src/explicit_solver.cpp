@@ -58,31 +58,35 @@ CentralDifference::StepStats CentralDifference::step() {
   const Damping damping = damping_;
   double* u = u_.data();
   double* v = v_.data();
-  const double* f = f_.data();
   const double* fe = f_ext_.data();
   const double* m = m_.data();
   const char* fixed = fixed_.data();
-#pragma omp parallel for reduction(+ : unbalanced2, shadow) schedule(static) \
-    if (n >= kParallelThreshold)
-  for (int i = 0; i < n; ++i) {
-    if (fixed[i]) continue;
-    const double force = fe[i] - f[i];
-    unbalanced2 += force * force;
-    const double v_old = v[i];
-    double v_new;
-    if (damping == Damping::local) {  // Cundall: F - alpha |F| sign(v)
-      const double sign = v_old > 0.0 ? 1.0 : (v_old < 0.0 ? -1.0 : 0.0);
-      v_new = v_old + dt * (force - alpha * std::abs(force) * sign) / m[i];
-    } else if (damping == Damping::viscous) {
-      v_new = ((1.0 - cdt) * v_old + dt * force / m[i]) / (1.0 + cdt);
-    } else {
-      v_new = v_old + dt * force / m[i];
+  double* fm = f_.data();
+  // One parallel region a step: the update (which also clears f) and the force evaluation.
+#pragma omp parallel if (op_.use_threads())
+  {
+#pragma omp for reduction(+ : unbalanced2, shadow) schedule(static)
+    for (int i = 0; i < n; ++i) {
+      const double force = fe[i] - fm[i];
+      fm[i] = 0.0;
+      if (fixed[i]) continue;
+      unbalanced2 += force * force;
+      const double v_old = v[i];
+      double v_new;
+      if (damping == Damping::local) {  // Cundall: F - alpha |F| sign(v)
+        const double sign = v_old > 0.0 ? 1.0 : (v_old < 0.0 ? -1.0 : 0.0);
+        v_new = v_old + dt * (force - alpha * std::abs(force) * sign) / m[i];
+      } else if (damping == Damping::viscous) {
+        v_new = ((1.0 - cdt) * v_old + dt * force / m[i]) / (1.0 + cdt);
+      } else {
+        v_new = v_old + dt * force / m[i];
+      }
+      shadow += 0.5 * m[i] * v_old * v_new;
+      v[i] = v_new;
+      u[i] += dt * v_new;
     }
-    shadow += 0.5 * m[i] * v_old * v_new;
-    v[i] = v_new;
-    u[i] += dt * v_new;
+    op_.add_internal_forces_team(u, fm);
   }
-  op_.internal_forces(u_.data(), f_.data());
   return {unbalanced2, shadow};
 }
 

@@ -12,16 +12,14 @@
 #include "solver/src/measures.h"
 #include "solver/src/static_solver.h"
 
-#ifndef PSM_GIT_COMMIT
-#define PSM_GIT_COMMIT "unknown"
-#endif
+#include "psm_build_info.h"  // PSM_GIT_COMMIT, generated at build time
 #ifndef PSM_CXX_FLAGS
 #define PSM_CXX_FLAGS ""
 #endif
 
 namespace psm::spring {
 
-cases::Registries solver_registries() { return {calibration_names()}; }
+cases::Registries solver_registries() { return {calibration_names(), force_kernel_names()}; }
 
 std::string build_identity() {
   std::ostringstream s;
@@ -62,12 +60,21 @@ void CaseRun::setup_system() {
 }
 
 void CaseRun::assemble_system() {
+  if (spec_.model.features != "elastic")
+    throw cases::CaseError(spec_.file, "model.features", spec_.model.features,
+                           "not supported by the particle-spring solver yet (valid now: elastic)");
+  for (double v : constraints_.velocities)
+    if (v != 0.0)
+      throw cases::CaseError(spec_.file, "boundary_conditions", "vx/vy",
+                             "displacement control is not supported by the elastic solver yet "
+                             "(valid now: ux, uy)");
   const std::optional<Calibration> cal = find_calibration(spec_.model.calibration);
   if (!cal) throw std::logic_error("calibration not validated by the loader");
   model_ = std::make_unique<SpringModel>(mesh_, spec_.material, spec_.geometry.thickness,
                                          StiffnessSource{false, *cal},
                                          parse_force_kernel(spec_.solver.force_kernel));
   summary_.set("calibration", spec_.model.calibration);
+  summary_.set("force_kernel", std::string(name_of(model_->kernel())));
   summary_.set("criterion", std::string("none (elastic)"));
   summary_.set("n_indefinite_triangles", static_cast<long>(model_->n_indefinite_triangles()));
 }
@@ -79,7 +86,8 @@ void CaseRun::solve() {
   const StaticResult st = solve_static(*model_, constraints_, f_ext_);
   summary_.set("factorization", st.factorization);
   summary_.set("static_relative_residual", st.relative_residual);
-  summary_.set("static_solve_seconds", st.assemble_seconds + st.solve_seconds);
+  summary_.set("static_assemble_seconds", st.assemble_seconds);
+  summary_.set("static_solve_seconds", st.solve_seconds);
   if (use_explicit) {
     const cases::ExplicitSettings& es = spec_.solver.explicit_settings;
     ExplicitOptions opt;

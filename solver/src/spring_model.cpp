@@ -8,17 +8,50 @@
 
 namespace psm::spring {
 
+const std::vector<ForceKernelInfo>& force_kernel_registry() {
+  static const std::vector<ForceKernelInfo> registry = {
+      {ForceKernel::automatic, "auto", "cst for the exact calibration, element otherwise"},
+      {ForceKernel::element, "element", "the 6x6 stiffness of each triangle's nine springs"},
+      {ForceKernel::springs, "springs", "the nine springs of each triangle one by one"},
+      {ForceKernel::cst, "cst",
+       "exact calibration only: t A B^T D B, the same stiffness factored (fewest flops and bytes)"},
+  };
+  return registry;
+}
+
+std::vector<std::string> force_kernel_names() {
+  std::vector<std::string> names;
+  for (const ForceKernelInfo& k : force_kernel_registry()) names.emplace_back(k.name);
+  return names;
+}
+
 ForceKernel parse_force_kernel(const std::string& name) {
-  if (name == "element") return ForceKernel::element;
-  if (name == "springs") return ForceKernel::springs;
-  throw std::invalid_argument("unknown force kernel '" + name + "' (valid: element, springs)");
+  for (const ForceKernelInfo& k : force_kernel_registry())
+    if (k.name == name) return k.id;
+  std::string valid;
+  for (const std::string& n : force_kernel_names()) valid += (valid.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown force kernel '" + name + "' (valid: " + valid + ")");
+}
+
+std::string_view name_of(ForceKernel k) {
+  for (const ForceKernelInfo& info : force_kernel_registry())
+    if (info.id == k) return info.name;
+  return "?";
 }
 
 SpringModel::SpringModel(const mesh::Mesh& mesh, const cases::Material& material,
                          double thickness, StiffnessSource source, ForceKernel kernel,
                          int chunk_size)
-    : n_nodes_(mesh.n_points()), kernel_(kernel), triangles_(mesh.triangles) {
-  const Elasticity d = make_elasticity(material);
+    : n_nodes_(mesh.n_points()), kernel_(kernel), triangles_(mesh.triangles),
+      elasticity_(make_elasticity(material)) {
+  const bool equals_cst = source.cst_oracle || source.calibration == Calibration::exact;
+  if (kernel_ == ForceKernel::automatic)
+    kernel_ = equals_cst ? ForceKernel::cst : ForceKernel::element;
+  if (kernel_ == ForceKernel::cst && !equals_cst)
+    throw std::invalid_argument("force kernel 'cst' needs the exact calibration (its stiffness is "
+                                "the CST's); use 'element' or 'auto' for " +
+                                std::string(name_of(source.calibration)));
+  const Elasticity& d = elasticity_;
   const int n_tri = n_triangles();
   springs_.resize(n_tri);
   packed_.resize(21 * static_cast<size_t>(n_tri));
@@ -34,6 +67,20 @@ SpringModel::SpringModel(const mesh::Mesh& mesh, const cases::Material& material
     } else {
       springs_[t] = calibrate(source.calibration, x, d, thickness);
       k = stiffness(springs_[t]);
+    }
+    if (kernel_ == ForceKernel::cst) {
+      const double two_a = (x[1].x - x[0].x) * (x[2].y - x[0].y) - (x[2].x - x[0].x) * (x[1].y - x[0].y);
+      for (int i = 0; i < 3; ++i) {
+        const mesh::Point& p = x[(i + 1) % 3];
+        const mesh::Point& q = x[(i + 2) % 3];
+        gradient_.push_back((p.y - q.y) / two_a);  // b_i = dN_i/dx
+      }
+      for (int i = 0; i < 3; ++i) {
+        const mesh::Point& p = x[(i + 1) % 3];
+        const mesh::Point& q = x[(i + 2) % 3];
+        gradient_.push_back((q.x - p.x) / two_a);  // c_i = dN_i/dy
+      }
+      gradient_.push_back(thickness * area);
     }
     double* p = &packed_[21 * static_cast<size_t>(t)];
     for (int i = 0, n = 0; i < 6; ++i)
@@ -118,23 +165,49 @@ inline void SpringModel::forces_springs(int t_begin, int t_end, const double* u,
   }
 }
 
+inline void SpringModel::forces_cst(int t_begin, int t_end, const double* u, double* f) const {
+  const double d11 = elasticity_.d11, d12 = elasticity_.d12, d33 = elasticity_.d33;
+  for (int t = t_begin; t < t_end; ++t) {
+    const std::array<int, 3>& tri = triangles_[t];
+    const double* g = &gradient_[7 * static_cast<size_t>(t)];
+    const double ux0 = u[2 * tri[0]], uy0 = u[2 * tri[0] + 1];
+    const double ux1 = u[2 * tri[1]], uy1 = u[2 * tri[1] + 1];
+    const double ux2 = u[2 * tri[2]], uy2 = u[2 * tri[2] + 1];
+    const double exx = g[0] * ux0 + g[1] * ux1 + g[2] * ux2;
+    const double eyy = g[3] * uy0 + g[4] * uy1 + g[5] * uy2;
+    const double gxy = g[3] * ux0 + g[4] * ux1 + g[5] * ux2 + g[0] * uy0 + g[1] * uy1 + g[2] * uy2;
+    const double sxx = g[6] * (d11 * exx + d12 * eyy);  // t A sigma
+    const double syy = g[6] * (d12 * exx + d11 * eyy);
+    const double sxy = g[6] * (d33 * gxy);
+    for (int c = 0; c < 3; ++c) {  // f = t A B^T sigma
+      f[2 * tri[c]] += g[c] * sxx + g[3 + c] * sxy;
+      f[2 * tri[c] + 1] += g[3 + c] * syy + g[c] * sxy;
+    }
+  }
+}
+
+void SpringModel::add_internal_forces_team(const double* u, double* f) const {
+  for (const std::vector<int>& chunks : color_chunks_) {
+    const int n_chunks = static_cast<int>(chunks.size());
+#pragma omp for schedule(static)
+    for (int k = 0; k < n_chunks; ++k) {
+      const int c = chunks[k];
+      switch (kernel_) {
+      case ForceKernel::cst: forces_cst(chunk_begin_[c], chunk_begin_[c + 1], u, f); break;
+      case ForceKernel::springs: forces_springs(chunk_begin_[c], chunk_begin_[c + 1], u, f); break;
+      default: forces_element(chunk_begin_[c], chunk_begin_[c + 1], u, f);
+      }
+    }
+  }
+}
+
 void SpringModel::internal_forces(const double* u, double* f) const {
   const int n_dof = n_dofs();
-#pragma omp parallel if (n_triangles() >= kParallelThreshold)
+#pragma omp parallel if (use_threads())
   {
 #pragma omp for schedule(static)
     for (int i = 0; i < n_dof; ++i) f[i] = 0.0;
-    for (const std::vector<int>& chunks : color_chunks_) {
-      const int n_chunks = static_cast<int>(chunks.size());
-#pragma omp for schedule(static)
-      for (int k = 0; k < n_chunks; ++k) {
-        const int c = chunks[k];
-        if (kernel_ == ForceKernel::element)
-          forces_element(chunk_begin_[c], chunk_begin_[c + 1], u, f);
-        else
-          forces_springs(chunk_begin_[c], chunk_begin_[c + 1], u, f);
-      }
-    }
+    add_internal_forces_team(u, f);
   }
 }
 

@@ -3,6 +3,7 @@
 // and the internal-force operator f = dPi/du that the integrators and solvers use.
 #include <array>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Sparse>
@@ -21,15 +22,31 @@ public:
   virtual int n_dofs() const = 0;
   /// f = dPi/du (the negative of the internal restoring force), overwritten.
   virtual void internal_forces(const double* u, double* f) const = 0;
+  /// f += dPi/du, work-shared over the calling OpenMP team (orphaned `omp for`): called by every
+  /// thread of a parallel region, or outside one (then serial). Lets an integrator fuse its
+  /// update and the force evaluation in one parallel region.
+  virtual void add_internal_forces_team(const double* u, double* f) const = 0;
+  /// Is the system large enough for a thread team to pay off?
+  virtual bool use_threads() const = 0;
   virtual double strain_energy(const double* u) const = 0;
   virtual const std::vector<double>& lumped_mass() const = 0;  ///< per dof [kg]
 };
 
 enum class ForceKernel {
-  element,  ///< the triangle's 6x6 stiffness assembled once from its nine springs (default)
-  springs   ///< the nine springs evaluated one by one (spring-model.md gradient)
+  automatic,  ///< cst where the calibration equals the CST (exact), element otherwise
+  element,    ///< the triangle's 6x6 stiffness assembled once from its nine springs
+  springs,    ///< the nine springs evaluated one by one (spring-model.md gradient)
+  cst         ///< exact calibration only: its stiffness in factored form t A B^T D B
 };
-ForceKernel parse_force_kernel(const std::string& name);
+struct ForceKernelInfo {
+  ForceKernel id;
+  std::string_view name;
+  std::string_view help;
+};
+const std::vector<ForceKernelInfo>& force_kernel_registry();
+std::vector<std::string> force_kernel_names();
+ForceKernel parse_force_kernel(const std::string& name);  ///< throws std::invalid_argument
+std::string_view name_of(ForceKernel k);
 
 /// Which stiffness the triangles carry: a calibration, or the CST itself (the FEM oracle).
 struct StiffnessSource {
@@ -45,17 +62,18 @@ class SpringModel : public ForceOperator {
 public:
   SpringModel(const mesh::Mesh& mesh, const cases::Material& material, double thickness,
               StiffnessSource source, ForceKernel kernel = ForceKernel::element,
-              int chunk_size = 256);
+              int chunk_size = 128);
 
   int n_dofs() const override { return 2 * n_nodes_; }
   int n_nodes() const { return n_nodes_; }
   int n_triangles() const { return static_cast<int>(triangles_.size()); }
   void internal_forces(const double* u, double* f) const override;
+  void add_internal_forces_team(const double* u, double* f) const override;
+  bool use_threads() const override { return n_triangles() >= kParallelThreshold; }
   double strain_energy(const double* u) const override;
   const std::vector<double>& lumped_mass() const override { return mass_; }
 
-  ForceKernel kernel() const { return kernel_; }
-  void set_kernel(ForceKernel k) { kernel_ = k; }
+  ForceKernel kernel() const { return kernel_; }  ///< never automatic
   const TriangleSprings& springs(int t) const { return springs_[t]; }
   const std::array<int, 3>& triangle(int t) const { return triangles_[t]; }
   Matrix6 element_stiffness(int t) const;
@@ -70,12 +88,15 @@ private:
   void build_schedule(int chunk_size);
   void forces_element(int t_begin, int t_end, const double* u, double* f) const;
   void forces_springs(int t_begin, int t_end, const double* u, double* f) const;
+  void forces_cst(int t_begin, int t_end, const double* u, double* f) const;
 
   int n_nodes_ = 0;
   ForceKernel kernel_;
   std::vector<std::array<int, 3>> triangles_;
   std::vector<TriangleSprings> springs_;
   std::vector<double> packed_;  ///< upper triangle of each 6x6, 21 per triangle, row-major
+  std::vector<double> gradient_;  ///< cst kernel: b_0..2, c_0..2 (dN/dx, dN/dy) and t A
+  Elasticity elasticity_;
   std::vector<double> mass_;
   int n_indefinite_ = 0;
   // Conflict-free schedule: chunks of consecutive triangles, coloured so that two chunks of one

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <iostream>  // Eigen/MetisSupport uses std::cerr without including it
+
+#include <Eigen/MetisSupport>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
 
@@ -59,11 +62,15 @@ StaticResult solve_static(const SpringModel& model, const cases::Constraints& co
 
   const auto t1 = std::chrono::steady_clock::now();
   Eigen::VectorXd uf;
-  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt(kff);
+  // Sparse Cholesky with a METIS nested-dissection ordering (less fill than AMD on 2D meshes);
+  // it reports failure on a matrix that is not positive definite, and then sparse LU takes over.
+  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::MetisOrdering<int>> llt;
+  llt.compute(kff);
   if (llt.info() == Eigen::Success) {
     uf = llt.solve(rhs);
     result.factorization = "cholesky";
-  } else {
+  }
+  if (llt.info() != Eigen::Success || !uf.allFinite()) {
     result.positive_definite = false;
     Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
     lu.analyzePattern(kff);

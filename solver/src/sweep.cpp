@@ -1,5 +1,6 @@
 // A case's sweeps: every variant into its own folder, and one table over all of them.
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 
@@ -71,7 +72,7 @@ std::vector<Summary> run_sweep(const std::string& case_file,
   md.stream() << "# " << base.name << " (particle-spring solver)\n\n"
               << base.description << "\n\nExpected: " << base.expected << "\n\n"
               << "Produced by `psm sweep " << case_file << "`; " << build_identity()
-              << ". Material: E = " << base.material.youngs_modulus
+              << ". Material: E = " << std::setprecision(6) << base.material.youngs_modulus
               << " Pa, nu = " << base.material.poissons_ratio << ", "
               << cases::to_string(base.material.plane_state) << ".\n\n|";
   for (size_t i = 0; i < columns.size(); ++i) {

@@ -28,7 +28,7 @@ TEST(Static, TwoTriangleSquareUnderUniaxialStress) {
   mat.plane_state = cases::PlaneState::plane_stress;
   const SpringModel model(m, mat, 1.0, StiffnessSource{false, Calibration::exact});
   // Left side: u_x = 0; node 0 also u_y = 0. Right side pulled by sigma = 2 Pa: 1 N per node.
-  cases::Constraints c{{0, 1, 6}, {0.0, 0.0, 0.0}};
+  cases::Constraints c{{0, 1, 6}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
   std::vector<double> f(8, 0.0);
   f[2] = 1.0, f[4] = 1.0;
   const StaticResult r = solve_static(model, c, f);
@@ -49,7 +49,8 @@ TEST(Static, OperatorInvariantsAndKernels) {
   opt.distribution = mesh::Distribution::packed;
   opt.spacing = 0.01;
   const mesh::Mesh m = mesh::generate(mesh::Domain::rectangle(0, 0, 0.1, 0.2), opt);
-  const SpringModel model(m, cases::Material{}, 1.0, StiffnessSource{false, Calibration::exact});
+  const SpringModel model(m, cases::Material{}, 1.0, StiffnessSource{false, Calibration::exact},
+                          ForceKernel::element);
   std::vector<double> u(model.n_dofs()), f(model.n_dofs()), g(model.n_dofs());
   for (int i = 0; i < model.n_dofs(); ++i) u[i] = 1e-5 * std::sin(12.9898 * i);
   model.internal_forces(u.data(), f.data());
@@ -63,10 +64,15 @@ TEST(Static, OperatorInvariantsAndKernels) {
   EXPECT_LT(std::abs(fy), 1e-12 * scale);
   EXPECT_LT(std::abs(moment), 1e-12 * scale * 0.2);
 
-  SpringModel springs(m, cases::Material{}, 1.0, StiffnessSource{false, Calibration::exact},
-                      ForceKernel::springs);
-  springs.internal_forces(u.data(), g.data());
-  for (int i = 0; i < model.n_dofs(); ++i) EXPECT_NEAR(f[i], g[i], 1e-11 * scale / m.n_points());
+  for (ForceKernel k : {ForceKernel::springs, ForceKernel::cst}) {
+    const SpringModel other(m, cases::Material{}, 1.0, StiffnessSource{false, Calibration::exact}, k);
+    other.internal_forces(u.data(), g.data());
+    for (int i = 0; i < model.n_dofs(); ++i)
+      ASSERT_NEAR(f[i], g[i], 1e-11 * scale / m.n_points()) << name_of(k) << " dof " << i;
+  }
+  EXPECT_THROW(SpringModel(m, cases::Material{}, 1.0, StiffnessSource{false, Calibration::paper},
+                           ForceKernel::cst),
+               std::invalid_argument);
 
 }
 
@@ -103,7 +109,7 @@ TEST(Static, IndefiniteStiffnessIsReportedAndSolved) {
   m.region = {0};
   const SpringModel model(m, cases::Material{}, 1.0, StiffnessSource{false, Calibration::paper});
   EXPECT_EQ(model.n_indefinite_triangles(), 1);
-  const cases::Constraints c{{0, 1, 3}, {0.0, 0.0, 0.0}};
+  const cases::Constraints c{{0, 1, 3}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
   std::vector<double> f(6, 0.0);
   f[4] = 1e3, f[5] = -2e3;
   const StaticResult r = solve_static(model, c, f);
