@@ -4,6 +4,7 @@
 //   psm_bench --benchmark_filter=Step       (threads: the second argument)
 //   psm_bench --benchmark_filter=Static
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <memory>
 
@@ -36,6 +37,32 @@ const mesh::Mesh& lattice(long n_triangles, mesh::Renumbering renumbering) {
   return *m;
 }
 
+// The same lattice with particles and triangles in a random order (as an unsorted mesh file
+// may come): what renumbering saves.
+const mesh::Mesh& shuffled_lattice(long n_triangles) {
+  static std::map<long, std::unique_ptr<mesh::Mesh>> cache;
+  std::unique_ptr<mesh::Mesh>& m = cache[n_triangles];
+  if (!m) {
+    m = std::make_unique<mesh::Mesh>(lattice(n_triangles, mesh::Renumbering::hilbert));
+    std::uint64_t state = 12345;
+    const auto next = [&state](std::uint64_t bound) {  // portable LCG, fixed seed
+      state = state * 6364136223846793005ull + 1442695040888963407ull;
+      return (state >> 33) % bound;
+    };
+    std::vector<int> perm(m->points.size());
+    for (size_t i = 0; i < perm.size(); ++i) perm[i] = static_cast<int>(i);
+    for (size_t i = perm.size() - 1; i > 0; --i) std::swap(perm[i], perm[next(i + 1)]);
+    std::vector<mesh::Point> points(perm.size());
+    for (size_t i = 0; i < perm.size(); ++i) points[perm[i]] = m->points[i];
+    m->points = points;
+    for (std::array<int, 3>& t : m->triangles)
+      for (int& v : t) v = perm[v];
+    for (size_t i = m->triangles.size() - 1; i > 0; --i)
+      std::swap(m->triangles[i], m->triangles[next(i + 1)]);
+  }
+  return *m;
+}
+
 cases::Constraints bottom_fixed(const mesh::Mesh& m) {
   cases::Constraints c;
   for (int n = 0; n < m.n_points(); ++n)
@@ -44,8 +71,7 @@ cases::Constraints bottom_fixed(const mesh::Mesh& m) {
   return c;
 }
 
-void run_steps(benchmark::State& state, spring::ForceKernel kernel, mesh::Renumbering renumbering) {
-  const mesh::Mesh& m = lattice(state.range(0), renumbering);
+void run_steps_on(benchmark::State& state, spring::ForceKernel kernel, const mesh::Mesh& m) {
   omp_set_num_threads(static_cast<int>(state.range(1)));
   const spring::SpringModel model(m, cases::Material{}, 1.0,
                                   spring::StiffnessSource{false, spring::Calibration::exact},
@@ -63,12 +89,17 @@ void run_steps(benchmark::State& state, spring::ForceKernel kernel, mesh::Renumb
       static_cast<double>(model.n_triangles()), benchmark::Counter::kIsIterationInvariantRate);
 }
 
+void run_steps(benchmark::State& state, spring::ForceKernel kernel, mesh::Renumbering renumbering) {
+  run_steps_on(state, kernel, lattice(state.range(0), renumbering));
+}
+
 void BM_StepElement(benchmark::State& s) { run_steps(s, spring::ForceKernel::element, mesh::Renumbering::hilbert); }
 void BM_StepCst(benchmark::State& s) { run_steps(s, spring::ForceKernel::cst, mesh::Renumbering::hilbert); }
 void BM_StepSprings(benchmark::State& s) { run_steps(s, spring::ForceKernel::springs, mesh::Renumbering::hilbert); }
 // Without renumbering the lattice keeps its row-by-row generation order (CGAL's spatial sort
 // inside the triangulation still scrambles the triangles): the cost of poor locality.
 void BM_StepCstNoRenumbering(benchmark::State& s) { run_steps(s, spring::ForceKernel::cst, mesh::Renumbering::none); }
+void BM_StepCstShuffled(benchmark::State& s) { run_steps_on(s, spring::ForceKernel::cst, shuffled_lattice(s.range(0))); }
 
 void thread_args(benchmark::internal::Benchmark* b) {
   for (long n : {10000L, 100000L, 1000000L})
@@ -78,6 +109,7 @@ BENCHMARK(BM_StepElement)->Apply(thread_args)->Unit(benchmark::kMicrosecond)->Us
 BENCHMARK(BM_StepCst)->Apply(thread_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_StepSprings)->Apply(thread_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_StepCstNoRenumbering)->Args({1000000, 1})->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_StepCstShuffled)->Args({1000000, 1})->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 // The force evaluation alone (no integration), for comparison with the step.
 void BM_ForcesCst(benchmark::State& state) {

@@ -1,0 +1,76 @@
+# Declared acceptance checks. Each: a one-line requirement ("shall ..."), its runs (case, solver,
+# overrides `set`, one run per value of `for_each`), the quantity read from each run's
+# summary.json, the comparison (`expect`: at_most, at_least, near + rel_tol/abs_tol, or
+# greater_than/less_than a reference run's quantity times a factor), and where the expected
+# value comes from (`source`). Label quick: part of the README's test command; full: the paper's
+# sizes, run with `ctest --test-dir build -L full` or `psm_verify run --label full`.
+checks:
+  - id: table1.exact.E2
+    requirement: the exact calibration shall reproduce E2 within 1e-6 (relative) on every distribution
+    label: quick
+    case: five-distributions
+    set: {model.calibration: exact}
+    for_each: {particles.distribution: [hex, grid, mesh, packed, jitter]}
+    quantity: E2_error
+    expect: {at_most: 1.0e-6}
+    source: "case header: E2 = E/(1-nu^2) = 40.1225 GPa for a uniform state (Eq. 17)"
+
+  - id: table1.exact.nu2
+    requirement: the exact calibration shall reproduce nu2 within 1e-6 (relative) on every distribution
+    label: quick
+    case: five-distributions
+    set: {model.calibration: exact}
+    for_each: {particles.distribution: [hex, grid, mesh, packed, jitter]}
+    quantity: nu2_error
+    expect: {at_most: 1.0e-6}
+    source: "case header: nu2 = nu/(1-nu) = 0.29870 (Eq. 17)"
+
+  - id: table1.paper.within-4-percent
+    requirement: the paper's calibration (Eq. 15/16) shall keep E2 within the paper's 4 % on the distributions with acute triangles
+    label: quick
+    case: five-distributions
+    set: {model.calibration: paper}
+    for_each: {particles.distribution: [hex, mesh, packed, jitter]}
+    quantity: E2_error
+    expect: {at_most: 0.04}
+    source: "paper section 3.2: < 4 % in the worst case (not met on the right-triangle grid: 5.8 %, see README)"
+
+  - id: table1.explicit-equals-static
+    requirement: the damped explicit solver shall agree with the static solve within 1e-4 (relative) on every distribution
+    label: quick
+    case: five-distributions
+    set: {solver.method: explicit}
+    for_each: {particles.distribution: [hex, grid, mesh, packed, jitter]}
+    quantity: explicit_vs_static
+    expect: {at_most: 1.0e-4}
+    source: "the static solution is the explicit solver's oracle (foundation issue)"
+
+  - id: elastic-block.exact-equals-cst
+    requirement: on the 190-triangle block the exact calibration shall give the CST FEM's u_x to round-off (1e-10 of max |u_x|)
+    label: quick
+    case: elastic-block
+    set: {model.calibration: exact}
+    quantity: ux_max_diff_rel
+    expect: {at_most: 1.0e-10}
+    source: "spring-model.md: the exact calibration equals t A B^T D B on every triangle"
+
+  - id: elastic-block.paper-differs-from-cst
+    requirement: the paper calibration shall differ from the CST on the block by more than the exact calibration does (its half triangles are 30-60-90)
+    label: quick
+    case: elastic-block
+    set: {model.calibration: paper}
+    quantity: ux_max_diff_rel
+    expect:
+      greater_than: 1.0e+6
+      reference: {case: elastic-block, set: {model.calibration: exact}}
+    source: "spring-model.md: Eq. 16 is approximate off the equilateral triangle"
+
+  - id: table1.exact.E2.fine
+    requirement: the exact calibration shall reproduce E2 within 1e-6 at h = 1.25 mm on every distribution
+    label: full
+    case: five-distributions
+    set: {model.calibration: exact, particles.spacing: "0.00125"}
+    for_each: {particles.distribution: [hex, grid, mesh, packed, jitter]}
+    quantity: E2_error
+    expect: {at_most: 1.0e-6}
+    source: "case header: E2 = E/(1-nu^2)"

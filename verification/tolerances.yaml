@@ -1,0 +1,14 @@
+# Tolerance per quantity for `psm_verify baseline compare`: the first rule whose `match` text is
+# part of the quantity's name applies; `default` otherwise. Elastic quantities are tight, errors
+# that are round-off are compared absolutely, peaks and step counts more loosely.
+default: {rel: 1.0e-9, abs: 1.0e-15}
+rules:
+  - {match: _error, abs: 1.0e-9}            # round-off-sized errors: absolute
+  - {match: diff_rel, abs: 1.0e-9}
+  - {match: explicit_vs_static, abs: 1.0e-6}
+  - {match: explicit_steps, rel: 0.05}
+  - {match: peak, rel: 1.0e-3}
+  - {match: stiffness, rel: 1.0e-6}
+  - {match: broken, rel: 0.02}
+ignore: [_seconds, per_second, threads, residual, seed]
+curve_rel_l2: 1.0e-2
