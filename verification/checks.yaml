@@ -74,3 +74,50 @@ checks:
     quantity: E2_error
     expect: {at_most: 1.0e-6}
     source: "case header: E2 = E/(1-nu^2)"
+
+  # ---- hard cases (cases.md): numerical stability --------------------------------------------
+  - id: hard.slivers.static
+    requirement: on a mesh of 3-degree slivers the exact calibration shall still reproduce E2 within 1e-6 (static solve)
+    label: quick
+    case: hard-slivers
+    quantity: E2_error
+    expect: {at_most: 1.0e-6}
+    source: "case header: uniform state, the exact calibration equals the CST on any triangle"
+
+  - id: hard.incompressible.static
+    requirement: at nu = 0.49 (plane strain) the exact calibration shall reproduce nu2 within 1e-6 on every distribution
+    label: quick
+    case: five-distributions
+    set: {material.poissons_ratio: "0.49"}
+    for_each: {particles.distribution: [hex, grid, mesh, packed, jitter]}
+    quantity: nu2_error
+    expect: {at_most: 1.0e-6}
+    source: "Eq. 17: nu2 = nu/(1-nu) = 0.96078; a uniform state does not lock"
+
+  - id: hard.incompressible.explicit
+    requirement: at nu = 0.49 the damped explicit solver shall converge to the static solution within 1e-4
+    label: quick
+    case: five-distributions
+    set: {material.poissons_ratio: "0.49", solver.method: explicit}
+    quantity: explicit_vs_static
+    expect: {at_most: 1.0e-4}
+    source: "the static solve is the oracle"
+
+  - id: hard.time-step.stable
+    requirement: below the estimated critical step (0.5 to 0.95 of it) the explicit solver shall be stable and reach the static solution within 1e-4
+    label: quick
+    case: five-distributions
+    set: {solver.method: explicit, solver.explicit.damping: viscous, solver.explicit.damping_coefficient: "0.9"}
+    for_each: {solver.explicit.time_step_safety: ["0.5", "0.8", "0.95"]}
+    quantity: explicit_vs_static
+    expect: {at_most: 1.0e-4}
+    source: "central differences are stable below 2/sqrt(lambda_max); the Lanczos estimate bounds lambda_max from above"
+
+  - id: hard.time-step.guard
+    requirement: above the estimated critical step (1.05 of it) the explicit solver shall notice the growth and stop with a clear message, never a NaN
+    label: quick
+    case: five-distributions
+    set: {solver.method: explicit, solver.explicit.damping: viscous, solver.explicit.damping_coefficient: "0.9", solver.explicit.time_step_safety: "1.05"}
+    quantity: status
+    expect: {fails_with: "unstable at step"}
+    source: "foundation issue: the stability guard"

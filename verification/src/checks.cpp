@@ -55,7 +55,7 @@ RunSpec run_of(const YAML::Node& n, const std::string& file, const std::string& 
 const std::vector<std::string> kCheckKeys = {"id",       "requirement", "label",  "source",
                                              "case",     "solver",      "set",    "for_each",
                                              "quantity", "expect",      "timeout"};
-const std::vector<std::string> kExpectKeys = {"at_most", "at_least", "near", "rel_tol", "abs_tol",
+const std::vector<std::string> kExpectKeys = {"at_most", "at_least", "near", "rel_tol", "abs_tol", "fails_with",
                                               "greater_than", "less_than", "reference",
                                               "reference_quantity"};
 
@@ -141,8 +141,13 @@ std::vector<Check> load_checks(const std::string& path) {
       if (!x.reference) fail(path, c.id, "expect.reference", "missing (greater_than/less_than)");
       x.value = real(e["greater_than"] ? e["greater_than"] : e["less_than"], path, c.id,
                      "expect.greater_than/less_than (a factor)");
+    } else if (e["fails_with"]) {
+      x.kind = Expectation::Kind::fails_with;
+      x.text = e["fails_with"].Scalar();
+      if (x.text.empty()) fail(path, c.id, "expect.fails_with", "needs the text of the error");
     } else {
-      fail(path, c.id, "expect", "needs one of at_most, at_least, near, greater_than, less_than");
+      fail(path, c.id, "expect",
+           "needs one of at_most, at_least, near, greater_than, less_than, fails_with");
     }
     checks.push_back(std::move(c));
   }
@@ -191,6 +196,19 @@ Verdict judge(const Check& check, const std::vector<Summary>& runs,
     }
   }
   for (size_t i = 0; i < runs.size(); ++i) {
+    if (x.kind == Expectation::Kind::fails_with) {
+      const auto status = runs[i].find("status");
+      const auto error = runs[i].find("error");
+      const bool failed = status != runs[i].end() && status->second == "failed";
+      const bool ok = failed && error != runs[i].end() &&
+                      error->second.find(x.text) != std::string::npos;
+      out << check.runs[i].id() << ": status " << (status == runs[i].end() ? "?" : status->second)
+          << ", expected to fail with '" << x.text << "'"
+          << (error == runs[i].end() ? "" : ": " + error->second) << (ok ? "  ok" : "  FAILED")
+          << "\n";
+      v.passed = v.passed && ok;
+      continue;
+    }
     const std::optional<double> value = number(runs[i], check.quantity);
     out << check.runs[i].id() << ": " << check.quantity << " = ";
     if (!value) {
@@ -222,6 +240,7 @@ Verdict judge(const Check& check, const std::vector<Summary>& runs,
       ok = ref_value && *value < x.value * *ref_value;
       out << " < " << x.value << " x " << (ref_value ? *ref_value : NAN);
       break;
+    case Expectation::Kind::fails_with: break;
     }
     out << (ok ? "  ok" : "  FAILED") << "\n";
     v.passed = v.passed && ok;

@@ -18,13 +18,21 @@ struct RunSpec {
 };
 
 struct Expectation {
-  enum class Kind { at_most, at_least, near, greater_than_reference, less_than_reference };
+  enum class Kind {
+    at_most,
+    at_least,
+    near,
+    greater_than_reference,
+    less_than_reference,
+    fails_with  ///< the run must fail, its error containing `text` (a guard that should fire)
+  };
   Kind kind = Kind::at_most;
   double value = 0.0;    ///< bound or expected value
   double rel_tol = 0.0;  ///< near: |x - value| <= rel_tol |value| + abs_tol
   double abs_tol = 0.0;
   std::optional<RunSpec> reference;  ///< for the *_reference kinds (and near, if set)
   std::string reference_quantity;    ///< defaults to the check's quantity
+  std::string text;                  ///< fails_with
 };
 
 struct Check {

@@ -78,6 +78,18 @@ TEST(Checks, JudgeComparesAndFailsMissingValues) {
   EXPECT_FALSE(judge(c[0], {{{"E2_error", "10.50e6"}}}, std::nullopt).passed);
 }
 
+// Requirement: a check that expects a guard to fire shall pass only when the run failed with
+// that message.
+TEST(Checks, ExpectedFailures) {
+  const std::string text = std::regex_replace(std::string(kValid), std::regex("\\{at_most: 1.0e-6\\}"),
+                                              "{fails_with: unstable at step}");
+  const std::vector<Check> c = load_checks(write_temp("f.yaml", text));
+  EXPECT_TRUE(judge(c[0], {{{"status", "failed"}, {"error", "psm: x: unstable at step 100"}}},
+                    std::nullopt).passed);
+  EXPECT_FALSE(judge(c[0], {{{"status", "failed"}, {"error", "psm: x: other"}}}, std::nullopt).passed);
+  EXPECT_FALSE(judge(c[0], {{{"status", "ok"}, {"E2_error", "0"}}}, std::nullopt).passed);
+}
+
 // Requirement: an ordering check shall compare against its reference run.
 TEST(Checks, OrderingAgainstAReference) {
   const std::string text = std::regex_replace(
