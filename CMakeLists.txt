@@ -4,7 +4,7 @@ project(psmbench VERSION 0.1.0 LANGUAGES CXX)
 # psmbench: a verification-first benchmark suite for the particle-spring method of
 # Feng, Liu, Lin and Li (2022). Dependency direction (one way):
 #   common (case + mesh)  <-  solver (particle-spring)  <-  verification
-#   common                <-  reference_fem (deal.II; not built yet)
+#   common                <-  reference_fem (deal.II)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -17,6 +17,8 @@ endif()
 option(PSM_NATIVE "Compile for the build machine's CPU (-march=native); off keeps results portable" OFF)
 option(PSM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(PSM_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(PSM_BUILD_FEM "Build the deal.II FEM reference (reference_fem/)" ON)
+option(PSM_FUZZ "Build the libFuzzer targets (needs clang; implies ASan + UBSan)" OFF)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
@@ -28,6 +30,10 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
 if(PSM_NATIVE)
   add_compile_options(-march=native)
+endif()
+if(PSM_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 if(PSM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -46,4 +52,13 @@ include(GoogleTest)
 add_subdirectory(common)
 add_subdirectory(solver)
 add_subdirectory(verification)
-# reference_fem/ (deal.II) joins here with its issue; nothing links deal.II yet.
+# The FEM reference: the only part that links deal.II (the Debian package, 9.4). Required unless
+# PSM_BUILD_FEM=OFF (scripts/setup.sh installs it), so that its tests never vanish silently.
+if(PSM_BUILD_FEM)
+  find_package(deal.II 9.4 QUIET HINTS /usr/share/cmake/deal.II)
+  if(NOT deal.II_FOUND)
+    message(FATAL_ERROR "deal.II 9.4 not found: run scripts/setup.sh (libdeal.ii-dev), or "
+                        "configure with -DPSM_BUILD_FEM=OFF to build without reference_fem/")
+  endif()
+  add_subdirectory(reference_fem)
+endif()

@@ -1,12 +1,11 @@
 #!/usr/bin/env bash
 # Installs what psmbench needs from Debian 12 packages, only what is missing.
 # As root it runs apt-get; otherwise it prints the one apt-get line to run.
-#   scripts/setup.sh            build, test and report dependencies
-#   scripts/setup.sh --fem      also deal.II 9.4 for reference_fem/ (large)
+#   scripts/setup.sh            build, test and report dependencies (deal.II 9.4 included: the
+#                               FEM reference in reference_fem/ is part of the build and tests)
 set -euo pipefail
 packages=(build-essential cmake ccache libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev
-          libyaml-cpp-dev libmetis-dev libgtest-dev libbenchmark-dev gnuplot-nox)
-[[ "${1:-}" == "--fem" ]] && packages+=(libdeal.ii-dev)
+          libyaml-cpp-dev libmetis-dev libgtest-dev libbenchmark-dev gnuplot-nox libdeal.ii-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

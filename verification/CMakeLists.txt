@@ -35,3 +35,10 @@ target_compile_definitions(psm_verify_tests PRIVATE
   PSM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PSM_VERIFY_EXE="$<TARGET_FILE:psm_verify>")
 add_dependencies(psm_verify_tests psm_verify psm)
 gtest_discover_tests(psm_verify_tests PROPERTIES LABELS "unit")
+
+# The case loader's fuzz target (clang, libFuzzer): scripts/fuzz.sh builds and runs it.
+if(PSM_FUZZ)
+  add_executable(fuzz_case_loader fuzz/fuzz_case_loader.cpp)
+  target_link_libraries(fuzz_case_loader PRIVATE psm_case)
+  target_link_options(fuzz_case_loader PRIVATE -fsanitize=fuzzer)
+endif()

@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -47,7 +48,31 @@ struct Source {
   const Registries* registries;
 };
 
+/// Case files are small text files: refuse what YAML does not allow (C0 control characters
+/// other than tab, newline and carriage return, NUL included) before yaml-cpp sees it; yaml-cpp
+/// 0.7 hangs on some such input (found by the fuzz target, scripts/fuzz.sh).
+void check_text(const std::string& text, const std::string& file) {
+  constexpr std::size_t kMaxBytes = 1 << 20;
+  if (text.size() > kMaxBytes)
+    throw CaseError(file, "", "", "the file is " + std::to_string(text.size()) +
+                                      " bytes; a case file has at most 1 MiB");
+  int line = 1, column = 1;
+  for (const char ch : text) {
+    const unsigned char c = static_cast<unsigned char>(ch);
+    if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7f) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02x", c);
+      throw CaseError(file, "", "",
+                      "line " + std::to_string(line) + ", column " + std::to_string(column) +
+                          ": control character " + hex + " is not allowed in a case file");
+    }
+    if (c == '\n') ++line, column = 1;
+    else ++column;
+  }
+}
+
 YAML::Node parse_text(const std::string& text, const std::string& file) {
+  check_text(text, file);
   std::vector<YAML::Node> documents;
   try {
     documents = YAML::LoadAll(text);
@@ -209,6 +234,11 @@ void check_cross(YAML::Node norm, const YAML::Node& raw, const Source& src) {
     fail("solver.method", "static",
          "a failure scene is solved explicitly (valid with model.features = failure: auto, "
          "explicit)");
+  const std::string fem_failure = n["fem"]["failure_model"].Scalar();
+  if (n["model"]["features"].Scalar() == "elastic" && fem_failure != "auto" &&
+      fem_failure != "none")
+    fail("fem.failure_model", fem_failure,
+         "needs model.features = failure (valid with model.features = elastic: auto, none)");
   if (n["outputs"]["curve"].Scalar() != "none" && !controlled && n["loads"].size() == 0)
     fail("outputs.curve", n["outputs"]["curve"].Scalar(),
          "a curve needs a loading: a boundary condition with vx/vy, or a load");
@@ -297,6 +327,7 @@ CaseSpec fill(const YAML::Node& n) {
   spec.loading.duration = number(l["duration"]);
   spec.loading.increments = static_cast<long>(whole(l["increments"]));
   spec.loading.stop_after_drop = number(l["stop_after_drop"]);
+  spec.loading.hold_tolerance = number(l["hold_tolerance"]);
 
   const YAML::Node s = n["solver"];
   spec.solver.method = s["method"].Scalar();
@@ -311,6 +342,20 @@ CaseSpec fill(const YAML::Node& n) {
   e.max_steps = static_cast<long>(whole(x["max_steps"]));
   e.tolerance = number(x["tolerance"]);
   e.check_interval = static_cast<long>(whole(x["check_interval"]));
+
+  const YAML::Node fem = n["fem"];
+  FemSettings& f = spec.fem;
+  f.failure_model = fem["failure_model"].Scalar();
+  f.linear_solver = fem["linear_solver"].Scalar();
+  f.direct_max_dofs = static_cast<long>(whole(fem["direct_max_dofs"]));
+  f.solver_tolerance = number(fem["solver_tolerance"]);
+  f.newton_tolerance = number(fem["newton_tolerance"]);
+  f.max_newton_iterations = static_cast<long>(whole(fem["max_newton_iterations"]));
+  f.max_cutbacks = static_cast<long>(whole(fem["max_cutbacks"]));
+  f.cohesion_softening_modulus = number(fem["cohesion_softening_modulus"]);
+  f.tensile_softening_modulus = number(fem["tensile_softening_modulus"]);
+  f.sla_teeth = static_cast<long>(whole(fem["sla_teeth"]));
+  f.sla_max_events = static_cast<long>(whole(fem["sla_max_events"]));
 
   const YAML::Node o = n["outputs"];
   spec.outputs.apparent_moduli = flag(o["apparent_moduli"]);

@@ -112,6 +112,8 @@ struct Loading {
   long increments = 100;        ///< load increments of a static incremental (FEM) solve
   double stop_after_drop = 0.0; ///< stop once the force fell below this fraction of its peak
                                 ///< after the peak (0: run the whole duration)
+  double hold_tolerance = 0.0;  ///< particle-spring: after a break, hold the loading until the
+                                ///< unbalanced-force ratio is below this (0: never hold)
 
   bool operator==(const Loading&) const = default;
 };
@@ -146,6 +148,23 @@ struct Solver {
   bool operator==(const Solver&) const = default;
 };
 
+/// Settings of the deal.II FEM reference (reference_fem/); the particle solver ignores them.
+struct FemSettings {
+  std::string failure_model = "auto";  ///< auto | none | mohr-coulomb | rankine
+  std::string linear_solver = "auto";  ///< auto | direct | cg-amg
+  long direct_max_dofs = 50000;        ///< auto: direct (UMFPACK) up to this many dofs
+  double solver_tolerance = 1e-12;     ///< cg-amg: relative residual
+  double newton_tolerance = 1e-10;     ///< relative residual of a Newton iteration
+  long max_newton_iterations = 30;
+  long max_cutbacks = 8;               ///< halvings of a load increment that did not converge
+  double cohesion_softening_modulus = 0.0;  ///< H_c [Pa]: c = c0 - H_c kappa (0: perfect)
+  double tensile_softening_modulus = 0.0;   ///< H_t [Pa]: sigma_t = sigma_t0 - H_t kappa
+  long sla_teeth = 1;                  ///< rankine: saw teeth of the sequentially linear law
+  long sla_max_events = 20000;         ///< rankine: stop after this many critical events
+
+  bool operator==(const FemSettings&) const = default;
+};
+
 struct Outputs {
   bool apparent_moduli = false; ///< E2, nu2 from the mean side displacements (five-distributions)
   bool cst_comparison = false;  ///< u_x against the CST FEM on the same mesh (elastic-block)
@@ -177,6 +196,7 @@ struct CaseSpec {
   std::vector<Load> loads;
   Loading loading;
   Solver solver;
+  FemSettings fem;
   Outputs outputs;
   std::vector<Sweep> sweeps;
   std::string effective_yaml; ///< every parameter, defaults filled in, overrides applied

@@ -111,6 +111,45 @@ std::string kind_name(Geometry::Kind kind) {
   return geometry_kinds[static_cast<int>(kind)];
 }
 
+// The deal.II FEM reference's own settings (reference_fem/); the particle solver ignores them.
+Key build_fem() {
+  const FemSettings f;
+  const auto positive = above(0.0);
+  return map_key(
+      "fem", "the deal.II FEM reference (psm_fem); ignored by the particle solver",
+      {enum_key("failure_model", f.failure_model, {"auto", "none", "mohr-coulomb", "rankine"},
+                "auto (none for model.features elastic, else mohr-coulomb) | none | mohr-coulomb "
+                "(with the tension cut-off sigma_t) | rankine (brittle, sequentially linear)"),
+       enum_key("linear_solver", f.linear_solver, {"auto", "direct", "cg-amg"},
+                "auto (direct for failure runs and up to direct_max_dofs) | direct (UMFPACK) | "
+                "cg-amg (CG + Trilinos ML AMG; symmetric tangents only)"),
+       int_key("direct_max_dofs", f.direct_max_dofs,
+               "auto, elastic runs: the direct solver up to this many dofs", at_least(1)),
+       real_key("solver_tolerance", f.solver_tolerance, "cg-amg: relative residual", positive,
+                below(1)),
+       real_key("newton_tolerance", f.newton_tolerance,
+                "Newton: |r| on the free dofs / |f| (reactions and loads) that ends an increment",
+                positive, below(1)),
+       int_key("max_newton_iterations", f.max_newton_iterations,
+               "Newton iterations before the increment is cut back", at_least(1)),
+       int_key("max_cutbacks", f.max_cutbacks,
+               "halvings of a load increment that did not converge, before the run fails",
+               at_least(0), at_most(30)),
+       real_key("cohesion_softening_modulus", f.cohesion_softening_modulus,
+                "mohr-coulomb: linear softening c = c0 - H_c kappa [Pa], kappa the accumulated "
+                "plastic multiplier of the shear planes (down to 1e-3 c0; 0: perfect plasticity)",
+                at_least(0)),
+       real_key("tensile_softening_modulus", f.tensile_softening_modulus,
+                "mohr-coulomb: linear softening of the cut-off sigma_t = sigma_t0 - H_t kappa [Pa] "
+                "(down to 0; 0: perfect plasticity)",
+                at_least(0)),
+       int_key("sla_teeth", f.sla_teeth,
+               "rankine: saw teeth of the sequentially linear softening law (1: G_ft = 0 drop)",
+               at_least(1), at_most(100)),
+       int_key("sla_max_events", f.sla_max_events,
+               "rankine: stop after this many critical events", at_least(1))});
+}
+
 Key build_root() {
   const Geometry g;
   const Particles p;
@@ -211,6 +250,10 @@ Key build_root() {
                at_least(1)),
        real_key("stop_after_drop", l.stop_after_drop,
                 "stop once the force fell below this fraction of its peak after it (0: never)",
+                at_least(0), below(1)),
+       real_key("hold_tolerance", l.hold_tolerance,
+                "particle-spring: after a spring breaks, hold the prescribed displacements until "
+                "the unbalanced-force ratio is below this (0: never hold)",
                 at_least(0), below(1))});
 
   Key loads = make_key("loads", Type::list, "uniform tractions on the boundary edges of a side");
@@ -249,6 +292,8 @@ Key build_root() {
                         Names::force_kernels),
                threads, explicit_settings});
 
+  Key fem = build_fem();
+
   Key outputs = map_key("outputs", "what a run writes besides its summary",
                         {bool_key("apparent_moduli", o.apparent_moduli,
                                   "E2, nu2 from the mean side displacements (five-distributions)"),
@@ -270,8 +315,8 @@ Key build_root() {
   return map_key("", "",
                  {case_name, string_key("description", "", "one paragraph: what the case is"),
                   string_key("expected", "", "the expected answer with its derivation and units"),
-                  geometry, particles, material, model_key, bcs, loads, loading, solver, outputs,
-                  sweeps});
+                  geometry, particles, material, model_key, bcs, loads, loading, solver, fem,
+                  outputs, sweeps});
 }
 
 } // namespace

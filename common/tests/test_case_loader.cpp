@@ -797,5 +797,85 @@ TEST(CaseLoaderLoading, DisplacementControlIsChecked) {
   EXPECT_NE(failure_static.find("solver.method"), std::string::npos) << failure_static;
 }
 
+// ---- the FEM reference's settings (fem:) and its case files ----------------------------------
+
+TEST(CaseLoaderFem, DefaultsAndValues) {
+  const CaseSpec d = load(base);
+  EXPECT_EQ(d.fem, FemSettings{});  // shall default every fem key
+  const CaseSpec s = load(base + "fem:\n  failure_model: none\n  linear_solver: cg-amg\n"
+                                 "  newton_tolerance: 1e-8\n  max_cutbacks: 3\n  sla_teeth: 4\n");
+  EXPECT_EQ(s.fem.linear_solver, "cg-amg");
+  EXPECT_EQ(s.fem.newton_tolerance, 1e-8);
+  EXPECT_EQ(s.fem.max_cutbacks, 3);
+  EXPECT_EQ(s.fem.sla_teeth, 4);
+  EXPECT_EQ(load(s.effective_yaml), s);  // shall round-trip through effective_yaml
+}
+
+TEST(CaseLoaderFem, BadValuesNameTheKey) {
+  // shall name the key, the value and the valid names or range
+  expect_error(base + "fem:\n  linear_solver: gmres\n", "fem.linear_solver", "gmres",
+               {"direct", "cg-amg"});
+  expect_error(base + "fem:\n  failure_model: tresca\n", "fem.failure_model", "tresca",
+               {"mohr-coulomb", "rankine"});
+  expect_error(base + "fem:\n  newton_tolerance: 0\n", "fem.newton_tolerance", "0", {"(0, 1)"});
+  expect_error(base + "fem:\n  max_newton_iterations: 0\n", "fem.max_newton_iterations", "0",
+               {">= 1"});
+  expect_error(base + "fem:\n  max_cutbacks: 31\n", "fem.max_cutbacks", "31", {"[0, 30]"});
+  expect_error(base + "fem:\n  sla_teeth: 0\n", "fem.sla_teeth", "0", {"[1, 100]"});
+  expect_error(base + "fem:\n  cohesion_softening_modulus: -1\n", "fem.cohesion_softening_modulus",
+               "-1", {">= 0"});
+  expect_error(base + "fem:\n  newton_tol: 1e-8\n", "fem.newton_tol", "1e-8",
+               {"unknown key", "newton_tolerance"});
+  // shall refuse a FEM failure model on an elastic scene
+  expect_error(base + "fem:\n  failure_model: rankine\n", "fem.failure_model", "rankine",
+               {"model.features = failure"});
+}
+
+TEST(CaseFiles, UcsCompressionAndTensionBar) {
+  const CaseSpec u = load_real("ucs-compression");
+  EXPECT_EQ(u.model.features, "failure");
+  EXPECT_EQ(u.fem.failure_model, "mohr-coulomb");
+  EXPECT_EQ(u.particles.distribution, "mesh");
+  EXPECT_EQ(u.geometry.width, 0.05);
+  EXPECT_EQ(u.material.cohesion, 3e6);
+  EXPECT_EQ(u.material.tensile_strength, 1e6);
+  EXPECT_NE(u.expected.find("10.392 MPa"), std::string::npos);
+  const auto variants = expand_sweeps(u);
+  ASSERT_EQ(variants.size(), 5u);
+  EXPECT_EQ(variants[0].id, "sliding_friction_angle=10");
+  EXPECT_EQ(load_real("ucs-compression", variants[4].overrides).material.sliding_friction_angle,
+            30.0);
+  const CaseSpec t = load_real("tension-bar");
+  EXPECT_EQ(t.fem.failure_model, "rankine");
+  EXPECT_NE(t.expected.find("75 kN"), std::string::npos);
+  for (const std::string name : {"ucs-compression", "tension-bar"}) {
+    std::ifstream in(std::string(PSM_CASES_DIR) + "/" + name + ".yaml");
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(text.rfind("# " + name + ":", 0), 0u) << name;  // shall say what the case is
+    EXPECT_NE(text.find("# assumed:"), std::string::npos) << name;
+  }
+}
+
+}  // namespace
+}  // namespace psm::cases
+
+namespace psm::cases {
+namespace {
+
+// Regression test (found by the fuzz target): a NUL or other control character in a case file
+// shall be an error naming the file, line and column, not a hang in yaml-cpp.
+TEST(CaseLoaderFile, ControlCharactersAreRejected) {
+  const Registries reg{{"exact"}, {"auto"}};
+  const std::string text = std::string("case: t\nsolve\x01") + '\0' + std::string("\0 method: auto\n");
+  try {
+    load_case_from_string(text, "cases/t.yaml", {}, reg);
+    FAIL() << "no CaseError";
+  } catch (const CaseError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("cases/t.yaml"), std::string::npos) << what;
+    EXPECT_NE(what.find("line 2, column 6: control character 0x01"), std::string::npos) << what;
+  }
+}
+
 }  // namespace
 }  // namespace psm::cases

@@ -1,0 +1,50 @@
+# The deal.II FEM reference. Depends on common (case + mesh) and deal.II only; the particle
+# solver never depends on it. Only this directory links deal.II.
+
+# deal.II's headers and definitions, without its compiler flags: the project keeps C++20, its
+# Release flags and its warnings (deal.II's own headers are included as system headers).
+if(NOT TARGET ${DEAL_II_TARGET_RELEASE})
+  include(${DEAL_II_TARGET_CONFIG})  # the imported deal.ii target with its link interface
+endif()
+add_library(psm_dealii INTERFACE)
+target_include_directories(psm_dealii SYSTEM INTERFACE ${DEAL_II_INCLUDE_DIRS})
+target_compile_definitions(psm_dealii INTERFACE ${DEAL_II_USER_DEFINITIONS}
+                                                $<$<CONFIG:Debug>:${DEAL_II_USER_DEFINITIONS_DEBUG}>
+                                                $<$<NOT:$<CONFIG:Debug>>:${DEAL_II_USER_DEFINITIONS_RELEASE}>)
+target_link_libraries(psm_dealii INTERFACE ${DEAL_II_TARGET_RELEASE})
+
+# The constitutive model has no deal.II: it compiles fast and is tested on its own.
+add_library(psm_fem_material src/mohr_coulomb.cpp src/fem_summary.cpp)
+target_include_directories(psm_fem_material PUBLIC ${PROJECT_SOURCE_DIR})
+
+add_library(psm_fem src/fem_problem.cpp src/fem_elastic.cpp src/fem_plasticity.cpp src/fem_sla.cpp
+                    src/fem_output.cpp)
+target_include_directories(psm_fem PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(psm_fem PUBLIC psm_fem_material psm_case psm_mesh psm_io PRIVATE psm_dealii)
+
+add_executable(psm_fem_app app/psm_fem.cpp)
+set_target_properties(psm_fem_app PROPERTIES OUTPUT_NAME psm_fem)
+target_link_libraries(psm_fem_app PRIVATE psm_fem psm_dealii)
+
+add_executable(psm_fem_material_tests tests/test_mohr_coulomb.cpp)
+target_link_libraries(psm_fem_material_tests PRIVATE psm_fem_material GTest::gtest_main)
+gtest_discover_tests(psm_fem_material_tests PROPERTIES LABELS "unit")
+
+# FEM tests (quick ones "unit", long ones "full"); main() initialises MPI for Trilinos.
+add_executable(psm_fem_tests tests/fem_test_main.cpp tests/test_elasticity.cpp
+                             tests/test_failure.cpp)
+target_link_libraries(psm_fem_tests PRIVATE psm_fem psm_dealii GTest::gtest)
+target_compile_definitions(psm_fem_tests PRIVATE PSM_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
+gtest_discover_tests(psm_fem_tests TEST_FILTER "-*Full*" PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(psm_fem_tests TEST_FILTER "*Full*" TEST_SUFFIX ".full" PROPERTIES LABELS "full" DISCOVERY_TIMEOUT 60)
+
+# The cross-check: both executables on the same case files, field.csv compared.
+if(TARGET psm)
+  add_executable(psm_fem_crosscheck_tests tests/fem_test_main.cpp tests/test_crosscheck.cpp)
+  target_link_libraries(psm_fem_crosscheck_tests PRIVATE psm_fem psm_dealii GTest::gtest)
+  add_dependencies(psm_fem_crosscheck_tests psm psm_fem_app)
+  target_compile_definitions(psm_fem_crosscheck_tests PRIVATE
+    PSM_CASES_DIR="${PROJECT_SOURCE_DIR}/cases" PSM_BINARY="$<TARGET_FILE:psm>"
+    PSM_FEM_BINARY="$<TARGET_FILE:psm_fem_app>" PSM_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/crosscheck")
+  gtest_discover_tests(psm_fem_crosscheck_tests PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+endif()

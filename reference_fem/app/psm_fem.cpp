@@ -1,0 +1,85 @@
+// psm_fem: the deal.II FEM reference's command line.
+//   psm_fem run CASE.yaml [--set key=value]... [--out DIR]
+// Exit status (as psm): 0 success, 1 a run failed (Newton after all cutbacks, solver), 2 bad
+// input or usage.
+#include "common/case/case_spec.h"
+#include "common/mesh/mesh.h"
+#include "reference_fem/src/fem_problem.h"
+
+#include <deal.II/base/mpi.h>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace psm;
+
+constexpr const char* kUsage =
+    "usage:\n"
+    "  psm_fem run CASE.yaml [--set key=value]... [--out DIR]\n"
+    "      one FEM run of the case as written (plus overrides); results in DIR\n"
+    "      (params.yaml, summary.json, field.csv, mesh.vtu, curve.csv)\n";
+
+struct Args {
+  std::string command, case_file, out;
+  std::vector<cases::Override> overrides;
+};
+
+Args parse(int argc, char** argv) {
+  Args a;
+  if (argc < 2) throw std::invalid_argument("no command");
+  a.command = argv[1];
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
+      return argv[++i];
+    };
+    if (arg == "--set")
+      a.overrides.push_back(cases::parse_override(value()));
+    else if (arg == "--out")
+      a.out = value();
+    else if (!arg.empty() && arg[0] == '-')
+      throw std::invalid_argument("unknown option " + arg);
+    else if (a.case_file.empty())
+      a.case_file = arg;
+    else
+      throw std::invalid_argument("unexpected argument " + arg);
+  }
+  if (a.command != "run") throw std::invalid_argument("unknown command '" + a.command + "'");
+  if (a.case_file.empty()) throw std::invalid_argument("missing CASE.yaml");
+  return a;
+}
+
+int run(const Args& a) {
+  // The FEM does not use the particle solver's calibrations or force kernels: not checked.
+  const cases::CaseSpec spec = cases::load_case(a.case_file, a.overrides, cases::Registries{});
+  fem::FemProblem problem(spec, a.out);
+  problem.run();
+  std::cout << spec.name << (a.out.empty() ? "" : " -> " + a.out) << "\n";
+  for (const auto& [k, v] : problem.summary().entries())
+    std::cout << "  " << k << ": " << fem::Summary::format(v) << "\n";
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1); // Trilinos (AMG) needs MPI
+  try {
+    return run(parse(argc, argv));
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "psm_fem: " << e.what() << "\n" << kUsage;
+    return 2;
+  } catch (const cases::CaseError& e) {
+    std::cerr << "psm_fem: " << e.what() << "\n";
+    return 2;
+  } catch (const mesh::MeshError& e) {
+    std::cerr << "psm_fem: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "psm_fem: " << e.what() << "\n";
+    return 1;
+  }
+}

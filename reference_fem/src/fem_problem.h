@@ -1,0 +1,63 @@
+#pragma once
+// The deal.II FEM reference: P1 triangles (FE_SimplexP<2>(1) in an FESystem) on exactly the
+// triangles of cases::build_mesh(spec), with the same constraints and loads as the particle
+// solver. Stages as in the deal.II tutorials (step-8, step-42): setup_system, assemble_system,
+// solve, output_results, run. deal.II stays in fem_problem.cpp (pimpl): this header is cheap.
+#include "common/case/case_spec.h"
+#include "common/case/scene.h"
+#include "common/mesh/mesh.h"
+#include "reference_fem/src/fem_summary.h"
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace psm::fem {
+
+/// A mesh with its constraints and nodal loads given directly (tests: patch test, manufactured
+/// solutions); without it the scene is built from the case.
+struct Scene {
+  mesh::Mesh mesh;
+  cases::Constraints constraints;
+  std::vector<double> f_ext; ///< 2 per node, interleaved x, y [N]
+};
+
+/// One sample of the force-displacement curve (outputs.curve): the mean displacement of the
+/// side's nodes and the sum of the internal forces at them (the reaction, tension positive).
+struct CurvePoint {
+  long step = 0;
+  double time = 0.0;         ///< [s] (sequentially linear analysis: equivalent time)
+  double displacement = 0.0; ///< [m]
+  double force = 0.0;        ///< [N]
+};
+
+/// Which solution the run uses: elastic (one linear solve), Mohr-Coulomb (incremental Newton),
+/// Rankine (sequentially linear analysis).
+enum class FailureModel { none, mohr_coulomb, rankine };
+FailureModel failure_model_of(const cases::CaseSpec& spec); ///< resolves fem.failure_model auto
+
+class FemProblem {
+public:
+  explicit FemProblem(cases::CaseSpec spec, std::string out_dir = "",
+                      std::string variant_id = "base", std::optional<Scene> scene = {});
+  ~FemProblem();
+  FemProblem(const FemProblem&) = delete;
+  FemProblem& operator=(const FemProblem&) = delete;
+
+  /// setup_system, then the analysis, then output_results. Throws cases::CaseError for bad input
+  /// and std::runtime_error when the analysis fails (Newton after all cutbacks, ...).
+  void run();
+
+  const Summary& summary() const;
+  const mesh::Mesh& mesh() const;
+  /// Nodal displacements at the end, 2 per node of mesh(), interleaved x, y [m].
+  const std::vector<double>& displacement() const;
+  const std::vector<CurvePoint>& curve() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+} // namespace psm::fem
