@@ -121,3 +121,45 @@ checks:
     quantity: status
     expect: {fails_with: "unstable at step"}
     source: "foundation issue: the stability guard"
+
+  # ---- the FEM reference (reference_fem/) --------------------------------------------------
+  - id: fem.ucs.peak
+    requirement: the FEM with Mohr-Coulomb (phi = 30 deg, c = 3 MPa) shall reach the UCS peak 2c tan(45 + phi/2) = 10.392 MPa within 0.5 % (h = 5 mm)
+    label: quick
+    case: ucs-compression
+    solver: psm_fem
+    set: {particles.spacing: "0.005"}
+    quantity: peak_stress
+    expect: {near: 10.392304845e6, rel_tol: 0.005}
+    source: "case header: sigma_c = 2 c tan(pi/4 + phi/2), uniform stress, plane strain (paper Eq. 35)"
+
+  - id: fem.ucs.peak.full
+    requirement: the FEM shall reach the UCS peak 10.392 MPa within 0.5 % at the paper's size (h = 1.4 mm)
+    label: full
+    case: ucs-compression
+    solver: psm_fem
+    quantity: peak_stress
+    expect: {near: 10.392304845e6, rel_tol: 0.005}
+    source: "case header: sigma_c = 2 c tan(pi/4 + phi/2) (paper Eq. 35)"
+
+  - id: fem.tension-bar.peak
+    requirement: the FEM with the Rankine model shall give the straight bar's peak force sigma_t x A within 1 %
+    label: quick
+    case: tension-bar
+    solver: psm_fem
+    quantity: peak_force
+    expect: {near: 75000, rel_tol: 0.01}
+    source: "case header: F = sigma_t W t = 3 MPa x 0.025 m x 1 m"
+
+  - id: fem.cross-check.E2
+    requirement: the FEM on the particle solver's mesh shall give the particle solver's E2 (exact calibration) within 1e-8 relative on every distribution
+    label: quick
+    case: five-distributions
+    solver: psm_fem
+    for_each: {particles.distribution: [hex, grid, mesh, packed, jitter]}
+    quantity: E2
+    expect:
+      near: reference
+      rel_tol: 1.0e-8
+      reference: {case: five-distributions, solver: psm}
+    source: "the same mesh gives the same stiffness (spring-model.md: exact calibration = CST)"

@@ -93,7 +93,7 @@ int run_checks(const std::vector<Check>& checks, const Args& a) {
   std::vector<double> timeouts;
   for (const Check& c : checks) {
     for (const RunSpec& r : c.runs) specs.push_back(r), timeouts.push_back(c.timeout_seconds);
-    if (c.expect.reference) specs.push_back(*c.expect.reference), timeouts.push_back(c.timeout_seconds);
+    for (const RunSpec& r : c.references) specs.push_back(r), timeouts.push_back(c.timeout_seconds);
   }
   const std::vector<RunOutcome> outcomes = run_all(specs, timeouts, runner_options(a, a.out));
   size_t k = 0;
@@ -101,11 +101,10 @@ int run_checks(const std::vector<Check>& checks, const Args& a) {
   std::ostringstream table;
   table << "| check | requirement | result |\n|---|---|---|\n";
   for (const Check& c : checks) {
-    std::vector<Summary> runs;
+    std::vector<Summary> runs, refs;
     for (size_t i = 0; i < c.runs.size(); ++i) runs.push_back(outcomes[k++].summary);
-    std::optional<Summary> ref;
-    if (c.expect.reference) ref = outcomes[k++].summary;
-    const Verdict v = judge(c, runs, ref);
+    for (size_t i = 0; i < c.references.size(); ++i) refs.push_back(outcomes[k++].summary);
+    const Verdict v = judge(c, runs, refs);
     n_failed += !v.passed;
     std::cout << (v.passed ? "PASS " : "FAIL ") << c.id << ": " << c.requirement << "\n"
               << "     source: " << c.source << "\n";
@@ -143,7 +142,9 @@ int main_impl(const Args& a) {
       out << "add_test(check." << c.id << " \"" << PSM_VERIFY_EXE << "\" check " << c.id
           << " --checks \"" << a.checks << "\" --out \"" << a.out << "\")\n"
           << "set_tests_properties(check." << c.id << " PROPERTIES LABELS \"check;" << c.label
-          << "\" TIMEOUT " << static_cast<int>(c.timeout_seconds * c.runs.size() + 60) << ")\n";
+          << "\" TIMEOUT "
+          << static_cast<int>(c.timeout_seconds * (c.runs.size() + c.references.size()) + 60)
+          << ")\n";
     }
     psm::io::write_file_atomic(a.positional[1], out.str());
     return 0;

@@ -125,6 +125,12 @@ std::vector<Check> load_checks(const std::string& path) {
       x.reference = run_of(e["reference"], path, c.id);
       x.reference_quantity = e["reference_quantity"] ? e["reference_quantity"].Scalar() : c.quantity;
     }
+    if (x.reference)
+      for (const RunSpec& run : c.runs) {
+        RunSpec ref = *x.reference;
+        if (n["for_each"]) ref.overrides.push_back(run.overrides.back());  // the same variant
+        c.references.push_back(ref);
+      }
     if (e["rel_tol"]) x.rel_tol = real(e["rel_tol"], path, c.id, "expect.rel_tol");
     if (e["abs_tol"]) x.abs_tol = real(e["abs_tol"], path, c.id, "expect.abs_tol");
     if (e["at_most"]) x.kind = Expectation::Kind::at_most, x.value = real(e["at_most"], path, c.id, "expect.at_most");
@@ -181,21 +187,22 @@ std::optional<double> number(const Summary& s, const std::string& key) {
 }
 
 Verdict judge(const Check& check, const std::vector<Summary>& runs,
-              const std::optional<Summary>& reference) {
+              const std::vector<Summary>& references) {
   Verdict v;
   v.passed = true;
   std::ostringstream out;
   out.precision(6);
-  std::optional<double> ref_value;
   const Expectation& x = check.expect;
-  if (x.reference) {
-    ref_value = reference ? number(*reference, x.reference_quantity) : std::nullopt;
-    if (!ref_value) {
-      v.passed = false;
-      out << "reference run " << x.reference->id() << ": no number '" << x.reference_quantity << "'\n";
-    }
-  }
   for (size_t i = 0; i < runs.size(); ++i) {
+    std::optional<double> ref_value;
+    if (x.reference) {
+      ref_value = i < references.size() ? number(references[i], x.reference_quantity) : std::nullopt;
+      if (!ref_value) {
+        v.passed = false;
+        out << "reference run " << (i < check.references.size() ? check.references[i].id() : "?")
+            << ": no number '" << x.reference_quantity << "'\n";
+      }
+    }
     if (x.kind == Expectation::Kind::fails_with) {
       const auto status = runs[i].find("status");
       const auto error = runs[i].find("error");

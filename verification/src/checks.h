@@ -30,7 +30,8 @@ struct Expectation {
   double value = 0.0;    ///< bound or expected value
   double rel_tol = 0.0;  ///< near: |x - value| <= rel_tol |value| + abs_tol
   double abs_tol = 0.0;
-  std::optional<RunSpec> reference;  ///< for the *_reference kinds (and near, if set)
+  std::optional<RunSpec> reference;  ///< for the *_reference kinds (and near, if set); it takes
+                                     ///< the same for_each value as the run it is compared with
   std::string reference_quantity;    ///< defaults to the check's quantity
   std::string text;                  ///< fails_with
 };
@@ -40,7 +41,8 @@ struct Check {
   std::string requirement;  ///< "shall ..."
   std::string label;        ///< quick | full
   std::string source;       ///< where the expected value comes from
-  std::vector<RunSpec> runs;  ///< expanded from case/solver/set/for_each
+  std::vector<RunSpec> runs;        ///< expanded from case/solver/set/for_each
+  std::vector<RunSpec> references;  ///< one per run where expect.reference is set
   std::string quantity;
   Expectation expect;
   double timeout_seconds = 600.0;
@@ -58,9 +60,9 @@ struct Verdict {
   bool passed = false;
   std::string detail;  ///< one line per run: value, bound, margin
 };
-/// Judges one check given the summaries of its runs (same order as check.runs) and of its
-/// reference run (if any). A missing quantity or a failed run fails the check.
+/// Judges one check given the summaries of its runs (same order as check.runs) and of their
+/// reference runs (check.references; empty if none). A missing quantity or a failed run fails.
 Verdict judge(const Check& check, const std::vector<Summary>& runs,
-              const std::optional<Summary>& reference);
+              const std::vector<Summary>& references);
 
 }  // namespace psm::verify

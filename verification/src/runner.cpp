@@ -22,11 +22,14 @@ extern "C" char** environ;
 
 namespace {
 
-std::string last_line(const std::string& path) {
+/// The solvers print one line per error ("psm: file: key = value: problem"), usage after it.
+std::string first_error_line(const std::string& path) {
   std::ifstream in(path);
   std::string line, last;
-  while (std::getline(in, line))
+  while (std::getline(in, line)) {
+    if (line.rfind("psm", 0) == 0 && line.find(": ") != std::string::npos) return line;
     if (!line.empty()) last = line;
+  }
   return last;
 }
 
@@ -43,7 +46,8 @@ RunOutcome run_one(const RunSpec& spec, double timeout, const RunnerOptions& opt
   const std::string exe =
       (spec.solver == "psm_fem" ? opt.fem_bin_dir : opt.bin_dir) + "/" + spec.solver;
   std::vector<std::string> args = {exe, "run", opt.cases_dir + "/" + spec.case_name + ".yaml",
-                                   "--out", r.dir, "--threads", "1"};
+                                   "--out", r.dir};
+  if (spec.solver == "psm") args.insert(args.end(), {"--threads", "1"});  // runs go in parallel
   for (const auto& [k, v] : spec.overrides) args.insert(args.end(), {"--set", k + "=" + v});
   for (const auto& [k, v] : opt.extra_overrides) args.insert(args.end(), {"--set", k + "=" + v});
   std::vector<char*> argv;
@@ -82,10 +86,10 @@ RunOutcome run_one(const RunSpec& spec, double timeout, const RunnerOptions& opt
     r.summary = {{"status", "timeout"}, {"error", "killed after " + std::to_string(timeout) + " s"}};
   } else if (WIFSIGNALED(status)) {
     r.summary = {{"status", "crashed"},
-                 {"error", "signal " + std::to_string(WTERMSIG(status)) + ": " + last_line(log)}};
+                 {"error", "signal " + std::to_string(WTERMSIG(status)) + ": " + first_error_line(log)}};
   } else if (WEXITSTATUS(status) != 0 || !fs::exists(summary_path)) {
     r.summary = {{"status", "failed"},
-                 {"error", "exit " + std::to_string(WEXITSTATUS(status)) + ": " + last_line(log)}};
+                 {"error", "exit " + std::to_string(WEXITSTATUS(status)) + ": " + first_error_line(log)}};
   } else {
     r.summary = read_summary(summary_path);
   }
