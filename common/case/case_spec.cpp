@@ -69,6 +69,25 @@ void check_text(const std::string& text, const std::string& file) {
     if (c == '\n') ++line, column = 1;
     else ++column;
   }
+  // yaml-cpp 0.7 also hangs on a document whose first token is ',' (found by the fuzz target);
+  // YAML does not allow a plain scalar to start with it, so say so here.
+  std::istringstream lines(text);
+  bool at_start = true;
+  line = 0;
+  for (std::string l; std::getline(lines, l);) {
+    ++line;
+    if (l.rfind("---", 0) == 0) {
+      at_start = true;
+      continue;
+    }
+    const std::size_t first = l.find_first_not_of(" \t\r");
+    if (first == std::string::npos || l[first] == '#' || !at_start) continue;
+    at_start = false;
+    if (l[first] == ',')
+      throw CaseError(file, "", "",
+                      "line " + std::to_string(line) + ", column " + std::to_string(first + 1) +
+                          ": a YAML document cannot start with ','");
+  }
 }
 
 YAML::Node parse_text(const std::string& text, const std::string& file) {

@@ -877,5 +877,20 @@ TEST(CaseLoaderFile, ControlCharactersAreRejected) {
   }
 }
 
+// Regression test (found by the fuzz target): yaml-cpp 0.7 hangs on a document starting with
+// ','; the loader shall reject it with the line and column instead.
+TEST(CaseLoaderFile, DocumentStartingWithACommaIsRejected) {
+  const Registries reg{{"exact"}, {"auto"}};
+  for (const std::string text : {", Fig. 13-16\n", "# comment\n\n  , x\n"}) {
+    try {
+      load_case_from_string(text, "cases/t.yaml", {}, reg);
+      FAIL() << "no CaseError for " << text;
+    } catch (const CaseError& e) {
+      EXPECT_NE(std::string(e.what()).find("cannot start with ','"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("cases/t.yaml: "), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace psm::cases
