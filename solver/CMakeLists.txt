@@ -10,6 +10,12 @@ add_library(psm_solver
   src/explicit_solver.cpp
   src/measures.cpp
   src/run_case.cpp
+  src/run_case_failure.cpp
+  src/failure_criteria.cpp
+  src/failure_model.cpp
+  src/particle_stress.cpp
+  src/contact.cpp
+  src/quasi_static.cpp
   src/summary.cpp
   src/sweep.cpp)
 target_include_directories(psm_solver PUBLIC ${PROJECT_SOURCE_DIR})
@@ -27,7 +33,9 @@ add_executable(psm_solver_tests
   tests/test_patch.cpp
   tests/test_static.cpp
   tests/test_explicit.cpp
-  tests/test_acceptance.cpp)
+  tests/test_acceptance.cpp
+  tests/test_failure_criteria.cpp
+  tests/test_failure_model.cpp)
 target_link_libraries(psm_solver_tests PRIVATE psm_solver GTest::gtest_main)
 target_compile_definitions(psm_solver_tests PRIVATE PSM_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
 gtest_discover_tests(psm_solver_tests PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)

@@ -1,5 +1,6 @@
 #include "solver/src/calibration.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace psm::spring {
@@ -14,6 +15,9 @@ const std::vector<CalibrationInfo>& calibration_registry() {
       {Calibration::paper_fit8, "paper-fit8",
        "the paper's 8 coefficients per triangle, best fit: rotation-free, bulk and coupling "
        "exact, the rest least squares"},
+      {Calibration::dem, "dem",
+       "conventional particle DEM: normal and tangential springs per edge only (Griffiths and "
+       "Mustoe lattice formula, dual-area scaled), no Poisson's or pure-shear springs"},
   };
   return registry;
 }
@@ -49,6 +53,7 @@ TriangleSprings calibrate(Calibration c, const Corners& x, const Elasticity& d, 
   case Calibration::exact: return calibrate_exact(x, d, t);
   case Calibration::paper: return calibrate_paper(x, d, t);
   case Calibration::paper_fit8: return calibrate_paper_fit8(x, d, t);
+  case Calibration::dem: return calibrate_dem(x, d, t);
   }
   return calibrate_exact(x, d, t);
 }
@@ -87,6 +92,30 @@ TriangleSprings calibrate_paper(const Corners& x, const Elasticity& d, double t)
     p.kp = t * d.d12 / 6.0;          // Eq. 16 (printed as K_3s): K_p = nu E t / (6 (1 - nu^2))
     p.ksh = t * d.d33 / 6.0;         // Eq. 16: K_s = E t / (12 (1 + nu))
     ts.pair[i] = p;
+  }
+  return ts;
+}
+
+double dual_share(const Corners& x, int i) {
+  const mesh::Point& a = x[i];
+  const mesh::Point& b = x[(i + 1) % 3];
+  const double cx = (x[0].x + x[1].x + x[2].x) / 3.0, cy = (x[0].y + x[1].y + x[2].y) / 3.0;
+  return std::hypot(0.5 * (a.x + b.x) - cx, 0.5 * (a.y + b.y) - cy);
+}
+
+TriangleSprings calibrate_dem(const Corners& x, const Elasticity& d, double t) {
+  const double nu2 = d.d12 / d.d11;           // plane-stress form of D (Eq. 17 for plane strain)
+  const double e2 = d.d11 * (1.0 - nu2 * nu2);
+  const double kn_unit = e2 * t / (1.0 - nu2);  // Griffiths-Mustoe kn * sqrt(3)
+  const double ks_unit = std::max(0.0, e2 * t * (1.0 - 3.0 * nu2) / ((1.0 + nu2) * (1.0 - nu2)));
+  TriangleSprings ts;
+  for (int i = 0; i < 3; ++i) {
+    SpringPair p = pair_geometry(x, i);
+    const double d_i = std::hypot(x[(i + 1) % 3].x - x[i].x, x[(i + 1) % 3].y - x[i].y);
+    const double ratio = dual_share(x, i) / d_i;
+    p.kn = kn_unit * ratio;  // Griffiths-Mustoe normal spring, dual-area scaled
+    p.ks = ks_unit * ratio;  // Griffiths-Mustoe tangential spring, dual-area scaled
+    ts.pair[i] = p;          // kp = ksh = 0: no unconventional springs
   }
   return ts;
 }

@@ -62,6 +62,7 @@ CentralDifference::StepStats CentralDifference::step() {
   const double* m = m_.data();
   const char* fixed = fixed_.data();
   double* fm = f_.data();
+  const double* pv = (pv_.empty() || paused_) ? nullptr : pv_.data();
   // One parallel region a step: the update (which also clears f) and the force evaluation.
 #pragma omp parallel if (op_.use_threads())
   {
@@ -69,7 +70,10 @@ CentralDifference::StepStats CentralDifference::step() {
     for (int i = 0; i < n; ++i) {
       const double force = fe[i] - fm[i];
       fm[i] = 0.0;
-      if (fixed[i]) continue;
+      if (fixed[i]) {
+        if (pv) u[i] += dt * pv[i];  // displacement control
+        continue;
+      }
       unbalanced2 += force * force;
       const double v_old = v[i];
       double v_new;

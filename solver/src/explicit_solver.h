@@ -77,6 +77,11 @@ public:
     double kinetic_shadow = 0.0;  ///< 1/2 v(n-1/2).M v(n+1/2)
   };
   StepStats step();
+  /// Displacement control: prescribed dof i moves by dt * v_dof[i] each step (v_dof has n_dofs
+  /// entries, zero on the free dofs; empty: prescribed dofs keep their values).
+  void set_prescribed_velocities(std::vector<double> v_dof) { pv_ = std::move(v_dof); }
+  /// Holds the prescribed dofs where they are (true) or moves them on (false).
+  void pause_loading(bool paused) { paused_ = paused; }
   /// Viscous damping: c = 2 xi omega with omega^2 = u.K u / u.M u (Underwood).
   void update_viscous_coefficient(double fallback_omega);
   const std::vector<double>& u() const { return u_; }
@@ -95,6 +100,8 @@ private:
   double dt_;
   double c_viscous_ = 0.0;
   std::vector<double> u_, v_, f_;
+  std::vector<double> pv_;
+  bool paused_ = false;
 };
 
 /// u0, v0: initial displacement and velocity (empty = zero); prescribed dofs are set to their

@@ -60,26 +60,45 @@ void CaseRun::setup_system() {
 }
 
 void CaseRun::assemble_system() {
-  if (spec_.model.features != "elastic")
-    throw cases::CaseError(spec_.file, "model.features", spec_.model.features,
-                           "not supported by the particle-spring solver yet (valid now: elastic)");
-  for (double v : constraints_.velocities)
-    if (v != 0.0)
-      throw cases::CaseError(spec_.file, "boundary_conditions", "vx/vy",
-                             "displacement control is not supported by the elastic solver yet "
-                             "(valid now: ux, uy)");
+  bool controlled = false;
+  for (double v : constraints_.velocities) controlled = controlled || v != 0.0;
   const std::optional<Calibration> cal = find_calibration(spec_.model.calibration);
   if (!cal) throw std::logic_error("calibration not validated by the loader");
-  model_ = std::make_unique<SpringModel>(mesh_, spec_.material, spec_.geometry.thickness,
-                                         StiffnessSource{false, *cal},
-                                         parse_force_kernel(spec_.solver.force_kernel));
+  const ForceKernel kernel = parse_force_kernel(spec_.solver.force_kernel);
   summary_.set("calibration", spec_.model.calibration);
+  if (spec_.model.features == "failure" || controlled) {
+    if (!controlled)
+      throw cases::CaseError(spec_.file, "boundary_conditions", "",
+                             "model.features = failure needs displacement control: a boundary "
+                             "condition with vx or vy (and loading.duration > 0)");
+    FailureSettings fs;
+    fs.enabled = spec_.model.features == "failure";
+    fs.criterion = parse_criterion(spec_.model.criterion);
+    fs.particle_stress = parse_particle_stress(spec_.model.particle_stress);
+    fs.strength = make_strength(spec_.material);
+    failure_ = std::make_unique<FailureModel>(mesh_, spec_.material, spec_.geometry.thickness,
+                                              StiffnessSource{false, *cal}, kernel, fs);
+    summary_.set("force_kernel", std::string(name_of(failure_->elastic().kernel())));
+    summary_.set("criterion", fs.enabled ? spec_.model.criterion : std::string("none (elastic)"));
+    if (fs.enabled && fs.criterion == Criterion::particle_stress)
+      summary_.set("particle_stress", spec_.model.particle_stress);
+    summary_.set("n_edges", static_cast<long>(failure_->n_edges()));
+    summary_.set("n_indefinite_triangles",
+                 static_cast<long>(failure_->elastic().n_indefinite_triangles()));
+    return;
+  }
+  model_ = std::make_unique<SpringModel>(mesh_, spec_.material, spec_.geometry.thickness,
+                                         StiffnessSource{false, *cal}, kernel);
   summary_.set("force_kernel", std::string(name_of(model_->kernel())));
   summary_.set("criterion", std::string("none (elastic)"));
   summary_.set("n_indefinite_triangles", static_cast<long>(model_->n_indefinite_triangles()));
 }
 
 void CaseRun::solve() {
+  if (failure_) {
+    solve_quasi_static();
+    return;
+  }
   // Model only what the scene needs: an elastic scene is solved statically unless the case asks
   // for the explicit solver.
   const bool use_explicit = spec_.solver.method == "explicit";
@@ -157,6 +176,10 @@ void CaseRun::output_results() {
   if (out_dir_.empty()) return;
   std::filesystem::create_directories(out_dir_);
   io::write_file_atomic(out_dir_ + "/params.yaml", spec_.effective_yaml);
+  if (failure_) {
+    output_failure_results();
+    return;
+  }
   if (spec_.outputs.fields) {
     io::AtomicFile csv(out_dir_ + "/field.csv");
     csv.stream() << "particle,x,y,ux,uy" << (u_cst_.empty() ? "" : ",ux_cst,uy_cst") << "\n";
@@ -181,6 +204,7 @@ void CaseRun::output_results() {
 
 void CaseRun::run() {
   const auto t0 = std::chrono::steady_clock::now();
+  if (spec_.solver.threads > 0) omp_set_num_threads(spec_.solver.threads);
   setup_system();
   summary_.set("setup_seconds", seconds_since(t0));
   const auto t1 = std::chrono::steady_clock::now();

@@ -8,6 +8,8 @@
 #include "common/case/case_spec.h"
 #include "common/case/scene.h"
 #include "common/mesh/mesh.h"
+#include "solver/src/failure_model.h"
+#include "solver/src/quasi_static.h"
 #include "solver/src/spring_model.h"
 #include "solver/src/summary.h"
 
@@ -30,7 +32,10 @@ public:
   const Summary& summary() const { return summary_; }
   const mesh::Mesh& mesh() const { return mesh_; }
   const std::vector<double>& displacement() const { return u_; }
-  const SpringModel& model() const { return *model_; }
+  const SpringModel& model() const { return failure_ ? failure_->elastic() : *model_; }
+  /// The failure model of a displacement-controlled or failure scene (null otherwise).
+  const FailureModel* failure_model() const { return failure_.get(); }
+  const QuasiStaticResult& quasi_static() const { return qs_; }
 
 private:
   cases::CaseSpec spec_;
@@ -40,6 +45,10 @@ private:
   cases::Constraints constraints_;
   std::vector<double> f_ext_;
   std::unique_ptr<SpringModel> model_;
+  std::unique_ptr<FailureModel> failure_;  ///< failure or displacement-controlled scenes
+  QuasiStaticResult qs_;
+  void solve_quasi_static();
+  void output_failure_results();
   std::vector<double> u_;
   std::vector<double> u_cst_;  ///< CST oracle on the same mesh (cst_comparison)
   Summary summary_;

@@ -227,6 +227,12 @@ Matrix6 SpringModel::element_stiffness(int t) const {
   return k;
 }
 
+void SpringModel::deactivate_triangle(int t) {
+  std::fill_n(&packed_[21 * static_cast<size_t>(t)], 21, 0.0);
+  if (!gradient_.empty()) gradient_[7 * static_cast<size_t>(t) + 6] = 0.0;  // t A = 0
+  springs_[t] = TriangleSprings{};
+}
+
 Eigen::SparseMatrix<double> SpringModel::assemble_stiffness() const {
   std::vector<Eigen::Triplet<double>> triplets;
   triplets.reserve(36 * static_cast<size_t>(n_triangles()));

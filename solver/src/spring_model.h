@@ -81,6 +81,12 @@ public:
   int n_indefinite_triangles() const { return n_indefinite_; }
   int n_colors() const { return static_cast<int>(color_chunks_.size()); }
 
+  /// Takes triangle t out of the fast elastic path (its data is zeroed: no branch is added to the
+  /// kernels, so the elastic scene runs exactly as before). The failure model carries what is left
+  /// of a damaged triangle in its own list.
+  void deactivate_triangle(int t);
+  const Elasticity& elasticity() const { return elasticity_; }
+
   /// Global stiffness K (n_dofs x n_dofs), compressed.
   Eigen::SparseMatrix<double> assemble_stiffness() const;
 

@@ -1,0 +1,73 @@
+#pragma once
+// Failure criteria of a particle pair (paper section 2.4) and the Coulomb law of a broken pair
+// (Eq. 33), as pure functions of the pair's forces or stresses, so that each can be tested alone.
+// Inside the code stresses and normal forces are tension-positive; each criterion converts where
+// the paper's printed form reads compression-positive quantities (Eq. 18, 28, 31).
+#include "common/case/case_spec.h"
+
+#include <Eigen/Dense>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace psm::spring {
+
+enum class Criterion {
+  conventional,   ///< Eq. 18 on the conventional spring forces, contact area A_c
+  particle_stress ///< Eq. 28-32: the mean stress of the pair's two particles
+};
+Criterion parse_criterion(const std::string& name); ///< throws std::invalid_argument
+
+enum class FailureMode { none, tension, shear };
+std::string_view name_of(FailureMode m);
+
+/// Strength parameters (SI; angles in radians).
+struct Strength {
+  double tensile_strength = 0.0; ///< sigma_t [Pa]
+  double cohesion = 0.0;         ///< c [Pa]
+  double friction = 0.0;         ///< phi, static / internal friction [rad]
+  double sliding_friction = 0.0; ///< psi, sliding after failure (Eq. 33) [rad]
+  double g_ft = 0.0;             ///< tensile fracture energy [J/m^2]; 0: strength only
+  double g_fc = 0.0;             ///< shear fracture energy [J/m^2]; 0: strength only
+  double youngs_modulus = 0.0;   ///< E for the strains of Eq. 32 (3D constants)
+  double poissons_ratio = 0.0;   ///< nu
+  bool plane_strain = true;      ///< sigma_zz = nu (sigma_xx + sigma_yy), else 0
+};
+Strength make_strength(const cases::Material& m);
+
+/// Eq. 18 with tension-positive normal force fn [N] and tangential force fs [N] of the pair:
+/// tension when fn >= sigma_t A_c, shear when |fs| >= (-fn) tan(phi) + c A_c (tension first).
+/// A_c [m^2] is the pair's equivalent contact area (the barycentric dual edge length times t).
+FailureMode conventional_criterion(double fn, double fs, double contact_area, const Strength& s);
+
+/// Principal stresses sigma_1 >= sigma_2 >= sigma_3 of the plane stress (sxx, syy, sxy) together
+/// with sigma_zz of the plane state (tension positive).
+Eigen::Vector3d principal_stresses(double sxx, double syy, double sxy, const Strength& s);
+
+/// Eq. 30-32 on the pair's stress (Eq. 29: the mean of its two particles'), d the distance of the
+/// two particles [m]. Tension (Eq. 30) is checked first, then shear (Eq. 31, Mohr-Coulomb, read
+/// with sigma_3 the most compressive principal stress). An energy condition with G = 0 is left
+/// out (pure strength criterion, the paper's examples).
+FailureMode particle_stress_criterion(const Eigen::Ref<const Eigen::Vector3d>& principal,
+                                      double distance, const Strength& s);
+
+/// The state of a broken pair under Eq. 33.
+struct CoulombState {
+  double fs = 0.0;       ///< tangential force [N] (restoring sense: opposes +ds)
+  double ds_last = 0.0;  ///< tangential relative displacement at the last update [m]
+  bool has_slid = false; ///< after the first slip the cap is fn tan(psi) for good
+};
+struct CoulombForces {
+  double fn = 0.0; ///< compressive normal force >= 0 [N]
+  double fs = 0.0; ///< tangential force [N]
+  bool sliding = false;
+};
+/// Eq. 33 for a broken pair of normal and tangential stiffness kn, ks [N/m]: dn is the normal
+/// relative displacement (opening positive), ds the tangential one. No tension: an open pair
+/// (dn >= 0) carries nothing and forgets its shear. Closed: fn = -kn dn, a trial fs + ks (ds -
+/// ds_last) (Eq. 19); it sticks below fn tan(phi) (tan(psi) once it has slid) and otherwise slides
+/// with |fs| = fn tan(psi). Updates `state`.
+CoulombForces coulomb_update(double dn, double ds, double kn, double ks, const Strength& s,
+                             CoulombState& state);
+
+} // namespace psm::spring

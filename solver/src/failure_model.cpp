@@ -1,0 +1,258 @@
+#include "solver/src/failure_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace psm::spring {
+
+ParticleStressKind parse_particle_stress(const std::string& name) {
+  if (name == "cst-average") return ParticleStressKind::cst_average;
+  if (name == "eq28") return ParticleStressKind::eq28;
+  throw std::invalid_argument("unknown particle stress '" + name + "' (valid: cst-average, eq28)");
+}
+
+namespace {
+std::uint64_t edge_key(int p, int q) {
+  const std::uint64_t lo = static_cast<std::uint32_t>(std::min(p, q));
+  const std::uint64_t hi = static_cast<std::uint32_t>(std::max(p, q));
+  return (hi << 32) | lo;
+}
+} // namespace
+
+FailureModel::FailureModel(const mesh::Mesh& mesh, const cases::Material& material,
+                           double thickness, StiffnessSource source, ForceKernel kernel,
+                           FailureSettings settings)
+    : elastic_(mesh, material, thickness, source, kernel), settings_(settings), x0_(mesh.points),
+      triangles_(mesh.triangles), thickness_(thickness) {
+  const int n_tri = static_cast<int>(triangles_.size());
+  const int n_pts = mesh.n_points();
+  springs0_.resize(n_tri);
+  geometry_.resize(7 * static_cast<size_t>(n_tri));
+  triangle_edges_.resize(n_tri);
+  volume_.assign(n_pts, 0.0);
+  radius_.assign(n_pts, INFINITY);
+  for (int t = 0; t < n_tri; ++t) {
+    springs0_[t] = elastic_.springs(t);
+    const std::array<int, 3>& tri = triangles_[t];
+    const Corners x = {x0_[tri[0]], x0_[tri[1]], x0_[tri[2]]};
+    const double two_a =
+        (x[1].x - x[0].x) * (x[2].y - x[0].y) - (x[2].x - x[0].x) * (x[1].y - x[0].y);
+    double* g = &geometry_[7 * static_cast<size_t>(t)];
+    for (int i = 0; i < 3; ++i) {
+      const mesh::Point& p = x[(i + 1) % 3];
+      const mesh::Point& q = x[(i + 2) % 3];
+      g[i] = (p.y - q.y) / two_a;     // dN_i/dx
+      g[3 + i] = (q.x - p.x) / two_a; // dN_i/dy
+    }
+    g[6] = 0.5 * std::abs(two_a);
+    for (int c = 0; c < 3; ++c)
+      volume_[tri[c]] += thickness * g[6] / 3.0;
+    for (int i = 0; i < 3; ++i) {
+      const int a = tri[i], b = tri[(i + 1) % 3];
+      const auto [it, inserted] = edge_of_.try_emplace(edge_key(a, b), n_edges());
+      if (inserted) {
+        Edge e;
+        e.a = std::min(a, b), e.b = std::max(a, b);
+        const double dx = x0_[e.b].x - x0_[e.a].x, dy = x0_[e.b].y - x0_[e.a].y;
+        e.length = std::hypot(dx, dy);
+        e.ex = dx / e.length, e.ey = dy / e.length;
+        e.tri[0] = t, e.pair[0] = i;
+        edges_.push_back(e);
+      } else {
+        Edge& e = edges_[it->second];
+        if (e.tri[1] >= 0) throw std::invalid_argument("mesh edge used by more than two triangles");
+        e.tri[1] = t, e.pair[1] = i;
+      }
+      Edge& e = edges_[it->second];
+      e.contact_area += thickness * dual_share(x, i); // A_c = t * barycentric dual length
+      triangle_edges_[t][i] = it->second;
+    }
+  }
+  cst_exact_ = source.cst_oracle || source.calibration == Calibration::exact;
+  pair_index_.assign(edges_.size(), -1);
+  broken_.assign(edges_.size(), 0);
+  mode_.assign(edges_.size(), FailureMode::none);
+  damaged_index_.assign(n_tri, -1);
+  intact_edges_.assign(n_pts, 0);
+  for (const Edge& e : edges_) {
+    ++intact_edges_[e.a], ++intact_edges_[e.b];
+    radius_[e.a] = std::min(radius_[e.a], 0.5 * e.length);
+    radius_[e.b] = std::min(radius_[e.b], 0.5 * e.length);
+  }
+  const Elasticity& d = elastic_.elasticity();
+  contacts_.set_parameters({d.d11 * thickness / std::sqrt(3.0), d.d33 * thickness / std::sqrt(3.0),
+                            std::tan(settings_.strength.sliding_friction)});
+  contacts_.set_exclusion([this](int p, int q) { return find_edge(p, q) >= 0; });
+}
+
+int FailureModel::find_edge(int p, int q) const {
+  const auto it = edge_of_.find(edge_key(p, q));
+  return it == edge_of_.end() ? -1 : it->second;
+}
+
+TriangleSprings FailureModel::current_springs(int t) const {
+  if (!is_damaged(t)) return springs0_[t];
+  TriangleSprings s = springs0_[t];
+  for (int i = 0; i < 3; ++i) {
+    SpringPair& p = s.pair[i];
+    p.kp = p.ksh = 0.0; // Fig. 7: the unconventional springs are removed
+    if (broken_[triangle_edges_[t][i]]) {
+      p.kn = p.ks = 0.0; // the broken pair follows Eq. 33 instead
+    } else {
+      p.kn = std::max(p.kn, 0.0);
+      p.ks = std::max(p.ks, 0.0);
+    }
+  }
+  return s;
+}
+
+void FailureModel::break_edge(int e, FailureMode mode) {
+  if (broken_[e]) return; // never heals, never breaks twice
+  broken_[e] = 1;
+  mode_[e] = mode;
+  ++n_broken_;
+  const Edge& ed = edges_[e];
+  const Elasticity& d = elastic_.elasticity();
+  pair_index_[e] = static_cast<int>(pairs_.size());
+  pairs_.push_back(
+      {e, d.d11 * ed.contact_area / ed.length, d.d33 * ed.contact_area / ed.length, {}});
+  for (int k = 0; k < 2; ++k) {
+    const int t = ed.tri[k];
+    if (t < 0) continue;
+    if (damaged_index_[t] < 0) {
+      elastic_.deactivate_triangle(t); // leaves the fast elastic path
+      damaged_index_[t] = static_cast<int>(damaged_.size());
+      damaged_.push_back({t, Matrix6::Zero()});
+    }
+    damaged_[damaged_index_[t]].k = stiffness(current_springs(t)); // recomputed element data
+  }
+  for (int p : {ed.a, ed.b})
+    if (--intact_edges_[p] == 0) contacts_.add_particle(p, radius_[p]);
+}
+
+void FailureModel::add_failure_forces(const double* u, double* f) const {
+  for (const Damaged& dm : damaged_) {
+    const std::array<int, 3>& tri = triangles_[dm.triangle];
+    Vector6 ue;
+    for (int c = 0; c < 3; ++c)
+      ue[2 * c] = u[2 * tri[c]], ue[2 * c + 1] = u[2 * tri[c] + 1];
+    const Vector6 fe = dm.k * ue;
+    for (int c = 0; c < 3; ++c)
+      f[2 * tri[c]] += fe[2 * c], f[2 * tri[c] + 1] += fe[2 * c + 1];
+  }
+  for (BrokenPair& bp : pairs_) {
+    const Edge& e = edges_[bp.edge];
+    const double dux = u[2 * e.b] - u[2 * e.a], duy = u[2 * e.b + 1] - u[2 * e.a + 1];
+    const double dn = dux * e.ex + duy * e.ey, ds = -dux * e.ey + duy * e.ex;
+    const CoulombForces c = coulomb_update(dn, ds, bp.kn, bp.ks, settings_.strength, bp.state);
+    // Restoring force on b: fn e - fs t with t = (-ey, ex); f = dPi/du is its negative.
+    const double rx = c.fn * e.ex + c.fs * e.ey, ry = c.fn * e.ey - c.fs * e.ex;
+    f[2 * e.b] -= rx, f[2 * e.b + 1] -= ry;
+    f[2 * e.a] += rx, f[2 * e.a + 1] += ry;
+  }
+  if (contacts_.n_particles() > 1) contacts_.add_forces(x0_, u, f);
+}
+
+void FailureModel::add_internal_forces_team(const double* u, double* f) const {
+  elastic_.add_internal_forces_team(u, f); // ends with the implicit barrier of its last loop
+  if (damaged_.empty() && pairs_.empty()) return;
+#pragma omp single
+  add_failure_forces(u, f); // serial, fixed order: bitwise the same for any thread count
+}
+
+void FailureModel::internal_forces(const double* u, double* f) const {
+  const int n_dof = n_dofs();
+#pragma omp parallel if (use_threads())
+  {
+#pragma omp for schedule(static)
+    for (int i = 0; i < n_dof; ++i)
+      f[i] = 0.0;
+    add_internal_forces_team(u, f);
+  }
+}
+
+double FailureModel::strain_energy(const double* u) const {
+  std::vector<double> f(n_dofs());
+  internal_forces(u, f.data());
+  double e = 0.0;
+  for (int i = 0; i < n_dofs(); ++i)
+    e += u[i] * f[i];
+  return 0.5 * e;
+}
+
+void FailureModel::conventional_forces(int e, const double* u, double& fn, double& fs) const {
+  const Edge& ed = edges_[e];
+  fn = fs = 0.0;
+  for (int k = 0; k < 2; ++k) {
+    const int t = ed.tri[k];
+    if (t < 0) continue;
+    const int i = ed.pair[k];
+    const std::array<int, 3>& tri = triangles_[t];
+    const int a = tri[i], b = tri[(i + 1) % 3];
+    const SpringPair& p0 = springs0_[t].pair[i];
+    const double kn = is_damaged(t) ? std::max(p0.kn, 0.0) : p0.kn;
+    const double ks = is_damaged(t) ? std::max(p0.ks, 0.0) : p0.ks;
+    const double dux = u[2 * b] - u[2 * a], duy = u[2 * b + 1] - u[2 * a + 1];
+    fn += kn * (dux * p0.ex + duy * p0.ey); // conventional normal spring, tension positive
+    fs += ks * (dux * p0.nx + duy * p0.ny); // conventional tangential spring
+  }
+}
+
+int FailureModel::update_failure(const double* u) {
+  if (!settings_.enabled) return 0;
+  const Strength& st = settings_.strength;
+  std::vector<std::pair<int, FailureMode>> failing;
+  if (settings_.criterion == Criterion::particle_stress) {
+    std::vector<double> s;
+    particle_stresses(u, s);
+    for (int e = 0; e < n_edges(); ++e) {
+      if (broken_[e]) continue;
+      const Edge& ed = edges_[e];
+      const double sxx = 0.5 * (s[3 * ed.a] + s[3 * ed.b]); // Eq. 29
+      const double syy = 0.5 * (s[3 * ed.a + 1] + s[3 * ed.b + 1]);
+      const double sxy = 0.5 * (s[3 * ed.a + 2] + s[3 * ed.b + 2]);
+      const FailureMode m =
+          particle_stress_criterion(principal_stresses(sxx, syy, sxy, st), ed.length, st);
+      if (m != FailureMode::none) failing.emplace_back(e, m);
+    }
+  } else {
+    for (int e = 0; e < n_edges(); ++e) {
+      if (broken_[e]) continue;
+      double fn, fs;
+      conventional_forces(e, u, fn, fs);
+      const FailureMode m = conventional_criterion(fn, fs, edges_[e].contact_area, st);
+      if (m != FailureMode::none) failing.emplace_back(e, m);
+    }
+  }
+  for (const auto& [e, m] : failing)
+    break_edge(e, m);
+  return static_cast<int>(failing.size());
+}
+
+std::vector<double> FailureModel::particle_damage() const {
+  std::vector<double> total(x0_.size(), 0.0), broken(x0_.size(), 0.0);
+  for (int e = 0; e < n_edges(); ++e) {
+    const Edge& ed = edges_[e];
+    total[ed.a] += 1.0, total[ed.b] += 1.0;
+    if (broken_[e]) broken[ed.a] += 1.0, broken[ed.b] += 1.0;
+  }
+  for (size_t p = 0; p < total.size(); ++p)
+    broken[p] = total[p] > 0 ? broken[p] / total[p] : 0.0;
+  return broken;
+}
+
+std::vector<double> FailureModel::equivalent_shear_strain(const double* u) const {
+  std::vector<double> sum(x0_.size(), 0.0), count(x0_.size(), 0.0);
+  for (const Edge& e : edges_) {
+    const double dux = u[2 * e.b] - u[2 * e.a], duy = u[2 * e.b + 1] - u[2 * e.a + 1];
+    const double us = std::abs(-dux * e.ey + duy * e.ex);         // shear displacement of the pair
+    sum[e.a] += us / radius_[e.a], sum[e.b] += us / radius_[e.b]; // Eq. 36
+    count[e.a] += 1.0, count[e.b] += 1.0;
+  }
+  for (size_t p = 0; p < sum.size(); ++p)
+    sum[p] = count[p] > 0 ? sum[p] / count[p] : 0.0; // Eq. 36
+  return sum;
+}
+
+} // namespace psm::spring

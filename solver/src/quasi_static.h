@@ -1,0 +1,68 @@
+#pragma once
+// Quasi-static displacement control with the explicit solver: the prescribed dofs move at their
+// constant velocities (Constraints::velocities, u = v t), the motion is damped, failure is checked
+// after every step (FailureModel::update_failure), and the force on the curve side is recorded
+// against its displacement. The run stops at the loading duration or once the force fell below
+// a fraction of its peak after failure began.
+#include "common/case/scene.h"
+#include "solver/src/explicit_solver.h"
+#include "solver/src/failure_model.h"
+
+#include <vector>
+
+namespace psm::spring {
+
+struct QuasiStaticOptions {
+  Damping damping = Damping::local;
+  double damping_coefficient = 0.7;
+  double time_step = 0.0; ///< 0: safety * critical step (/ sqrt(1 + alpha) with local damping)
+  double time_step_safety = 0.9;
+  long max_steps = 2000000;
+  long check_interval = 100; ///< stability guard interval
+  double growth_limit = 100.0;
+  double duration = 0.0;        ///< [s]
+  double stop_after_drop = 0.0; ///< 0: run the whole duration
+  long curve_points = 200;
+  /// > 0: after a step in which springs broke, the prescribed dofs stay where they are until the
+  /// unbalanced-force ratio |f_ext - f| / max(|f_ext|, |f|) over the free dofs is below this value
+  /// (the crack runs at fixed displacement, so the peak does not depend on the loading rate).
+  double hold_tolerance = 0.0;
+  long max_hold_steps = 200000; ///< a hold ends after this many steps at the latest
+  std::vector<int> curve_dofs;  ///< the side's dofs in the curve's direction
+};
+
+struct CurvePoint {
+  double time = 0.0;
+  double displacement = 0.0; ///< mean displacement of the curve dofs, loading direction positive
+  double force = 0.0;        ///< sum of the internal forces on the curve dofs, same sign
+  long broken = 0;
+};
+
+struct QuasiStaticResult {
+  std::vector<double> u;
+  std::vector<CurvePoint> curve;
+  double peak_force = 0.0;
+  double peak_displacement = 0.0;
+  double stiffness = 0.0; ///< initial slope: least squares over 10-50 % of the peak [N/m]
+  long steps = 0;
+  double time_step = 0.0;
+  double critical_time_step = 0.0;
+  double seconds = 0.0;
+  bool stopped_after_drop = false;
+  double boundary_work = 0.0; ///< work done by the prescribed displacements [J]
+  long hold_steps = 0;        ///< steps with the loading paused (hold_tolerance)
+};
+
+/// Loading time: the prescribed dofs move only on steps that are not held, so `duration` is the
+/// loading time (u = v t, t the time moved), not the simulated time.
+/// Throws StabilityError (energy beyond growth_limit x (initial + boundary + load work), or a
+/// non-finite value) and std::invalid_argument (bad options).
+QuasiStaticResult run_quasi_static(FailureModel& model, const cases::Constraints& constraints,
+                                   const std::vector<double>& f_ext,
+                                   const QuasiStaticOptions& options);
+
+/// Least-squares slope of force on displacement over the points up to the peak whose force lies
+/// in [lo, hi] x peak (the initial elastic stiffness); 0 with fewer than 2 such points.
+double initial_stiffness(const std::vector<CurvePoint>& curve, double lo = 0.1, double hi = 0.5);
+
+} // namespace psm::spring

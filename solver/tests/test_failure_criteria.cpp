@@ -1,0 +1,142 @@
+// Failure criteria (Eq. 18, 30-32), the Coulomb law of a broken pair (Eq. 33) and contact, each
+// on the smallest system that shows it.
+#include "solver/src/contact.h"
+#include "solver/src/failure_criteria.h"
+
+#include <cmath>
+#include <gtest/gtest.h>
+#include <numbers>
+
+namespace psm::spring {
+namespace {
+
+Strength rock() {
+  cases::Material m; // rock-38 with the cases.md strengths
+  m.tensile_strength = 3e6;
+  m.cohesion = 3e6;
+  m.friction_angle = 30.0;
+  m.sliding_friction_angle = 20.0;
+  return make_strength(m);
+}
+
+// Requirement: the conventional criterion (Eq. 18) shall break a spring in tension at
+// fn = sigma_t A_c and not at fn = (1 - 1e-9) sigma_t A_c; in shear at |fs| = c A_c - fn tan(phi)
+// and not 1e-9 (relative) below it.
+TEST(FailureCriteria, ConventionalBreaksAtItsThresholdAndNotBelow) {
+  const Strength s = rock();
+  const double ac = 2e-3;
+  EXPECT_EQ(conventional_criterion(s.tensile_strength * ac, 0.0, ac, s), FailureMode::tension);
+  EXPECT_EQ(conventional_criterion((1 - 1e-9) * s.tensile_strength * ac, 0.0, ac, s),
+            FailureMode::none);
+  const double fn = -4e3; // compression
+  const double limit = s.cohesion * ac - fn * std::tan(s.friction);
+  EXPECT_EQ(conventional_criterion(fn, limit, ac, s), FailureMode::shear);
+  EXPECT_EQ(conventional_criterion(fn, -limit, ac, s), FailureMode::shear);
+  EXPECT_EQ(conventional_criterion(fn, (1 - 1e-9) * limit, ac, s), FailureMode::none);
+}
+
+// Requirement: principal stresses shall be ordered sigma_1 >= sigma_2 >= sigma_3 with sigma_zz =
+// nu (sxx + syy) in plane strain and 0 in plane stress (exact to 1e-9 Pa on a 1 MPa state).
+TEST(FailureCriteria, PrincipalStressesIncludeTheOutOfPlaneStress) {
+  Strength s = rock();
+  const Eigen::Vector3d p = principal_stresses(-1e6, -1e6, 0.0, s);
+  EXPECT_NEAR(p[0], -0.46e6, 1e-9); // sigma_zz = 0.23 (-2 MPa)
+  EXPECT_NEAR(p[2], -1e6, 1e-9);
+  s.plane_strain = false;
+  const Eigen::Vector3d q = principal_stresses(2e6, 0.0, 1e6, s);
+  EXPECT_NEAR(q[0], 1e6 + std::sqrt(2.0) * 1e6, 1e-9);
+  EXPECT_NEAR(q[1], 0.0, 1e-9);
+  EXPECT_NEAR(q[2], 1e6 - std::sqrt(2.0) * 1e6, 1e-9);
+}
+
+// Requirement: the particle-stress criterion shall give tension (Eq. 30) for sigma_1 = (1 + 1e-9)
+// sigma_t and nothing for (1 - 1e-9) sigma_t; shear (Eq. 31) in uniaxial compression above
+// 2 c tan(45 + phi/2) = 10.392 MPa and nothing 1e-9 (relative) below it.
+TEST(FailureCriteria, ParticleStressBreaksAtItsThresholdAndNotBelow) {
+  const Strength s = rock();
+  const double st = s.tensile_strength;
+  EXPECT_EQ(particle_stress_criterion(Eigen::Vector3d((1 + 1e-9) * st, 0, 0), 1e-3, s),
+            FailureMode::tension);
+  EXPECT_EQ(particle_stress_criterion(Eigen::Vector3d((1 - 1e-9) * st, 0, 0), 1e-3, s),
+            FailureMode::none);
+  const double k = std::tan(std::numbers::pi / 4 + s.friction / 2);
+  const double ucs = 2 * s.cohesion * k;
+  EXPECT_NEAR(ucs, 10.392e6, 1e3);
+  EXPECT_EQ(particle_stress_criterion(Eigen::Vector3d(0, 0, -(1 + 1e-9) * ucs), 1e-3, s),
+            FailureMode::shear);
+  EXPECT_EQ(particle_stress_criterion(Eigen::Vector3d(0, 0, -(1 - 1e-9) * ucs), 1e-3, s),
+            FailureMode::none);
+}
+
+// Requirement: with G_ft > 0 a spring shall break in tension only when sigma_1 eps_1 d / 2 > G_ft
+// as well (Eq. 30, 32): not at 0.99 of the energy threshold, yes at 1.01.
+TEST(FailureCriteria, TensileEnergyConditionIsRequiredWhenSet) {
+  Strength s = rock();
+  s.cohesion = 1e9; // keep Mohr-Coulomb (Eq. 31) out of the way
+  const double sigma = 4e6, d = 1e-3;
+  const double eps1 = sigma / s.youngs_modulus; // uniaxial: Eq. 32
+  s.g_ft = 1.01 * sigma * eps1 * d / 2;
+  EXPECT_EQ(particle_stress_criterion(Eigen::Vector3d(sigma, 0, 0), d, s), FailureMode::none);
+  s.g_ft = 0.99 * sigma * eps1 * d / 2;
+  EXPECT_EQ(particle_stress_criterion(Eigen::Vector3d(sigma, 0, 0), d, s), FailureMode::tension);
+}
+
+// Requirement: a broken pair (Eq. 33) shall carry no force when open (no tension); stick with
+// fs = ks ds below fn tan(phi); slip at fn tan(phi) and then slide with |fs| = fn tan(psi), the
+// cap staying tan(psi) afterwards (exact to 1e-12 relative).
+TEST(FailureCriteria, CoulombLawOnTwoParticles) {
+  const Strength s = rock();
+  const double kn = 1e9, ks = 5e8;
+  CoulombState st;
+  CoulombForces f = coulomb_update(1e-6, 0.0, kn, ks, s, st); // open
+  EXPECT_EQ(f.fn, 0.0);
+  EXPECT_EQ(f.fs, 0.0);
+  const double dn = -1e-6; // closed: fn = 1000 N, tan(phi) cap 577.35 N, tan(psi) cap 363.97 N
+  f = coulomb_update(dn, 0.0, kn, ks, s, st);
+  EXPECT_NEAR(f.fn, 1000.0, 1e-9);
+  f = coulomb_update(dn, 1e-6, kn, ks, s, st); // trial 500 N < 577 N: stick
+  EXPECT_NEAR(f.fs, 500.0, 1e-9);
+  EXPECT_FALSE(f.sliding);
+  f = coulomb_update(dn, 1.2e-6, kn, ks, s, st); // trial 600 N >= 577 N: slip, cap tan(psi)
+  EXPECT_TRUE(f.sliding);
+  EXPECT_NEAR(f.fs, 1000.0 * std::tan(s.sliding_friction), 1e-9);
+  f = coulomb_update(dn, 1.1e-6, kn, ks, s, st); // back by 50 N: sticks again below tan(psi)
+  EXPECT_NEAR(f.fs, 1000.0 * std::tan(s.sliding_friction) - 50.0, 1e-9);
+  f = coulomb_update(dn, 1.3e-6, kn, ks, s, st); // forward: capped by tan(psi), not tan(phi)
+  EXPECT_NEAR(f.fs, 1000.0 * std::tan(s.sliding_friction), 1e-9);
+  f = coulomb_update(2e-7, 1.3e-6, kn, ks, s, st); // opens: nothing, no tension
+  EXPECT_EQ(f.fn, 0.0);
+  EXPECT_EQ(f.fs, 0.0);
+}
+
+// Requirement: linear momentum shall be conserved through an oblique frictional collision of two
+// free particles (|sum p(t) - sum p(0)| <= 1e-12 |p(0)|), and they shall separate afterwards.
+TEST(FailureCriteria, MomentumIsConservedThroughContact) {
+  ContactSet contacts({1e9, 5e8, std::tan(0.3)});
+  contacts.add_particle(0, 0.5e-3);
+  contacts.add_particle(1, 0.5e-3);
+  const std::vector<mesh::Point> x0 = {{0.0, 0.0}, {1.2e-3, 0.3e-3}};
+  const double m[2] = {2e-3, 3e-3};
+  std::vector<double> u(4, 0.0), v = {1.0, 0.2, -0.5, 0.0}, f(4, 0.0);
+  const double px0 = m[0] * v[0] + m[1] * v[2], py0 = m[0] * v[1] + m[1] * v[3];
+  const double dt = 1e-8;
+  bool touched = false;
+  for (int step = 0; step < 40000; ++step) {
+    std::fill(f.begin(), f.end(), 0.0);
+    contacts.add_forces(x0, u.data(), f.data());
+    touched = touched || contacts.n_contacts() > 0;
+    for (int i = 0; i < 4; ++i) {
+      v[i] -= dt * f[i] / m[i / 2];
+      u[i] += dt * v[i];
+    }
+  }
+  const double px = m[0] * v[0] + m[1] * v[2], py = m[0] * v[1] + m[1] * v[3];
+  EXPECT_TRUE(touched);
+  EXPECT_EQ(contacts.n_contacts(), 0);
+  EXPECT_NEAR(px, px0, 1e-12 * std::hypot(px0, py0));
+  EXPECT_NEAR(py, py0, 1e-12 * std::hypot(px0, py0));
+  EXPECT_GT(v[2] - v[0], 0.0); // separating along x
+}
+
+} // namespace
+} // namespace psm::spring
