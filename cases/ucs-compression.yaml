@@ -11,8 +11,11 @@
 #   rho = 2500 kg/m^3, E = 38 GPa, nu = 0.23, c = 3 MPa, phi = 30 deg, sigma_t = 1 MPa,
 #   G_ft = G_fc = 0 (the paper sets the fracture energies to 0 here).
 # assumed: the specimen size 50 mm x 100 mm and h = 1.4 mm, inferred from the node count.
-# assumed: the platen speed and the end displacement: 50 um over 1 s (end strain 5e-4, about
-#   twice the strain at the peak), in 100 increments for the FEM.
+# assumed: the platen speed and the end displacement: 20 mm/s for 2.5 ms, i.e. 50 um (end strain
+#   5e-4, about twice the FEM peak strain). The FEM is rate-independent (it only sees the end
+#   displacement, in loading.increments steps); the explicit particle-spring run is not: its
+#   peak still depends on the rate (measured: about 8 % lower at half the rate for psi = 15 deg;
+#   solver/README.md), so the particle-spring peaks are reported with their rate.
 # assumed: the FEM flow rule is associated (dilation angle = friction angle) and the plasticity
 #   is perfect (no softening): the cases.md reference is the strength, not the post-peak slope.
 #
@@ -66,9 +69,9 @@ model:
 boundary_conditions:
   - {on: bottom, uy: 0}        # lower platen (frictionless)
   - {on: bottom-left, ux: 0}   # removes the rigid translation
-  - {on: top, vy: -5.0e-5}     # upper platen [m/s]: 50 um over loading.duration
+  - {on: top, vy: -0.02}       # upper platen [m/s]: 50 um over loading.duration
 loading:
-  duration: 1.0
+  duration: 0.0025
   increments: 100
 outputs:
   fields: true

@@ -5,6 +5,8 @@
 
 #include "common/case/schema.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -69,24 +71,35 @@ void check_text(const std::string& text, const std::string& file) {
     if (c == '\n') ++line, column = 1;
     else ++column;
   }
-  // yaml-cpp 0.7 also hangs on a document whose first token is ',' (found by the fuzz target);
-  // YAML does not allow a plain scalar to start with it, so say so here.
-  std::istringstream lines(text);
-  bool at_start = true;
-  line = 0;
-  for (std::string l; std::getline(lines, l);) {
-    ++line;
-    if (l.rfind("---", 0) == 0) {
-      at_start = true;
-      continue;
+  // yaml-cpp 0.7 also hangs on a document whose first node, after any tag (!...) or anchor
+  // (&...), starts with ',' (found by the fuzz target); YAML does not allow a plain scalar to
+  // start with it, so say so here. Documents start at the top and after each "---".
+  std::vector<std::size_t> starts = {0};
+  for (std::size_t p = text.find("\n---"); p != std::string::npos; p = text.find("\n---", p + 1))
+    starts.push_back(p + 4);
+  if (text.rfind("---", 0) == 0) starts[0] = 3;
+  for (std::size_t p : starts) {
+    const auto skip_blank = [&]() {
+      while (p < text.size()) {
+        if (text[p] == ' ' || text[p] == '\t' || text[p] == '\r' || text[p] == '\n') ++p;
+        else if (text[p] == '#') p = std::min(text.find('\n', p), text.size());
+        else break;
+      }
+    };
+    skip_blank();
+    while (p < text.size() && (text[p] == '!' || text[p] == '&')) {  // node properties
+      while (p < text.size() && !std::isspace(static_cast<unsigned char>(text[p])) && text[p] != ',')
+        ++p;
+      skip_blank();
     }
-    const std::size_t first = l.find_first_not_of(" \t\r");
-    if (first == std::string::npos || l[first] == '#' || !at_start) continue;
-    at_start = false;
-    if (l[first] == ',')
+    if (p < text.size() && text[p] == ',') {
+      const std::size_t line_start = text.rfind('\n', p == 0 ? 0 : p - 1);
+      const std::size_t col = line_start == std::string::npos ? p + 1 : p - line_start;
+      const long n_line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(p), '\n');
       throw CaseError(file, "", "",
-                      "line " + std::to_string(line) + ", column " + std::to_string(first + 1) +
+                      "line " + std::to_string(n_line) + ", column " + std::to_string(col) +
                           ": a YAML document cannot start with ','");
+    }
   }
 }
 

@@ -881,7 +881,8 @@ TEST(CaseLoaderFile, ControlCharactersAreRejected) {
 // ','; the loader shall reject it with the line and column instead.
 TEST(CaseLoaderFile, DocumentStartingWithACommaIsRejected) {
   const Registries reg{{"exact"}, {"auto"}};
-  for (const std::string text : {", Fig. 13-16\n", "# comment\n\n  , x\n"}) {
+  for (const std::string text :
+       {", Fig. 13-16\n", "# comment\n\n  , x\n", "!, x", "!!str , x", "&a , x", "case: t\n---\n, x"}) {
     try {
       load_case_from_string(text, "cases/t.yaml", {}, reg);
       FAIL() << "no CaseError for " << text;
