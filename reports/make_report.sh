@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Writes the method-comparison report: runs the elastic studies with the particle-spring solver,
-# then tables (Markdown + CSV) and gnuplot figures (PNG + SVG) into REPORT_DIR/index.md.
+# Writes the method-comparison report: runs the elastic studies (particle-spring) and the failure
+# studies (particle-spring and FEM), then tables (Markdown + CSV) and gnuplot figures (PNG + SVG)
+# into REPORT_DIR/index.md. PSM_REPORT_ELASTIC_ONLY=1 leaves the failure studies out.
 #   bash reports/make_report.sh [RESULTS_DIR] [REPORT_DIR]      (defaults: results, results/report)
 # Needs a build (scripts/build.sh). Every figure names the case, calibration, distribution,
 # spacing, solver and commit that produced it.
@@ -46,10 +47,11 @@ explicit_max=$(awk -F, 'NR==1{for(i=1;i<=NF;++i)c[$i]=i;next} $c["method"]=="exp
 # psmbench report
 
 Produced by \`bash reports/make_report.sh\` (part of \`bash scripts/main.sh\`) at commit
-\`$commit\`, $(date -u +%Y-%m-%d). Solver: particle-spring (\`psm\`), static solve unless said
-otherwise; material rock-38 (E = 38 GPa, ν = 0.23, plane strain); no failure criterion (elastic
-studies). The FEM reference, the failure studies (pulling, compression) and the hard cases join
-this report with their issues.
+\`$commit\`, $(date -u +%Y-%m-%d). Solvers: particle-spring (\`psm\`) and the deal.II FEM
+reference (\`psm_fem\`); material rock-38 (E = 38 GPa, ν = 0.23, plane strain). The elastic
+studies use the static solve and no failure criterion; the failure studies the explicit
+quasi-static driver (particle-spring) and incremental Newton or sequentially linear analysis
+(FEM). Hard cases and acceptance checks: \`psm_verify run\` (verification/README.md).
 
 ## Table 1 — apparent moduli of five particle distributions (paper §3.2)
 
@@ -101,6 +103,9 @@ calibration and solver (all distributions and spacings; commit $commit;
 state the exact calibration is exact at any h, so its error is round-off at every cost; the
 paper calibration buys nothing with refinement on the grid.
 MD
+  if [[ "${PSM_REPORT_ELASTIC_ONLY:-0}" != 1 ]]; then
+    bash "$root/reports/failure_section.sh" "$results" "$report" "$commit"
+  fi
 } > "$report/index.md.tmp"
 mv "$report/index.md.tmp" "$report/index.md"
 echo "report: $report/index.md" >&2

@@ -3,7 +3,9 @@
 # that are round-off are compared absolutely, peaks and step counts more loosely.
 default: {rel: 1.0e-9, abs: 1.0e-15}
 rules:
-  - {match: _error, abs: 1.0e-9}            # round-off-sized errors: absolute
+  - {match: _error, abs: 1.0e-8}            # round-off-sized errors (explicit: ~tolerance): absolute
+  - {match: E2, rel: 1.0e-8}                # explicit runs reach equilibrium to 1e-9 only
+  - {match: nu2, rel: 1.0e-8}
   - {match: diff_rel, abs: 1.0e-9}
   - {match: explicit_vs_static, abs: 1.0e-6}
   - {match: explicit_steps, rel: 0.05}

@@ -41,6 +41,8 @@ CentralDifference::CentralDifference(const ForceOperator& op, const cases::Const
     v_[c.dofs[k]] = 0.0;
   }
   f_.resize(n);
+  inv_m_.resize(n);
+  for (int i = 0; i < n; ++i) inv_m_[i] = 1.0 / m_[i];
   op_.internal_forces(u_.data(), f_.data());
 }
 
@@ -55,11 +57,13 @@ CentralDifference::StepStats CentralDifference::step() {
   const int n = op_.n_dofs();
   double unbalanced2 = 0.0, shadow = 0.0;
   const double cdt = 0.5 * c_viscous_ * dt_, dt = dt_, alpha = alpha_;
+  const double inv_one_plus_cdt = 1.0 / (1.0 + cdt);
   const Damping damping = damping_;
   double* u = u_.data();
   double* v = v_.data();
   const double* fe = f_ext_.data();
   const double* m = m_.data();
+  const double* inv_m = inv_m_.data();  // multiplications, not divisions, in the hot loop
   const char* fixed = fixed_.data();
   double* fm = f_.data();
   const double* pv = (pv_.empty() || paused_) ? nullptr : pv_.data();
@@ -79,11 +83,11 @@ CentralDifference::StepStats CentralDifference::step() {
       double v_new;
       if (damping == Damping::local) {  // Cundall: F - alpha |F| sign(v)
         const double sign = v_old > 0.0 ? 1.0 : (v_old < 0.0 ? -1.0 : 0.0);
-        v_new = v_old + dt * (force - alpha * std::abs(force) * sign) / m[i];
+        v_new = v_old + dt * (force - alpha * std::abs(force) * sign) * inv_m[i];
       } else if (damping == Damping::viscous) {
-        v_new = ((1.0 - cdt) * v_old + dt * force / m[i]) / (1.0 + cdt);
+        v_new = ((1.0 - cdt) * v_old + dt * force * inv_m[i]) * inv_one_plus_cdt;
       } else {
-        v_new = v_old + dt * force / m[i];
+        v_new = v_old + dt * force * inv_m[i];
       }
       shadow += 0.5 * m[i] * v_old * v_new;
       v[i] = v_new;

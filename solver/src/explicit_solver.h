@@ -94,6 +94,7 @@ private:
   const ForceOperator& op_;
   const std::vector<double>& f_ext_;
   const std::vector<double>& m_;
+  std::vector<double> inv_m_;  ///< 1 / m per dof
   std::vector<char> fixed_;
   Damping damping_;
   double alpha_;

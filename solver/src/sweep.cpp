@@ -15,8 +15,9 @@ namespace {
 const std::vector<std::string> kColumns = {
     "distribution", "spacing", "calibration", "method", "n_particles", "n_triangles",
     "min_angle_deg", "obtuse_fraction", "n_indefinite_triangles", "factorization", "E2",
-    "E2_error", "nu2", "nu2_error", "ux_max_diff_rel", "ux_rms_diff_rel", "explicit_steps",
-    "explicit_vs_static", "wall_seconds", "status"};
+    "E2_error", "nu2", "nu2_error", "ux_max_diff_rel", "ux_rms_diff_rel", "criterion",
+    "peak_force", "peak_stress", "displacement_at_peak", "elastic_stiffness", "broken_springs",
+    "explicit_steps", "explicit_vs_static", "wall_seconds", "status"};
 
 std::string cell(const Summary& s, const std::string& key) {
   const Summary::Value* v = s.find(key);
