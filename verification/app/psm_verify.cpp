@@ -155,8 +155,10 @@ int main_impl(const Args& a) {
     if (a.positional[1] == "save") {
       std::vector<RunSpec> specs;
       std::vector<double> timeouts;
-      for (const Check& c : selected(a))
+      for (const Check& c : selected(a)) {
+        if (c.expect.kind == Expectation::Kind::fails_with) continue;  // meant to fail: no values
         for (const RunSpec& r : c.runs) specs.push_back(r), timeouts.push_back(c.timeout_seconds);
+      }
       const std::vector<RunOutcome> runs = run_all(specs, timeouts, runner_options(a, a.out));
       for (const RunOutcome& r : runs)
         if (r.summary.count("status") == 0 || r.summary.at("status") != "ok")

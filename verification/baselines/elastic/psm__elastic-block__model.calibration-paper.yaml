@@ -3,7 +3,7 @@ case: elastic-block
 set:
   model.calibration: paper
 status: ok
-build: commit 81119a251f2d+dirty, g++ 12.2.0, flags ' -O3 -DNDEBUG'
+build: commit e2944fac7910+dirty, g++ 12.2.0, flags ' -O3 -DNDEBUG'
 quantities:
   cst_max_abs_ux: 6.9935383037566414e-07
   max_angle_deg: 90

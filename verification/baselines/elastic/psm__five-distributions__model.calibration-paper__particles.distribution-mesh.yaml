@@ -4,7 +4,7 @@ set:
   model.calibration: paper
   particles.distribution: mesh
 status: ok
-build: commit 81119a251f2d+dirty, g++ 12.2.0, flags ' -O3 -DNDEBUG'
+build: commit e2944fac7910+dirty, g++ 12.2.0, flags ' -O3 -DNDEBUG'
 quantities:
   E2: 40057272596.521011
   E2_error: 0.001625187469340644

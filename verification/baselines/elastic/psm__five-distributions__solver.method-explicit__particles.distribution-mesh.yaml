@@ -4,22 +4,22 @@ set:
   solver.method: explicit
   particles.distribution: mesh
 status: ok
-build: commit 81119a251f2d+dirty, g++ 12.2.0, flags ' -O3 -DNDEBUG'
+build: commit e2944fac7910+dirty, g++ 12.2.0, flags ' -O3 -DNDEBUG'
 quantities:
-  E2: 40122479172.227425
-  E2_error: 6.3201577756781331e-10
+  E2: 40122479159.864098
+  E2_error: 3.238761189711722e-10
   E2_exact: 40122479146.869385
   explicit_critical_time_step: 7.1694197441180643e-07
-  explicit_steps: 13000
+  explicit_steps: 14100
   explicit_time_step: 4.9488245406806651e-07
-  explicit_vs_static: 2.1004087108645255e-08
+  explicit_vs_static: 3.4086232700008012e-08
   max_angle_deg: 118.6461428788722
   min_angle_deg: 30.676928560563887
   n_indefinite_triangles: 0
   n_particles: 1090
   n_triangles: 2058
-  nu2: 0.29870129875596041
-  nu2_error: 1.8299793081843558e-10
+  nu2: 0.29870129795062733
+  nu2_error: 2.5131171564064382e-09
   nu2_exact: 0.29870129870129869
   obtuse_fraction: 0.14917395529640429
   spacing: 0.0050000000000000001
