@@ -73,6 +73,8 @@ boundary_conditions:
 loading:
   duration: 0.0025
   increments: 100
+solver:
+  threads: 1   # the failure pass is serial: a second thread does not pay here (measured)
 outputs:
   fields: true
   curve: top

@@ -3,7 +3,7 @@
 #   xs=1e3; ys=1e-3; xl='...'; yl='...'; tl='...'; out='fig'" fig_curves.gp
 # (titles are single words; use _ for spaces).
 set datafile separator ','
-set key top right
+set key outside right
 set grid
 set xlabel xl; set ylabel yl
 do for [term in 'pngcairo svg'] {
@@ -11,5 +11,5 @@ do for [term in 'pngcairo svg'] {
   else { set terminal svg size 1100,650 font ',10'; set output out.'.svg' }
   set title tl noenhanced
   plot for [i=1:words(files)] word(files, i) using (abs(column(word(xcols, i)+0))*xs):(abs(column(word(ycols, i)+0))*ys) \
-       skip 1 with lines lw 2 title word(titles, i) noenhanced
+       skip 1 with lines lw (i == words(files) ? 3 : 2) title word(titles, i) noenhanced
 }
