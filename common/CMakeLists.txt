@@ -1,5 +1,5 @@
 # Shared by both solvers: result files, geometry and meshes, the case catalogue.
-add_library(psm_io io/atomic_file.cpp)
+add_library(psm_io io/atomic_file.cpp io/summary.cpp)
 target_include_directories(psm_io PUBLIC ${PROJECT_SOURCE_DIR})
 
 add_library(psm_mesh mesh/geometry.cpp mesh/mesh.cpp mesh/distributions.cpp

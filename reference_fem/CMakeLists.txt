@@ -14,7 +14,7 @@ target_compile_definitions(psm_dealii INTERFACE ${DEAL_II_USER_DEFINITIONS}
 target_link_libraries(psm_dealii INTERFACE ${DEAL_II_TARGET_RELEASE})
 
 # The constitutive model has no deal.II: it compiles fast and is tested on its own.
-add_library(psm_fem_material src/mohr_coulomb.cpp src/fem_summary.cpp)
+add_library(psm_fem_material src/mohr_coulomb.cpp)
 target_include_directories(psm_fem_material PUBLIC ${PROJECT_SOURCE_DIR})
 
 add_library(psm_fem src/fem_problem.cpp src/fem_elastic.cpp src/fem_plasticity.cpp src/fem_sla.cpp

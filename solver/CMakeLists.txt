@@ -16,7 +16,6 @@ add_library(psm_solver
   src/particle_stress.cpp
   src/contact.cpp
   src/quasi_static.cpp
-  src/summary.cpp
   src/sweep.cpp)
 target_include_directories(psm_solver PUBLIC ${PROJECT_SOURCE_DIR})
 find_library(METIS_LIBRARY metis REQUIRED)

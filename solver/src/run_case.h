@@ -11,9 +11,11 @@
 #include "solver/src/failure_model.h"
 #include "solver/src/quasi_static.h"
 #include "solver/src/spring_model.h"
-#include "solver/src/summary.h"
+#include "common/io/summary.h"
 
 namespace psm::spring {
+
+using Summary = io::Summary;
 
 /// The calibration registry as the case loader wants it.
 cases::Registries solver_registries();

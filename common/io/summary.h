@@ -1,12 +1,12 @@
 #pragma once
-// A run's summary: ordered key/value pairs, written as flat JSON (summary.json). The same keys
-// are used by the FEM reference so that the harness can put runs side by side.
+// A run's summary: ordered key/value pairs, written as flat JSON (summary.json). Both solvers
+// write it with the same keys, so that the harness can put their runs side by side.
 #include <string>
 #include <utility>
 #include <variant>
 #include <vector>
 
-namespace psm::spring {
+namespace psm::io {
 
 class Summary {
 public:
@@ -23,4 +23,4 @@ private:
   std::vector<std::pair<std::string, Value>> entries_;
 };
 
-}  // namespace psm::spring
+}  // namespace psm::io

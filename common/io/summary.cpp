@@ -1,10 +1,10 @@
-#include "solver/src/summary.h"
+#include "common/io/summary.h"
 
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
-namespace psm::spring {
+namespace psm::io {
 
 void Summary::set(const std::string& key, Value v) {
   for (auto& [k, value] : entries_)
@@ -73,4 +73,4 @@ std::string Summary::format(const Value& v) {
   return std::get<std::string>(v);
 }
 
-}  // namespace psm::spring
+}  // namespace psm::io
