@@ -39,6 +39,8 @@ gp "files='$files'; titles='$titles'; xcols='$xcols'; ycols='$ycols'; xs=1e6; ys
 for v in criterion-particle-stress criterion-conventional calibration-dem_criterion-conventional distribution-mesh_spacing-0.00115; do
   cp "$d/$v/broken_springs.csv" "$report/dogbone-broken-$v.csv"
   gp "in='$report/dogbone-broken-$v.csv'; out='$report/fig-dogbone-pattern-$v'; tl='dogbone-tension, $v: broken springs at the end; commit $commit'" fig_failure_pattern.gp
+  cp "$d/$v/particles.csv" "$report/dogbone-particles-$v.csv"
+  gp "in='$report/dogbone-particles-$v.csv'; col=6; out='$report/fig-dogbone-damage-$v'; tl='dogbone-tension, $v: particle damage at the end; commit $commit'" fig_particle_field.gp
 done
 
 u=$results/ucs-compression
@@ -55,6 +57,8 @@ cp "$u/fem/curve.csv" "$report/ucs-curve-fem.csv"
 files="$files $report/ucs-curve-fem.csv"; titles="$titles FEM:Mohr-Coulomb"; xcols="$xcols 3"; ycols="$ycols 4"
 gp "files='$files'; titles='$titles'; xcols='$xcols'; ycols='$ycols'; xs=1e4; ys=1.0/0.05/1e6; xl='strain delta/H [1e-3]'; yl='stress F/W [MPa]'; tl='ucs-compression (paper 3.4, Fig. 18): stress-strain, particle-spring (D3 mesh h = 1.4 mm, 20 mm/s) and FEM; commit $commit'; out='$report/fig-ucs-curves'" fig_curves.gp
 for psi in 10 20 30; do
+  cp "$u/sliding_friction_angle-$psi/particles.csv" "$report/ucs-particles-psi$psi.csv"
+  gp "in='$report/ucs-particles-psi$psi.csv'; col=7; out='$report/fig-ucs-shear-psi$psi'; tl='ucs-compression, psi = $psi deg: equivalent shear strain (Eq. 36) at the end; commit $commit'" fig_particle_field.gp
   cp "$u/sliding_friction_angle-$psi/broken_springs.csv" "$report/ucs-broken-psi$psi.csv"
   gp "in='$report/ucs-broken-psi$psi.csv'; out='$report/fig-ucs-pattern-psi$psi'; tl='ucs-compression, psi = $psi deg: broken springs; commit $commit'" fig_failure_pattern.gp
 done
@@ -82,9 +86,11 @@ Figure: force on the top edge against its displacement ([SVG](fig-dogbone-curves
 | particle-stress, packed | conventional | DEM | particle-stress, FEM-mesh nodes |
 |---|---|---|---|
 | ![](fig-dogbone-pattern-criterion-particle-stress.png) | ![](fig-dogbone-pattern-criterion-conventional.png) | ![](fig-dogbone-pattern-calibration-dem_criterion-conventional.png) | ![](fig-dogbone-pattern-distribution-mesh_spacing-0.00115.png) |
+| ![](fig-dogbone-damage-criterion-particle-stress.png) | ![](fig-dogbone-damage-criterion-conventional.png) | ![](fig-dogbone-damage-calibration-dem_criterion-conventional.png) | ![](fig-dogbone-damage-distribution-mesh_spacing-0.00115.png) |
 
 Failure patterns (paper Fig. 15): broken springs at the end of each run (red: tension, blue:
-shear; CSV \`dogbone-broken-*.csv\`; the FEM's cracked cells are the \`failed\` field of
+shear; CSV \`dogbone-broken-*.csv\`) and the particle damage (share of broken bonds; CSV
+\`dogbone-particles-*.csv\`; the FEM's cracked cells are the \`failed\` field of
 results/dogbone-tension/fem-rankine/mesh.vtu).
 **The paper** finds variants 1, 2, 5 matching the FEM in the elastic part and variant 3 too soft;
 variant 1 about 12 % off the FEM peak, variant 2 greatly overestimating it, variant 5 much
@@ -113,8 +119,10 @@ $(awk -F, 'NR>1{printf "| %s | %.2f |\n", $1, $2}' "$report/ucs_peaks.csv")
 | ψ = 10° | ψ = 20° | ψ = 30° |
 |---|---|---|
 | ![](fig-ucs-pattern-psi10.png) | ![](fig-ucs-pattern-psi20.png) | ![](fig-ucs-pattern-psi30.png) |
+| ![](fig-ucs-shear-psi10.png) | ![](fig-ucs-shear-psi20.png) | ![](fig-ucs-shear-psi30.png) |
 
-Figures: broken springs (paper Fig. 20 shows the equivalent shear strain), stress-strain curves
+Figures: broken springs and the equivalent shear strain per particle (Eq. 36, paper Fig. 20;
+CSV \`ucs-particles-psi*.csv\`), stress-strain curves
 ([SVG](fig-ucs-curves.svg)) and peak against ψ
 ([SVG](fig-ucs-peak-psi.svg)); the equivalent shear strain per particle (Eq. 36) after the peak
 is in each run's \`mesh.vtu\` (results/ucs-compression/*/). **The paper** finds the FEM peak at

@@ -103,12 +103,24 @@ void CaseRun::output_failure_results() {
     std::vector<double> damaged(mesh_.n_triangles());
     for (int t = 0; t < mesh_.n_triangles(); ++t)
       damaged[t] = failure_->is_damaged(t) ? 1.0 : 0.0;
+    const std::vector<double> damage = failure_->particle_damage();
+    const std::vector<double> shear = failure_->equivalent_shear_strain(u_.data());  // Eq. 36
     mesh::write_vtu(out_dir_ + "/mesh.vtu", mesh_,
                     {{"displacement", 2, u_},
-                     {"damage", 1, failure_->particle_damage()},
-                     {"equivalent_shear_strain", 1, failure_->equivalent_shear_strain(u_.data())},
+                     {"damage", 1, damage},
+                     {"equivalent_shear_strain", 1, shear},
                      {"stress", 3, stress}},
                     {{"damaged", 1, damaged}});
+    // The same particle fields as CSV, for plots (reports/fig_particle_field.gp).
+    io::AtomicFile particles(out_dir_ + "/particles.csv");
+    particles.stream().precision(10);
+    particles.stream() << "particle,x,y,ux,uy,damage,equivalent_shear_strain,sxx,syy,sxy\n";
+    for (int i = 0; i < mesh_.n_points(); ++i)
+      particles.stream() << i << ',' << mesh_.points[i].x << ',' << mesh_.points[i].y << ','
+                         << u_[2 * i] << ',' << u_[2 * i + 1] << ',' << damage[i] << ','
+                         << shear[i] << ',' << stress[3 * i] << ',' << stress[3 * i + 1] << ','
+                         << stress[3 * i + 2] << '\n';
+    particles.commit();
   }
   io::write_file_atomic(out_dir_ + "/summary.json", summary_.to_json());
 }
