@@ -58,6 +58,22 @@ void check_text(const std::string& text, const std::string& file) {
   if (text.size() > kMaxBytes)
     throw CaseError(file, "", "", "the file is " + std::to_string(text.size()) +
                                       " bytes; a case file has at most 1 MiB");
+  // Valid UTF-8 only (YAML is Unicode; yaml-cpp 0.7 hangs on some invalid sequences).
+  for (std::size_t i = 0, line_no = 1, col = 1; i < text.size();) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    const int n = c < 0x80 ? 0 : (c >> 5) == 0x6 ? 1 : (c >> 4) == 0xe ? 2 : (c >> 3) == 0x1e ? 3 : -1;
+    bool ok = n >= 0 && i + n < text.size() + (n == 0 ? 1 : 0);
+    for (int k = 1; ok && k <= n; ++k)
+      ok = (static_cast<unsigned char>(text[i + k]) >> 6) == 0x2;
+    if (ok && n == 1) ok = c >= 0xc2;  // no overlong two-byte forms
+    if (!ok)
+      throw CaseError(file, "", "",
+                      "line " + std::to_string(line_no) + ", column " + std::to_string(col) +
+                          ": not valid UTF-8 (a case file is UTF-8 text)");
+    if (c == '\n') ++line_no, col = 1;
+    else ++col;
+    i += 1 + n;
+  }
   int line = 1, column = 1;
   for (const char ch : text) {
     const unsigned char c = static_cast<unsigned char>(ch);

@@ -895,3 +895,27 @@ TEST(CaseLoaderFile, DocumentStartingWithACommaIsRejected) {
 
 }  // namespace
 }  // namespace psm::cases
+
+namespace psm::cases {
+namespace {
+
+// Regression test (found by the fuzz target): invalid UTF-8 shall be an error naming the line
+// and column, not a hang in yaml-cpp; valid multi-byte UTF-8 (in comments) is fine.
+TEST(CaseLoaderFile, InvalidUtf8IsRejected) {
+  const Registries reg{{"exact"}, {"auto"}};
+  try {
+    load_case_from_string("case: t\n# \xfd\x88\x88 x\n", "cases/t.yaml", {}, reg);
+    FAIL() << "no CaseError";
+  } catch (const CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("line 2, column 3: not valid UTF-8"), std::string::npos)
+        << e.what();
+  }
+  try {
+    load_case_from_string("case: t\n# \xcf\x86 = 30\xc2\xb0\n", "cases/t.yaml", {}, reg);
+  } catch (const CaseError& e) {
+    EXPECT_EQ(std::string(e.what()).find("UTF-8"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace psm::cases
