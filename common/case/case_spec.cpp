@@ -90,6 +90,18 @@ void check_text(const std::string& text, const std::string& file) {
   // yaml-cpp 0.7 also hangs on a document whose first node, after any tag (!...) or anchor
   // (&...), starts with ',' (found by the fuzz target); YAML does not allow a plain scalar to
   // start with it, so say so here. Documents start at the top and after each "---".
+  // ... and on a line starting with ',' after an empty block entry ("-\n,"): a case file never
+  // needs a line that starts with ',', so none may.
+  std::istringstream lines(text);
+  int line_no = 0;
+  for (std::string l; std::getline(lines, l);) {
+    ++line_no;
+    const std::size_t first = l.find_first_not_of(" \t\r");
+    if (first != std::string::npos && l[first] == ',')
+      throw CaseError(file, "", "",
+                      "line " + std::to_string(line_no) + ", column " + std::to_string(first + 1) +
+                          ": a line may not start with ',' (write lists as [a, b] on one line)");
+  }
   std::vector<std::size_t> starts = {0};
   for (std::size_t p = text.find("\n---"); p != std::string::npos; p = text.find("\n---", p + 1))
     starts.push_back(p + 4);

@@ -882,12 +882,16 @@ TEST(CaseLoaderFile, ControlCharactersAreRejected) {
 TEST(CaseLoaderFile, DocumentStartingWithACommaIsRejected) {
   const Registries reg{{"exact"}, {"auto"}};
   for (const std::string text :
-       {", Fig. 13-16\n", "# comment\n\n  , x\n", "!, x", "!!str , x", "&a , x", "case: t\n---\n, x"}) {
+       {", Fig. 13-16\n", "# comment\n\n  , x\n", "!, x", "!!str , x", "&a , x", "case: t\n---\n, x",
+        "-\n,\n\n))-"}) {
     try {
       load_case_from_string(text, "cases/t.yaml", {}, reg);
       FAIL() << "no CaseError for " << text;
     } catch (const CaseError& e) {
-      EXPECT_NE(std::string(e.what()).find("cannot start with ','"), std::string::npos) << e.what();
+      const std::string what = e.what();
+      EXPECT_TRUE(what.find("cannot start with ','") != std::string::npos ||
+                  what.find("may not start with ','") != std::string::npos)
+          << what;
       EXPECT_NE(std::string(e.what()).find("cases/t.yaml: "), std::string::npos) << e.what();
     }
   }
