@@ -189,4 +189,41 @@ std::vector<double> build_load_vector(const CaseSpec& spec, const mesh::Mesh& m)
   return f;
 }
 
+namespace {
+double mean_component(const std::vector<int>& nodes, const std::vector<double>& u, int comp) {
+  double s = 0.0;
+  for (int n : nodes) s += u[2 * n + comp];
+  return s / static_cast<double>(nodes.size());
+}
+}  // namespace
+
+ApparentModuli apparent_moduli(const CaseSpec& spec, const mesh::Mesh& mesh,
+                               const std::vector<double>& u) {
+  const std::vector<int> top = select_nodes(mesh, {"top"}, spec.file, "outputs");
+  const std::vector<int> left = select_nodes(mesh, {"left"}, spec.file, "outputs");
+  const std::vector<int> right = select_nodes(mesh, {"right"}, spec.file, "outputs");
+  double sigma_c = 0.0;
+  for (const Load& l : spec.loads)
+    if (l.on.where == "top") sigma_c = std::abs(l.traction_y);
+  if (sigma_c == 0.0)
+    throw CaseError(spec.file, "outputs.apparent_moduli", "true",
+                           "needs a vertical traction on the top side (loads: on: top)");
+  double x_min = mesh.points[0].x, x_max = x_min, y_min = mesh.points[0].y, y_max = y_min;
+  for (const mesh::Point& p : mesh.points) {
+    x_min = std::min(x_min, p.x), x_max = std::max(x_max, p.x);
+    y_min = std::min(y_min, p.y), y_max = std::max(y_max, p.y);
+  }
+  const double w = x_max - x_min, h = y_max - y_min;
+  const double v_top = mean_component(top, u, 1);
+  const double u_spread = mean_component(right, u, 0) - mean_component(left, u, 0);
+  ApparentModuli a;
+  a.e2 = sigma_c / std::abs(v_top / h);                   // cases.md §2 (Eq. 34 with H)
+  a.nu2 = std::abs(u_spread / w) / std::abs(v_top / h);  // cases.md §2 (Eq. 34 with W, H)
+  a.e2_exact = apparent_youngs_modulus(spec.material);
+  a.nu2_exact = apparent_poissons_ratio(spec.material);
+  a.e2_error = std::abs(a.e2 - a.e2_exact) / a.e2_exact;
+  a.nu2_error = std::abs(a.nu2 - a.nu2_exact) / a.nu2_exact;
+  return a;
+}
+
 }  // namespace psm::cases

@@ -38,4 +38,17 @@ void check_rigid_modes(const CaseSpec& spec, const mesh::Mesh& mesh, const Const
 /// end), 2 per node, interleaved x, y [N].
 std::vector<double> build_load_vector(const CaseSpec& spec, const mesh::Mesh& mesh);
 
+/// cases.md §2: E2 = sigma_c / (|v_t| / H), nu2 = |(u_r - u_l) / W| / |v_t / H| with v_t the
+/// mean vertical displacement of the top particles, u_r and u_l the mean horizontal displacements
+/// of the right and left side particles, W and H the bounding box (the printed Eq. 34 drops W, H)
+/// and sigma_c the magnitude of the vertical traction on the top side. u: 2 per particle. Both
+/// solvers measure with this one function.
+struct ApparentModuli {
+  double e2 = 0.0, nu2 = 0.0;              ///< measured
+  double e2_exact = 0.0, nu2_exact = 0.0;  ///< Eq. 17
+  double e2_error = 0.0, nu2_error = 0.0;  ///< |sim - exact| / exact
+};
+ApparentModuli apparent_moduli(const CaseSpec& spec, const mesh::Mesh& mesh,
+                               const std::vector<double>& u);
+
 }  // namespace psm::cases

@@ -34,37 +34,13 @@ void FemProblem::Impl::run_elastic() {
   if (!curve_dofs().empty()) curve = {curve_point(1, end, solution, f_int)};
   record_peak();
   if (spec.outputs.apparent_moduli) {
-    const auto side = [&](const char* where) {
-      return cases::select_nodes(mesh, {where}, spec.file, "outputs");
-    };
-    const auto mean = [&](const std::vector<int>& nodes, int comp) {
-      double s = 0.0;
-      for (int n : nodes)
-        s += u_node[2 * n + comp];
-      return s / static_cast<double>(nodes.size());
-    };
-    double sigma_c = 0.0;
-    for (const cases::Load& l : spec.loads)
-      if (l.on.where == "top") sigma_c = std::abs(l.traction_y);
-    if (sigma_c == 0.0)
-      throw cases::CaseError(spec.file, "outputs.apparent_moduli", "true",
-                             "needs a vertical traction on the top side (loads: on: top)");
-    double x0 = mesh.points[0].x, x1 = x0, y0 = mesh.points[0].y, y1 = y0;
-    for (const mesh::Point& q : mesh.points)
-      x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, q.y),
-      y1 = std::max(y1, q.y);
-    const double v_top = mean(side("top"), 1);
-    const double spread = mean(side("right"), 0) - mean(side("left"), 0);
-    const double e2 = sigma_c / std::abs(v_top / (y1 - y0)); // cases.md section 2
-    const double nu2 = std::abs(spread / (x1 - x0)) / std::abs(v_top / (y1 - y0));
-    const double e2x = cases::apparent_youngs_modulus(spec.material);
-    const double nu2x = cases::apparent_poissons_ratio(spec.material);
-    summary.set("E2", e2);
-    summary.set("E2_exact", e2x);
-    summary.set("E2_error", std::abs(e2 - e2x) / e2x);
-    summary.set("nu2", nu2);
-    summary.set("nu2_exact", nu2x);
-    summary.set("nu2_error", std::abs(nu2 - nu2x) / nu2x);
+    const cases::ApparentModuli a = cases::apparent_moduli(spec, mesh, u_node);  // cases.md §2
+    summary.set("E2", a.e2);
+    summary.set("E2_exact", a.e2_exact);
+    summary.set("E2_error", a.e2_error);
+    summary.set("nu2", a.nu2);
+    summary.set("nu2_exact", a.nu2_exact);
+    summary.set("nu2_error", a.nu2_error);
   }
 }
 
