@@ -8,7 +8,10 @@ rules:
   - {match: nu2, rel: 1.0e-8}
   - {match: diff_rel, abs: 1.0e-9}
   - {match: explicit_vs_static, abs: 1.0e-6}
-  - {match: explicit_steps, rel: 0.05}
+  # Steps to equilibrium under local (Cundall) damping depend on round-off: its sign(v) term
+  # makes the path to equilibrium chaotic. Summing the same forces in another order (the gather
+  # schedule against the colour schedule) moved them by up to 9.9 % (mesh), 4.4 % (jitter).
+  - {match: explicit_steps, rel: 0.2}
   - {match: peak, rel: 1.0e-3}
   - {match: stiffness, rel: 1.0e-6}
   - {match: broken, rel: 0.02}

@@ -71,20 +71,21 @@ cases::Constraints bottom_fixed(const mesh::Mesh& m) {
   return c;
 }
 
-void run_steps_on(benchmark::State& state, spring::ForceKernel kernel, const mesh::Mesh& m) {
+void run_steps_on(benchmark::State& state, spring::ForceKernel kernel, const mesh::Mesh& m,
+                  spring::ForceSchedule schedule = spring::ForceSchedule::automatic) {
   omp_set_num_threads(static_cast<int>(state.range(1)));
   const spring::SpringModel model(m, cases::Material{}, 1.0,
                                   spring::StiffnessSource{false, spring::Calibration::exact},
-                                  kernel);
+                                  kernel, schedule);
   const std::vector<double> f_ext(model.n_dofs(), 1.0);
   const cases::Constraints c = bottom_fixed(m);
   spring::CentralDifference cd(model, c, f_ext, spring::Damping::local, 0.7, 1e-9, {}, {});
   for (auto _ : state) {
-    const spring::CentralDifference::StepStats s = cd.step();
+    const spring::CentralDifference::StepStats s = cd.step(false);
     benchmark::DoNotOptimize(s.unbalanced2);
   }
   state.counters["triangles"] = model.n_triangles();
-  state.counters["colors"] = model.n_colors();
+  state.counters["gather"] = model.schedule() == spring::ForceSchedule::gather ? 1 : 0;
   state.counters["tri_updates_per_s"] = benchmark::Counter(
       static_cast<double>(model.n_triangles()), benchmark::Counter::kIsIterationInvariantRate);
 }
@@ -100,6 +101,15 @@ void BM_StepSprings(benchmark::State& s) { run_steps(s, spring::ForceKernel::spr
 // inside the triangulation still scrambles the triangles): the cost of poor locality.
 void BM_StepCstNoRenumbering(benchmark::State& s) { run_steps(s, spring::ForceKernel::cst, mesh::Renumbering::none); }
 void BM_StepCstShuffled(benchmark::State& s) { run_steps_on(s, spring::ForceKernel::cst, shuffled_lattice(s.range(0))); }
+// The two force schedules forced, on either side of kGatherMaxTriangles.
+void BM_StepCstColours(benchmark::State& s) {
+  run_steps_on(s, spring::ForceKernel::cst, lattice(s.range(0), mesh::Renumbering::hilbert),
+               spring::ForceSchedule::colours);
+}
+void BM_StepCstGather(benchmark::State& s) {
+  run_steps_on(s, spring::ForceKernel::cst, lattice(s.range(0), mesh::Renumbering::hilbert),
+               spring::ForceSchedule::gather);
+}
 
 void thread_args(benchmark::internal::Benchmark* b) {
   for (long n : {10000L, 100000L, 1000000L})
@@ -108,6 +118,8 @@ void thread_args(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_StepElement)->Apply(thread_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_StepCst)->Apply(thread_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_StepSprings)->Apply(thread_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_StepCstColours)->Apply(thread_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_StepCstGather)->Apply(thread_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_StepCstNoRenumbering)->Args({1000000, 1})->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_StepCstShuffled)->Args({1000000, 1})->Unit(benchmark::kMicrosecond)->UseRealTime();
 
@@ -127,6 +139,37 @@ void BM_ForcesCst(benchmark::State& state) {
       static_cast<double>(model.n_triangles()), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_ForcesCst)->Apply(thread_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+// The integrator's update alone: an operator with the lattice's masses and no forces.
+class NoForces : public spring::ForceOperator {
+public:
+  explicit NoForces(const spring::SpringModel& m) : m_(m) {}
+  int n_dofs() const override { return m_.n_dofs(); }
+  void internal_forces(const double*, double* f) const override { std::fill_n(f, n_dofs(), 0.0); }
+  void internal_forces_team(const double*, double*) const override {}
+  bool use_threads() const override { return m_.use_threads(); }
+  double strain_energy(const double*) const override { return 0.0; }
+  const std::vector<double>& lumped_mass() const override { return m_.lumped_mass(); }
+
+private:
+  const spring::SpringModel& m_;
+};
+void BM_UpdateOnly(benchmark::State& state) {
+  const mesh::Mesh& m = lattice(state.range(0), mesh::Renumbering::hilbert);
+  omp_set_num_threads(static_cast<int>(state.range(1)));
+  const spring::SpringModel model(m, cases::Material{}, 1.0,
+                                  spring::StiffnessSource{false, spring::Calibration::exact});
+  const NoForces op(model);
+  const std::vector<double> f_ext(model.n_dofs(), 1.0);
+  spring::CentralDifference cd(op, bottom_fixed(m), f_ext, spring::Damping::local, 0.7, 1e-9, {}, {});
+  for (auto _ : state) {
+    const spring::CentralDifference::StepStats s = cd.step(false);
+    benchmark::DoNotOptimize(s.unbalanced2);
+  }
+  state.counters["tri_updates_per_s"] = benchmark::Counter(
+      static_cast<double>(model.n_triangles()), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_UpdateOnly)->Apply(thread_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 // Static solve (assembly + sparse Cholesky) at about 1e4 and 1e5 degrees of freedom.
 void BM_Static(benchmark::State& state) {

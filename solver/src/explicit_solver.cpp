@@ -1,5 +1,6 @@
 #include "solver/src/explicit_solver.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -42,59 +43,151 @@ CentralDifference::CentralDifference(const ForceOperator& op, const cases::Const
   }
   f_.resize(n);
   inv_m_.resize(n);
-  for (int i = 0; i < n; ++i) inv_m_[i] = 1.0 / m_[i];
+  free_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    free_[i] = fixed_[i] ? 0.0 : 1.0;
+    inv_m_[i] = free_[i] / m_[i];  // 0 on a fixed dof: its velocity stays 0
+  }
   op_.internal_forces(u_.data(), f_.data());
 }
 
 void CentralDifference::update_viscous_coefficient(double fallback_omega) {
   double umu = 0.0, uku = 0.0;
-  for (size_t i = 0; i < u_.size(); ++i) umu += u_[i] * m_[i] * u_[i], uku += u_[i] * f_[i];
+  const std::vector<double>& f_u = f();
+  for (size_t i = 0; i < u_.size(); ++i) umu += u_[i] * m_[i] * u_[i], uku += u_[i] * f_u[i];
   const double omega = (umu > 0.0 && uku > 0.0) ? std::sqrt(uku / umu) : fallback_omega;
   c_viscous_ = 2.0 * alpha_ * omega;
 }
 
-CentralDifference::StepStats CentralDifference::step() {
+namespace {
+
+// One dof of the leapfrog update, without branches on data. A fixed dof has inv_m = 0 and
+// v = 0, so it keeps v = 0 (and moves by dt * pv under displacement control). With the damping
+// law a loop invariant, the loops without statistics vectorise.
+inline double new_velocity(Damping kind, double force, double v_old, double inv_m, double dt,
+                           double alpha, double cdt, double inv_one_plus_cdt) {
+  double v_new;
+  if (kind == Damping::local) {  // Cundall: F - alpha |F| sign(v)
+    const double sign = v_old > 0.0 ? 1.0 : (v_old < 0.0 ? -1.0 : 0.0);
+    v_new = v_old + dt * (force - alpha * std::abs(force) * sign) * inv_m;
+  } else if (kind == Damping::viscous) {
+    v_new = ((1.0 - cdt) * v_old + dt * force * inv_m) * inv_one_plus_cdt;
+  } else {
+    v_new = v_old + dt * force * inv_m;
+  }
+  return v_new;
+}
+
+}  // namespace
+
+const std::vector<double>& CentralDifference::f() const {
+  if (!f_current_) {
+    const ForceOperator::CornerForces corners = op_.corner_forces();
+    for (int i = 0; i < op_.n_dofs() / 2; ++i)
+      gather_corner_forces(corners, i, f_[2 * i], f_[2 * i + 1]);
+    f_current_ = true;
+  }
+  return f_;
+}
+
+void CentralDifference::set_prescribed_velocities(std::vector<double> v_dof) {
+  if (!v_dof.empty() && static_cast<int>(v_dof.size()) != op_.n_dofs())
+    throw std::invalid_argument("prescribed velocities: " + std::to_string(v_dof.size()) +
+                                " entries for " + std::to_string(op_.n_dofs()) + " dofs");
+  for (size_t i = 0; i < v_dof.size(); ++i)
+    if (!fixed_[i]) v_dof[i] = 0.0;  // the contract: zero on the free dofs
+  pv_ = std::move(v_dof);
+}
+
+CentralDifference::StepStats CentralDifference::step(bool with_stats) {
   const int n = op_.n_dofs();
   double unbalanced2 = 0.0, shadow = 0.0;
   const double cdt = 0.5 * c_viscous_ * dt_, dt = dt_, alpha = alpha_;
   const double inv_one_plus_cdt = 1.0 / (1.0 + cdt);
   const Damping damping = damping_;
-  double* u = u_.data();
-  double* v = v_.data();
-  const double* fe = f_ext_.data();
-  const double* m = m_.data();
-  const double* inv_m = inv_m_.data();  // multiplications, not divisions, in the hot loop
-  const char* fixed = fixed_.data();
-  double* fm = f_.data();
-  const double* pv = (pv_.empty() || paused_) ? nullptr : pv_.data();
-  // One parallel region a step: the update (which also clears f) and the force evaluation.
+  const bool controlled = !pv_.empty() && !paused_;
+  // Fused: the particle sums of the corner forces are formed inside the update loop, and f is
+  // left to be gathered when asked for (f()). Same sums in the same order: the same bits.
+  const bool fuse = !with_stats && op_.has_corner_forces();
+  const bool f_stale = !f_current_;
+  const ForceOperator::CornerForces corners = op_.corner_forces();
+  const int n_nodes = n / 2;
+  // One parallel region a step: the update and the force evaluation.
 #pragma omp parallel if (op_.use_threads())
   {
-#pragma omp for reduction(+ : unbalanced2, shadow) schedule(static)
-    for (int i = 0; i < n; ++i) {
-      const double force = fe[i] - fm[i];
-      fm[i] = 0.0;
-      if (fixed[i]) {
-        if (pv) u[i] += dt * pv[i];  // displacement control
-        continue;
-      }
-      unbalanced2 += force * force;
-      const double v_old = v[i];
-      double v_new;
-      if (damping == Damping::local) {  // Cundall: F - alpha |F| sign(v)
-        const double sign = v_old > 0.0 ? 1.0 : (v_old < 0.0 ? -1.0 : 0.0);
-        v_new = v_old + dt * (force - alpha * std::abs(force) * sign) * inv_m[i];
-      } else if (damping == Damping::viscous) {
-        v_new = ((1.0 - cdt) * v_old + dt * force * inv_m[i]) * inv_one_plus_cdt;
-      } else {
-        v_new = v_old + dt * force * inv_m[i];
-      }
-      shadow += 0.5 * m[i] * v_old * v_new;
-      v[i] = v_new;
-      u[i] += dt * v_new;
+    // Pointers private to each thread, not read through the region's shared block every iteration.
+    double* __restrict u = u_.data();
+    double* __restrict v = v_.data();
+    double* __restrict fm = f_.data();
+    const double* __restrict fe = f_ext_.data();
+    const double* __restrict inv_m = inv_m_.data();  // multiplications, not divisions
+    const double* __restrict pv = pv_.data();  // 0 on free dofs; v_new is 0 on fixed ones
+    if (f_stale && !fuse) {
+#pragma omp for schedule(static)
+      for (int i = 0; i < n_nodes; ++i) gather_corner_forces(corners, i, fm[2 * i], fm[2 * i + 1]);
     }
-    op_.add_internal_forces_team(u, fm);
+    if (with_stats) {
+      const double* __restrict m = m_.data();
+      const double* __restrict free = free_.data();
+#pragma omp for reduction(+ : unbalanced2, shadow) schedule(static)
+      for (int i = 0; i < n; ++i) {
+        const double force = fe[i] - fm[i];
+        const double v_new = new_velocity(damping, force, v[i], inv_m[i], dt, alpha, cdt,
+                                          inv_one_plus_cdt);
+        unbalanced2 += free[i] * (force * force);
+        shadow += 0.5 * m[i] * v[i] * v_new;
+        v[i] = v_new;
+        u[i] += controlled ? dt * (v_new + pv[i]) : dt * v_new;
+      }
+    } else if (fuse && f_stale) {
+      constexpr int kBlock = 64;  // particles; their forces stay in L1
+      const int n_blocks = (n_nodes + kBlock - 1) / kBlock;
+#pragma omp for schedule(static)
+      for (int b = 0; b < n_blocks; ++b) {
+        double force[2 * kBlock];
+        const int i0 = kBlock * b, n_block = 2 * (std::min(i0 + kBlock, n_nodes) - i0);
+        for (int k = 0; k < n_block / 2; ++k)
+          gather_corner_forces(corners, i0 + k, force[2 * k], force[2 * k + 1]);
+        double* __restrict ub = u + 2 * i0;
+        double* __restrict vb = v + 2 * i0;
+        const double* __restrict feb = fe + 2 * i0;
+        const double* __restrict imb = inv_m + 2 * i0;
+        if (controlled) {
+          const double* __restrict pvb = pv + 2 * i0;
+#pragma omp simd
+          for (int k = 0; k < n_block; ++k) {
+            vb[k] = new_velocity(damping, feb[k] - force[k], vb[k], imb[k], dt, alpha, cdt,
+                                 inv_one_plus_cdt);
+            ub[k] += dt * (vb[k] + pvb[k]);
+          }
+        } else {
+#pragma omp simd
+          for (int k = 0; k < n_block; ++k) {
+            vb[k] = new_velocity(damping, feb[k] - force[k], vb[k], imb[k], dt, alpha, cdt,
+                                 inv_one_plus_cdt);
+            ub[k] += dt * vb[k];
+          }
+        }
+      }
+    } else if (controlled) {  // simd: the arrays do not overlap (GCC cannot see that here)
+#pragma omp for simd schedule(static)
+      for (int i = 0; i < n; ++i) {
+        v[i] = new_velocity(damping, fe[i] - fm[i], v[i], inv_m[i], dt, alpha, cdt,
+                            inv_one_plus_cdt);
+        u[i] += dt * (v[i] + pv[i]);
+      }
+    } else {
+#pragma omp for simd schedule(static)
+      for (int i = 0; i < n; ++i) {
+        v[i] = new_velocity(damping, fe[i] - fm[i], v[i], inv_m[i], dt, alpha, cdt,
+                            inv_one_plus_cdt);
+        u[i] += dt * v[i];
+      }
+    }
+    if (fuse) op_.corner_forces_team(u);  // f(u(n+1)) as corner forces
+    else op_.internal_forces_team(u, fm);  // overwrites f with f(u(n+1))
   }
+  f_current_ = !fuse;
   return {unbalanced2, shadow};
 }
 
@@ -131,9 +224,10 @@ ExplicitResult run_explicit(const ForceOperator& op, const cases::Constraints& c
   if (opt.damping == Damping::viscous) cd.update_viscous_coefficient(fallback_omega);
 
   for (long step = 1; step <= opt.max_steps; ++step) {
-    const CentralDifference::StepStats stats = cd.step();
+    const bool check = step % opt.check_interval == 0 || step == opt.max_steps;
+    const CentralDifference::StepStats stats = cd.step(check);
     r.steps = step;
-    if (step % opt.check_interval != 0 && step != opt.max_steps) continue;
+    if (!check) continue;
 
     // Unbalanced-force ratio (at the state before this step's update).
     const double f_norm = std::sqrt(dot(cd.f(), cd.f()));

@@ -76,17 +76,19 @@ public:
     double unbalanced2 = 0.0;     ///< |f_ext - f(u_n)|^2 over the free dofs
     double kinetic_shadow = 0.0;  ///< 1/2 v(n-1/2).M v(n+1/2)
   };
-  StepStats step();
+  /// One step; with_stats = false skips the two sums of StepStats (returned as 0), which lets
+  /// the update loop vectorise: ask for them only on the steps that check.
+  StepStats step(bool with_stats = true);
   /// Displacement control: prescribed dof i moves by dt * v_dof[i] each step (v_dof has n_dofs
   /// entries, zero on the free dofs; empty: prescribed dofs keep their values).
-  void set_prescribed_velocities(std::vector<double> v_dof) { pv_ = std::move(v_dof); }
+  void set_prescribed_velocities(std::vector<double> v_dof);
   /// Holds the prescribed dofs where they are (true) or moves them on (false).
   void pause_loading(bool paused) { paused_ = paused; }
   /// Viscous damping: c = 2 xi omega with omega^2 = u.K u / u.M u (Underwood).
   void update_viscous_coefficient(double fallback_omega);
   const std::vector<double>& u() const { return u_; }
   const std::vector<double>& v() const { return v_; }
-  const std::vector<double>& f() const { return f_; }  ///< dPi/du at the current u
+  const std::vector<double>& f() const;  ///< dPi/du at the current u (gathered if left as corners)
   std::vector<double>& u() { return u_; }
   std::vector<double>& v() { return v_; }
 
@@ -94,13 +96,16 @@ private:
   const ForceOperator& op_;
   const std::vector<double>& f_ext_;
   const std::vector<double>& m_;
-  std::vector<double> inv_m_;  ///< 1 / m per dof
+  std::vector<double> inv_m_;  ///< 1 / m per free dof, 0 per fixed one
   std::vector<char> fixed_;
+  std::vector<double> free_;  ///< 1 on a free dof, 0 on a fixed one (a mask the loop multiplies)
   Damping damping_;
   double alpha_;
   double dt_;
   double c_viscous_ = 0.0;
-  std::vector<double> u_, v_, f_;
+  std::vector<double> u_, v_;
+  mutable std::vector<double> f_;
+  mutable bool f_current_ = true;  ///< false: f is still in the operator's corner forces
   std::vector<double> pv_;
   bool paused_ = false;
 };

@@ -154,22 +154,17 @@ void FailureModel::add_failure_forces(const double* u, double* f) const {
   if (contacts_.n_particles() > 1) contacts_.add_forces(x0_, u, f);
 }
 
-void FailureModel::add_internal_forces_team(const double* u, double* f) const {
-  elastic_.add_internal_forces_team(u, f); // ends with the implicit barrier of its last loop
+void FailureModel::internal_forces_team(const double* u, double* f) const {
+  elastic_.internal_forces_team(u, f); // ends with the implicit barrier of its last loop
   if (damaged_.empty() && pairs_.empty()) return;
 #pragma omp single
   add_failure_forces(u, f); // serial, fixed order: bitwise the same for any thread count
+  // (the single's implicit barrier ends the team call)
 }
 
 void FailureModel::internal_forces(const double* u, double* f) const {
-  const int n_dof = n_dofs();
 #pragma omp parallel if (use_threads())
-  {
-#pragma omp for schedule(static)
-    for (int i = 0; i < n_dof; ++i)
-      f[i] = 0.0;
-    add_internal_forces_team(u, f);
-  }
+  internal_forces_team(u, f);
 }
 
 double FailureModel::strain_energy(const double* u) const {

@@ -95,7 +95,7 @@ QuasiStaticResult run_quasi_static(FailureModel& model, const cases::Constraints
         work += cd.f()[c.dofs[k]] * dt * pv[c.dofs[k]];
       r.boundary_work += work;
     }
-    const CentralDifference::StepStats stats = cd.step();
+    const CentralDifference::StepStats stats = cd.step(held && opt.hold_tolerance > 0.0);
     const int broke = model.update_failure(cd.u().data());
     r.steps = step;
     r.hold_steps += held;

@@ -41,9 +41,9 @@ std::string_view name_of(ForceKernel k) {
 
 SpringModel::SpringModel(const mesh::Mesh& mesh, const cases::Material& material,
                          double thickness, StiffnessSource source, ForceKernel kernel,
-                         int chunk_size)
+                         ForceSchedule schedule)
     : n_nodes_(mesh.n_points()), kernel_(kernel), triangles_(mesh.triangles),
-      elasticity_(make_elasticity(material)) {
+      elasticity_(make_elasticity(material)), schedule_(schedule) {
   const bool equals_cst = source.cst_oracle || source.calibration == Calibration::exact;
   if (kernel_ == ForceKernel::automatic)
     kernel_ = equals_cst ? ForceKernel::cst : ForceKernel::element;
@@ -93,10 +93,26 @@ SpringModel::SpringModel(const mesh::Mesh& mesh, const cases::Material& material
       mass_[2 * tri[c] + 1] += material.density * area * thickness / 3.0;
     }
   }
-  build_schedule(chunk_size);
+  if (schedule_ == ForceSchedule::automatic)
+    schedule_ = n_tri <= kGatherMaxTriangles ? ForceSchedule::gather : ForceSchedule::colours;
+  if (schedule_ == ForceSchedule::gather) build_gather();
+  else build_colours(128);
 }
 
-void SpringModel::build_schedule(int chunk_size) {
+void SpringModel::build_gather() {
+  const int n_tri = n_triangles();
+  node_corner_begin_.assign(n_nodes_ + 1, 0);
+  for (const std::array<int, 3>& tri : triangles_)
+    for (int v : tri) ++node_corner_begin_[v + 1];
+  for (int i = 0; i < n_nodes_; ++i) node_corner_begin_[i + 1] += node_corner_begin_[i];
+  corner_slot_.resize(3 * static_cast<size_t>(n_tri));
+  std::vector<int> next(node_corner_begin_.begin(), node_corner_begin_.end() - 1);
+  for (int t = 0; t < n_tri; ++t)  // by increasing t: the summation order at each particle
+    for (int c = 0; c < 3; ++c) corner_slot_[3 * t + c] = next[triangles_[t][c]]++;
+  corner_force_.assign(6 * static_cast<size_t>(n_tri), 0.0);
+}
+
+void SpringModel::build_colours(int chunk_size) {
   const int n_tri = n_triangles();
   const int n_chunks = (n_tri + chunk_size - 1) / chunk_size;
   chunk_begin_.resize(n_chunks + 1);
@@ -127,8 +143,9 @@ void SpringModel::build_schedule(int chunk_size) {
   }
 }
 
+template <class Sink>
 inline void SpringModel::forces_element(int t_begin, int t_end, const double* u,
-                                        double* f) const {
+                                        Sink sink) const {
   for (int t = t_begin; t < t_end; ++t) {
     const std::array<int, 3>& tri = triangles_[t];
     const double* k = &packed_[21 * static_cast<size_t>(t)];
@@ -144,28 +161,24 @@ inline void SpringModel::forces_element(int t_begin, int t_end, const double* u,
         fe[j] += k[n] * ue[i];
       }
     }
-    for (int c = 0; c < 3; ++c) {
-      f[2 * tri[c]] += fe[2 * c];
-      f[2 * tri[c] + 1] += fe[2 * c + 1];
-    }
+    for (int c = 0; c < 3; ++c) sink(t, c, fe[2 * c], fe[2 * c + 1]);
   }
 }
 
+template <class Sink>
 inline void SpringModel::forces_springs(int t_begin, int t_end, const double* u,
-                                        double* f) const {
+                                        Sink sink) const {
   for (int t = t_begin; t < t_end; ++t) {
     const std::array<int, 3>& tri = triangles_[t];
     Vector6 ue;
     for (int c = 0; c < 3; ++c) ue[2 * c] = u[2 * tri[c]], ue[2 * c + 1] = u[2 * tri[c] + 1];
     const Vector6 g = energy_gradient(springs_[t], ue);
-    for (int c = 0; c < 3; ++c) {
-      f[2 * tri[c]] += g[2 * c];
-      f[2 * tri[c] + 1] += g[2 * c + 1];
-    }
+    for (int c = 0; c < 3; ++c) sink(t, c, g[2 * c], g[2 * c + 1]);
   }
 }
 
-inline void SpringModel::forces_cst(int t_begin, int t_end, const double* u, double* f) const {
+template <class Sink>
+inline void SpringModel::forces_cst(int t_begin, int t_end, const double* u, Sink sink) const {
   const double d11 = elasticity_.d11, d12 = elasticity_.d12, d33 = elasticity_.d33;
   for (int t = t_begin; t < t_end; ++t) {
     const std::array<int, 3>& tri = triangles_[t];
@@ -179,36 +192,60 @@ inline void SpringModel::forces_cst(int t_begin, int t_end, const double* u, dou
     const double sxx = g[6] * (d11 * exx + d12 * eyy);  // t A sigma
     const double syy = g[6] * (d12 * exx + d11 * eyy);
     const double sxy = g[6] * (d33 * gxy);
-    for (int c = 0; c < 3; ++c) {  // f = t A B^T sigma
-      f[2 * tri[c]] += g[c] * sxx + g[3 + c] * sxy;
-      f[2 * tri[c] + 1] += g[3 + c] * syy + g[c] * sxy;
-    }
+    for (int c = 0; c < 3; ++c)  // f = t A B^T sigma
+      sink(t, c, g[c] * sxx + g[3 + c] * sxy, g[3 + c] * syy + g[c] * sxy);
   }
 }
 
-void SpringModel::add_internal_forces_team(const double* u, double* f) const {
+template <class Sink>
+inline void SpringModel::forces(int t_begin, int t_end, const double* u, Sink sink) const {
+  switch (kernel_) {
+  case ForceKernel::cst: forces_cst(t_begin, t_end, u, sink); break;
+  case ForceKernel::springs: forces_springs(t_begin, t_end, u, sink); break;
+  default: forces_element(t_begin, t_end, u, sink);
+  }
+}
+
+void SpringModel::corner_forces_team(const double* u) const {
+  double* corner = corner_force_.data();
+  const int* slot = corner_slot_.data();
+  const auto to_buffer = [corner, slot](int t, int c, double fx, double fy) {
+    corner[2 * static_cast<size_t>(slot[3 * t + c])] = fx;
+    corner[2 * static_cast<size_t>(slot[3 * t + c]) + 1] = fy;
+  };
+  const int n_tri = n_triangles();
+  const int n_blocks = (n_tri + 255) / 256;
+#pragma omp for schedule(static)
+  for (int b = 0; b < n_blocks; ++b) forces(256 * b, std::min(256 * (b + 1), n_tri), u, to_buffer);
+}
+
+void SpringModel::internal_forces_team(const double* u, double* f) const {
+  if (schedule_ == ForceSchedule::gather) {
+    corner_forces_team(u);
+    const CornerForces c = corner_forces();
+#pragma omp for schedule(static)
+    for (int i = 0; i < n_nodes_; ++i) gather_corner_forces(c, i, f[2 * i], f[2 * i + 1]);
+    return;
+  }
+  const int n_dof = n_dofs();
+#pragma omp for schedule(static)
+  for (int i = 0; i < n_dof; ++i) f[i] = 0.0;
+  const int* tri = triangles_.data()->data();
+  const auto to_particles = [f, tri](int t, int c, double fx, double fy) {
+    f[2 * tri[3 * t + c]] += fx;
+    f[2 * tri[3 * t + c] + 1] += fy;
+  };
   for (const std::vector<int>& chunks : color_chunks_) {
     const int n_chunks = static_cast<int>(chunks.size());
 #pragma omp for schedule(static)
-    for (int k = 0; k < n_chunks; ++k) {
-      const int c = chunks[k];
-      switch (kernel_) {
-      case ForceKernel::cst: forces_cst(chunk_begin_[c], chunk_begin_[c + 1], u, f); break;
-      case ForceKernel::springs: forces_springs(chunk_begin_[c], chunk_begin_[c + 1], u, f); break;
-      default: forces_element(chunk_begin_[c], chunk_begin_[c + 1], u, f);
-      }
-    }
+    for (int k = 0; k < n_chunks; ++k)
+      forces(chunk_begin_[chunks[k]], chunk_begin_[chunks[k] + 1], u, to_particles);
   }
 }
 
 void SpringModel::internal_forces(const double* u, double* f) const {
-  const int n_dof = n_dofs();
 #pragma omp parallel if (use_threads())
-  {
-#pragma omp for schedule(static)
-    for (int i = 0; i < n_dof; ++i) f[i] = 0.0;
-    add_internal_forces_team(u, f);
-  }
+  internal_forces_team(u, f);
 }
 
 double SpringModel::strain_energy(const double* u) const {

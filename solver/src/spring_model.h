@@ -22,15 +22,37 @@ public:
   virtual int n_dofs() const = 0;
   /// f = dPi/du (the negative of the internal restoring force), overwritten.
   virtual void internal_forces(const double* u, double* f) const = 0;
-  /// f += dPi/du, work-shared over the calling OpenMP team (orphaned `omp for`): called by every
-  /// thread of a parallel region, or outside one (then serial). Lets an integrator fuse its
-  /// update and the force evaluation in one parallel region.
-  virtual void add_internal_forces_team(const double* u, double* f) const = 0;
+  /// f = dPi/du, overwritten, work-shared over the calling OpenMP team (orphaned `omp for`):
+  /// called by every thread of a parallel region, or outside one (then serial); ends in a
+  /// barrier. Lets an integrator fuse its update and the force evaluation in one region.
+  virtual void internal_forces_team(const double* u, double* f) const = 0;
   /// Is the system large enough for a thread team to pay off?
   virtual bool use_threads() const = 0;
   virtual double strain_energy(const double* u) const = 0;
   virtual const std::vector<double>& lumped_mass() const = 0;  ///< per dof [kg]
+
+  /// Optional split form of internal_forces_team, for an integrator that sums each particle's
+  /// forces inside its own update loop (a pass over f and a barrier less a step): after
+  /// corner_forces_team(u), f at particle i is the sum, in slot order, of the slots
+  /// node_begin[i] ... node_begin[i + 1] - 1 of force (fx, fy each), starting from 0.
+  struct CornerForces {
+    const int* node_begin = nullptr;
+    const double* force = nullptr;
+  };
+  /// Offered by this operator? (Otherwise corner_forces_team must not be called.)
+  virtual bool has_corner_forces() const { return false; }
+  virtual CornerForces corner_forces() const { return {}; }
+  /// Team call like internal_forces_team; fills the slots for u.
+  virtual void corner_forces_team(const double* /*u*/) const {}
 };
+
+/// Force at particle i from the corner-force slots: the one summation order of the gather.
+inline void gather_corner_forces(const ForceOperator::CornerForces& c, int i, double& fx,
+                                 double& fy) {
+  fx = 0.0, fy = 0.0;
+  for (int k = c.node_begin[i]; k < c.node_begin[i + 1]; ++k)
+    fx += c.force[2 * k], fy += c.force[2 * k + 1];
+}
 
 enum class ForceKernel {
   automatic,  ///< cst where the calibration equals the CST (exact), element otherwise
@@ -54,22 +76,39 @@ struct StiffnessSource {
   Calibration calibration = Calibration::exact;
 };
 
-/// Below this many triangles (or dofs) the loops run on one thread: the fork and the colour
-/// barriers cost more than they save. The schedule, and so the bits, are the same either way.
+/// Below this many triangles (or dofs) the loops run on one thread: the fork and the barriers
+/// cost more than they save. The schedule, and so the bits, are the same either way.
 inline constexpr int kParallelThreshold = 4096;
+
+/// How the force pass avoids two threads adding into one particle. Both sum each particle's
+/// forces in an order fixed by the mesh alone, so the bits never depend on the thread count.
+enum class ForceSchedule {
+  automatic,  ///< gather up to kGatherMaxTriangles triangles, colours above
+  colours,    ///< chunks of triangles coloured conflict-free; one barrier per colour (5-6)
+  gather      ///< triangles write their corner forces to a buffer, then each particle sums its
+              ///< corners: two balanced passes, two barriers, 48 B a triangle more traffic
+};
+/// Where the buffer of the gather schedule stops fitting in cache and the colour schedule's
+/// smaller traffic wins over its extra barriers (measured with psm_bench, solver/README.md).
+inline constexpr int kGatherMaxTriangles = 200000;
 
 class SpringModel : public ForceOperator {
 public:
   SpringModel(const mesh::Mesh& mesh, const cases::Material& material, double thickness,
               StiffnessSource source, ForceKernel kernel = ForceKernel::element,
-              int chunk_size = 128);
+              ForceSchedule schedule = ForceSchedule::automatic);
 
   int n_dofs() const override { return 2 * n_nodes_; }
   int n_nodes() const { return n_nodes_; }
   int n_triangles() const { return static_cast<int>(triangles_.size()); }
   void internal_forces(const double* u, double* f) const override;
-  void add_internal_forces_team(const double* u, double* f) const override;
+  void internal_forces_team(const double* u, double* f) const override;
   bool use_threads() const override { return n_triangles() >= kParallelThreshold; }
+  bool has_corner_forces() const override { return schedule_ == ForceSchedule::gather; }
+  CornerForces corner_forces() const override {
+    return {node_corner_begin_.data(), corner_force_.data()};
+  }
+  void corner_forces_team(const double* u) const override;
   double strain_energy(const double* u) const override;
   const std::vector<double>& lumped_mass() const override { return mass_; }
 
@@ -80,6 +119,7 @@ public:
   /// Triangles whose 6x6 stiffness has a negative eigenvalue (indefinite element).
   int n_indefinite_triangles() const { return n_indefinite_; }
   int n_colors() const { return static_cast<int>(color_chunks_.size()); }
+  ForceSchedule schedule() const { return schedule_; }  ///< never automatic
 
   /// Takes triangle t out of the fast elastic path (its data is zeroed: no branch is added to the
   /// kernels, so the elastic scene runs exactly as before). The failure model carries what is left
@@ -91,10 +131,13 @@ public:
   Eigen::SparseMatrix<double> assemble_stiffness() const;
 
 private:
-  void build_schedule(int chunk_size);
-  void forces_element(int t_begin, int t_end, const double* u, double* f) const;
-  void forces_springs(int t_begin, int t_end, const double* u, double* f) const;
-  void forces_cst(int t_begin, int t_end, const double* u, double* f) const;
+  void build_colours(int chunk_size);
+  void build_gather();
+  // The kernels hand each corner force to a sink: sink(t, corner, fx, fy).
+  template <class Sink> void forces(int t_begin, int t_end, const double* u, Sink sink) const;
+  template <class Sink> void forces_element(int t_begin, int t_end, const double* u, Sink sink) const;
+  template <class Sink> void forces_springs(int t_begin, int t_end, const double* u, Sink sink) const;
+  template <class Sink> void forces_cst(int t_begin, int t_end, const double* u, Sink sink) const;
 
   int n_nodes_ = 0;
   ForceKernel kernel_;
@@ -109,8 +152,15 @@ private:
   // colour share no particle. Colours run in order, the chunks of a colour in parallel, so the
   // sum at each particle is formed in the same order for any number of threads (bitwise
   // reproducible).
+  ForceSchedule schedule_;
   std::vector<int> chunk_begin_;  ///< n_chunks + 1 offsets
   std::vector<std::vector<int>> color_chunks_;
+  // Gather schedule: corner c of triangle t writes its force (fx, fy) to slot corner_slot_[3t + c]
+  // of corner_force_; the slots of particle i are node_corner_begin_[i] ... [i + 1] - 1, in
+  // the order of increasing t, so the gather reads them contiguously.
+  std::vector<int> node_corner_begin_;
+  std::vector<int> corner_slot_;
+  mutable std::vector<double> corner_force_;  ///< scratch of the force pass (not reentrant)
 };
 
 }  // namespace psm::spring

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include "common/mesh/distributions.h"
 #include "solver/src/explicit_solver.h"
@@ -136,6 +137,40 @@ TEST(Explicit, DampedExplicitEqualsStatic) {
       EXPECT_LT(max_diff / max_u, 1e-4) << "damping " << static_cast<int>(damping);
     }
   }
+}
+
+// Requirement: the fused step (the particle sums of the gather schedule formed in the update
+// loop) shall give the same bits as the step that gathers f first, for every damping law, with
+// and without displacement control, on one thread and two; f() after a fused step shall equal
+// the operator's forces at u bit for bit. (Regression: the fusion must not reorder a sum.)
+TEST(Explicit, FusedStepGivesTheSameBitsAsTheGatheredStep) {
+  Scene s = make_scene(mesh::Distribution::packed, 0.001);
+  ASSERT_TRUE(s.model->has_corner_forces());
+  ASSERT_TRUE(s.model->use_threads());
+  std::vector<double> pv(s.model->n_dofs(), 0.0);
+  for (size_t k = 0; k < s.fixed_bottom.dofs.size(); k += 2) pv[s.fixed_bottom.dofs[k]] = 1e-3;
+  const int threads = omp_get_max_threads();
+  for (const Damping damping : {Damping::none, Damping::local, Damping::viscous})
+    for (const bool controlled : {false, true}) {
+      std::vector<double> u_ref;
+      for (const int n_threads : {1, 2})
+        for (const bool fused : {false, true}) {
+          omp_set_num_threads(n_threads);
+          CentralDifference cd(*s.model, s.fixed_bottom, s.load_top, damping, 0.3, 2e-8,
+                               disturbance(s), {});
+          if (controlled) cd.set_prescribed_velocities(pv);
+          if (damping == Damping::viscous) cd.update_viscous_coefficient(1e4);
+          for (int step = 0; step < 50; ++step) cd.step(!fused);
+          if (u_ref.empty()) u_ref = cd.u();
+          for (int i = 0; i < s.model->n_dofs(); ++i)
+            ASSERT_EQ(cd.u()[i], u_ref[i]) << "dof " << i << " threads " << n_threads
+                                           << (fused ? " fused" : " gathered");
+          std::vector<double> f(s.model->n_dofs());
+          s.model->internal_forces(cd.u().data(), f.data());
+          for (int i = 0; i < s.model->n_dofs(); ++i) ASSERT_EQ(cd.f()[i], f[i]) << "dof " << i;
+        }
+    }
+  omp_set_num_threads(threads);
 }
 
 }  // namespace

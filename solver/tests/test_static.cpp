@@ -83,18 +83,52 @@ TEST(Static, ThreadCountDoesNotChangeTheBits) {
   opt.distribution = mesh::Distribution::packed;
   opt.spacing = 0.002;
   const mesh::Mesh m = mesh::generate(mesh::Domain::rectangle(0, 0, 0.1, 0.2), opt);
+  std::vector<double> u(2 * m.n_points());
+  for (size_t i = 0; i < u.size(); ++i) u[i] = 1e-5 * std::sin(12.9898 * i);
+  std::vector<double> by_schedule[2];
+  for (const ForceSchedule schedule : {ForceSchedule::colours, ForceSchedule::gather}) {
+    const SpringModel model(m, cases::Material{}, 1.0, StiffnessSource{false, Calibration::exact},
+                            ForceKernel::automatic, schedule);
+    ASSERT_GE(model.n_triangles(), kParallelThreshold);  // really runs on two threads
+    ASSERT_EQ(model.schedule(), schedule);
+    std::vector<double> f(model.n_dofs(), 7.0), g(model.n_dofs(), -3.0);  // overwritten
+    const int threads = omp_get_max_threads();
+    omp_set_num_threads(1);
+    model.internal_forces(u.data(), g.data());
+    omp_set_num_threads(2);
+    model.internal_forces(u.data(), f.data());
+    omp_set_num_threads(threads);
+    for (int i = 0; i < model.n_dofs(); ++i) ASSERT_EQ(f[i], g[i]) << "dof " << i;
+    if (schedule == ForceSchedule::colours) {
+      EXPECT_GT(model.n_colors(), 1);
+    }
+    by_schedule[schedule == ForceSchedule::gather] = f;
+  }
+  // The two schedules add the same terms in another order: equal to round-off, and to K u.
   const SpringModel model(m, cases::Material{}, 1.0, StiffnessSource{false, Calibration::exact});
-  ASSERT_GE(model.n_triangles(), kParallelThreshold);  // really runs on two threads
-  std::vector<double> u(model.n_dofs()), f(model.n_dofs()), g(model.n_dofs());
-  for (int i = 0; i < model.n_dofs(); ++i) u[i] = 1e-5 * std::sin(12.9898 * i);
-  const int threads = omp_get_max_threads();
-  omp_set_num_threads(1);
-  model.internal_forces(u.data(), g.data());
-  omp_set_num_threads(2);
-  model.internal_forces(u.data(), f.data());
-  omp_set_num_threads(threads);
-  for (int i = 0; i < model.n_dofs(); ++i) ASSERT_EQ(f[i], g[i]) << "dof " << i;
-  EXPECT_GT(model.n_colors(), 1);
+  const Eigen::VectorXd ku =
+      model.assemble_stiffness() * Eigen::Map<const Eigen::VectorXd>(u.data(), u.size());
+  const double scale = ku.cwiseAbs().maxCoeff();
+  for (int i = 0; i < model.n_dofs(); ++i) {
+    EXPECT_NEAR(by_schedule[0][i], by_schedule[1][i], 1e-13 * scale) << "dof " << i;
+    EXPECT_NEAR(by_schedule[1][i], ku[i], 1e-12 * scale) << "dof " << i;
+  }
+}
+
+// Requirement: the automatic schedule shall gather up to kGatherMaxTriangles triangles and use
+// colours above (the bits of a run depend on the mesh only, never on the thread count).
+TEST(Static, AutomaticScheduleDependsOnTheMeshSizeOnly) {
+  mesh::ParticleOptions opt;
+  opt.distribution = mesh::Distribution::hex;
+  opt.spacing = 0.01;
+  const mesh::Mesh small = mesh::generate(mesh::Domain::rectangle(0, 0, 0.1, 0.2), opt);
+  const SpringModel model(small, cases::Material{}, 1.0, StiffnessSource{false, Calibration::exact});
+  EXPECT_EQ(model.schedule(), ForceSchedule::gather);
+  EXPECT_TRUE(model.has_corner_forces());
+  const SpringModel coloured(small, cases::Material{}, 1.0,
+                             StiffnessSource{false, Calibration::exact}, ForceKernel::automatic,
+                             ForceSchedule::colours);
+  EXPECT_FALSE(coloured.has_corner_forces());
 }
 
 // Requirement: where a calibration makes the stiffness indefinite the static solver shall say so
