@@ -122,6 +122,57 @@ checks:
     expect: {fails_with: "unstable at step"}
     source: "foundation issue: the stability guard"
 
+  - id: hard.contrast.reuss-bound
+    requirement: with an inclusion 1000x stiffer than the matrix the particle-spring solve shall stay above the Reuss (complementary-energy) bound of E2
+    label: quick
+    case: hard-stiffness-contrast
+    quantity: E2_over_reuss
+    expect: {at_least: 1.0}
+    source: "case header: uniform stress is statically admissible, so E2 >= 1/((1-f)/E2_m + f/E2_i) (44.5 GPa; measured 46.66 GPa)"
+
+  - id: hard.contrast.reuss-bound.fem
+    requirement: the FEM on the contrast-1000 block shall stay above the same Reuss bound
+    label: quick
+    case: hard-stiffness-contrast
+    solver: psm_fem
+    quantity: E2_over_reuss
+    expect: {at_least: 1.0}
+    source: "case header: minimum complementary energy; a displacement FEM is stiffer still"
+
+  - id: hard.contrast.cross-check
+    requirement: at stiffness contrast 1000 the FEM (direct solver) and the particle-spring static solve on the same mesh shall give the same E2 within 1e-8
+    label: quick
+    case: hard-stiffness-contrast
+    solver: psm_fem
+    quantity: E2
+    expect:
+      near: reference
+      rel_tol: 1.0e-8
+      reference: {case: hard-stiffness-contrast, solver: psm}
+    source: "spring-model.md: the exact calibration is the CST on every triangle, whatever its material"
+
+  - id: hard.contrast.cg-amg
+    requirement: at stiffness contrast 1000 the FEM's iterative solver (CG + AMG) shall reach the direct solution's E2 within 1e-6
+    label: quick
+    case: hard-stiffness-contrast
+    solver: psm_fem
+    set: {fem.linear_solver: cg-amg}
+    quantity: E2
+    expect:
+      near: reference
+      rel_tol: 1.0e-6
+      reference: {case: hard-stiffness-contrast, solver: psm}
+    source: "the direct solve is the oracle; contrast degrades the conditioning, not the answer"
+
+  - id: hard.contrast.explicit
+    requirement: at stiffness contrast 1000 the damped explicit solver (its step set by the stiff inclusion) shall still converge to the static solution within 1e-4
+    label: quick
+    case: hard-stiffness-contrast
+    set: {solver.method: explicit}
+    quantity: explicit_vs_static
+    expect: {at_most: 1.0e-4}
+    source: "the static solve is the oracle (measured 3.0e-8 after 8.99e5 steps, 16 s)"
+
   # ---- the FEM reference (reference_fem/) --------------------------------------------------
   - id: fem.ucs.peak
     requirement: the FEM with Mohr-Coulomb (phi = 30 deg, c = 3 MPa) shall reach the UCS peak 2c tan(45 + phi/2) = 10.392 MPa within 0.5 % (h = 5 mm)

@@ -250,6 +250,19 @@ void check_cross(YAML::Node norm, const YAML::Node& raw, const Source& src) {
              (strain ? "plane-strain needs -1 < nu < 0.5" : "plane-stress needs -1 < nu < 1") +
              " (the range in which the elasticity matrix D is positive definite)");
 
+  const YAML::Node inclusions = n["inclusions"];
+  for (std::size_t k = 0; k < inclusions.size(); ++k) {
+    const std::string key = "inclusions." + std::to_string(k);
+    const YAML::Node nu_k = inclusions[k]["poissons_ratio"];
+    if (nu_k.IsDefined() && !(number(nu_k) > -1.0 && number(nu_k) < (strain ? 0.5 : 1.0)))
+      fail(key + ".poissons_ratio", nu_k.Scalar(),
+           std::string("out of range: ") +
+               (strain ? "plane-strain needs -1 < nu < 0.5" : "plane-stress needs -1 < nu < 1"));
+  }
+  if (inclusions.size() > 0 && n["model"]["features"].Scalar() != "elastic")
+    fail("inclusions", "", "inclusions are for elastic scenes only (valid with model.features = "
+                           "elastic; here model.features = " + n["model"]["features"].Scalar() + ")");
+
   const YAML::Node g = n["geometry"];
   const std::string kind = g["type"].Scalar();
   if (kind == "dogbone") {
@@ -356,6 +369,19 @@ CaseSpec fill(const YAML::Node& n) {
   spec.material.sliding_friction_angle = number(m["sliding_friction_angle"]);
   spec.material.tensile_fracture_energy = number(m["tensile_fracture_energy"]);
   spec.material.shear_fracture_energy = number(m["shear_fracture_energy"]);
+
+  for (const auto& item : n["inclusions"]) {
+    Inclusion inc;
+    inc.center_x = number(item["center"][0]);
+    inc.center_y = number(item["center"][1]);
+    inc.radius = number(item["radius"]);
+    inc.youngs_modulus = number(item["youngs_modulus"]);
+    inc.has_poissons_ratio = item["poissons_ratio"].IsDefined();
+    if (inc.has_poissons_ratio) inc.poissons_ratio = number(item["poissons_ratio"]);
+    inc.has_density = item["density"].IsDefined();
+    if (inc.has_density) inc.density = number(item["density"]);
+    spec.inclusions.push_back(inc);
+  }
 
   spec.model.calibration = n["model"]["calibration"].Scalar();
   spec.model.features = n["model"]["features"].Scalar();
@@ -571,6 +597,27 @@ double apparent_youngs_modulus(const Material& m) {
   const double nu = m.poissons_ratio;
   return m.plane_state == PlaneState::plane_strain ? m.youngs_modulus / (1.0 - nu * nu)
                                                    : m.youngs_modulus;
+}
+
+Material material_of_region(const CaseSpec& spec, int region) {
+  if (region == 0) return spec.material;
+  if (region < 0 || region > static_cast<int>(spec.inclusions.size()))
+    throw CaseError(spec.file, "inclusions", std::to_string(spec.inclusions.size()) + " given",
+                    "the mesh has region " + std::to_string(region) +
+                        "; valid regions: 0 (the matrix) to the number of inclusions");
+  const Inclusion& inc = spec.inclusions[region - 1];
+  Material m = spec.material;
+  m.youngs_modulus = inc.youngs_modulus;
+  if (inc.has_poissons_ratio) m.poissons_ratio = inc.poissons_ratio;
+  if (inc.has_density) m.density = inc.density;
+  return m;
+}
+
+std::vector<Material> region_materials(const CaseSpec& spec) {
+  std::vector<Material> m;
+  for (int r = 0; r <= static_cast<int>(spec.inclusions.size()); ++r)
+    m.push_back(material_of_region(spec, r));
+  return m;
 }
 
 double apparent_poissons_ratio(const Material& m) {

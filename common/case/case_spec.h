@@ -74,6 +74,22 @@ struct Material {
   bool operator==(const Material&) const = default;
 };
 
+/// A circular inclusion of another linear elastic material (the stiffness-contrast hard case).
+/// The triangles whose centroid lies inside the circle are mesh region k + 1 (k: the inclusion's
+/// place in the list; later inclusions win where circles overlap) and take its E, and its nu and
+/// rho where given (else the matrix's). The interface is the mesh's staircase around the circle:
+/// particles are not placed on it. Elastic scenes only.
+struct Inclusion {
+  double center_x = 0.0, center_y = 0.0;  ///< [m]
+  double radius = 0.0;                    ///< [m]
+  double youngs_modulus = 0.0;            ///< [Pa]
+  bool has_poissons_ratio = false, has_density = false;
+  double poissons_ratio = 0.0;  ///< [-]
+  double density = 0.0;         ///< [kg/m^3]
+
+  bool operator==(const Inclusion&) const = default;
+};
+
 struct Model {
   std::string calibration = "exact"; ///< a name of the solver's calibration registry
   std::string features = "elastic";  ///< elastic | failure (contact follows failure)
@@ -191,6 +207,7 @@ struct CaseSpec {
   Geometry geometry;
   Particles particles;
   Material material;
+  std::vector<Inclusion> inclusions;
   Model model;
   std::vector<BoundaryCondition> boundary_conditions;
   std::vector<Load> loads;
@@ -243,6 +260,12 @@ std::vector<Variant> expand_sweeps(const CaseSpec& spec);
 std::string describe_schema();
 /// Same, listing the calibration names of `registries`.
 std::string describe_schema(const Registries& registries);
+
+/// The material of mesh region r: 0 the matrix (`material`), k + 1 inclusion k. Throws CaseError
+/// (key `inclusions`) for a region the case does not define.
+Material material_of_region(const CaseSpec& spec, int region);
+/// One material per region 0 ... inclusions.size().
+std::vector<Material> region_materials(const CaseSpec& spec);
 
 double apparent_youngs_modulus(const Material& m); ///< E2 = E/(1-nu^2) plane strain, else E
 double apparent_poissons_ratio(const Material& m); ///< nu2 = nu/(1-nu) plane strain, else nu

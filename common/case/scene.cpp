@@ -7,6 +7,7 @@
 
 #include <Eigen/Dense>
 
+#include "common/case/schema.h"
 #include "common/mesh/distributions.h"
 #include "common/mesh/io.h"
 
@@ -23,7 +24,41 @@ mesh::Domain build_domain(const Geometry& g) {
   throw std::logic_error("build_domain: a gmsh geometry has no analytic domain");
 }
 
+namespace {
+
+// Region k + 1 for the triangles whose centroid is inside inclusion k (later ones win).
+// Material regions come from the case alone: a Gmsh file's physical tags are not materials.
+void assign_inclusions(const CaseSpec& spec, mesh::Mesh& m) {
+  m.region.assign(m.triangles.size(), 0);
+  for (std::size_t k = 0; k < spec.inclusions.size(); ++k) {
+    const Inclusion& inc = spec.inclusions[k];
+    int n_inside = 0;
+    for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+      const std::array<int, 3>& tri = m.triangles[t];
+      const double cx = (m.points[tri[0]].x + m.points[tri[1]].x + m.points[tri[2]].x) / 3.0;
+      const double cy = (m.points[tri[0]].y + m.points[tri[1]].y + m.points[tri[2]].y) / 3.0;
+      if (std::hypot(cx - inc.center_x, cy - inc.center_y) < inc.radius) {
+        m.region[t] = static_cast<int>(k) + 1;
+        ++n_inside;
+      }
+    }
+    if (n_inside == 0)
+      throw CaseError(spec.file, "inclusions." + std::to_string(k) + ".radius",
+                      schema::format_double(inc.radius),
+                      "no triangle's centroid lies inside the circle: move it into the domain or "
+                      "make it larger than the particle spacing");
+  }
+}
+
+}  // namespace
+
 mesh::Mesh build_mesh(const CaseSpec& spec) {
+  mesh::Mesh m = build_mesh_geometry(spec);
+  assign_inclusions(spec, m);
+  return m;
+}
+
+mesh::Mesh build_mesh_geometry(const CaseSpec& spec) {
   if (spec.geometry.kind == Geometry::Kind::gmsh) {
     mesh::Mesh m = mesh::read_gmsh(spec.geometry.mesh_file);
     if (spec.particles.renumbering == "hilbert") mesh::renumber(m, mesh::Renumbering::hilbert);
@@ -223,7 +258,40 @@ ApparentModuli apparent_moduli(const CaseSpec& spec, const mesh::Mesh& mesh,
   a.nu2_exact = apparent_poissons_ratio(spec.material);
   a.e2_error = std::abs(a.e2 - a.e2_exact) / a.e2_exact;
   a.nu2_error = std::abs(a.nu2 - a.nu2_exact) / a.nu2_exact;
+  // Reuss bound: the uniform stress sigma_yy = -sigma_c is statically admissible (bottom on
+  // rollers, sides free), so by the complementary-energy principle the work-conjugate apparent
+  // modulus is at least 1 / sum_t (A_t / A) / E2_t (E2_t = E2 of triangle t's material).
+  const std::vector<Material> materials = region_materials(spec);
+  double area = 0.0, compliance = 0.0;
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const std::array<int, 3>& tri = mesh.triangles[t];
+    const mesh::Point &p = mesh.points[tri[0]], &q = mesh.points[tri[1]], &r = mesh.points[tri[2]];
+    const double a_t = 0.5 * std::abs((q.x - p.x) * (r.y - p.y) - (r.x - p.x) * (q.y - p.y));
+    const int region = mesh.region.empty() ? 0 : mesh.region[t];
+    area += a_t;
+    compliance += a_t / apparent_youngs_modulus(materials.at(region));
+    if (region != 0) a.inclusion_area_fraction += a_t;
+  }
+  a.e2_reuss = area / compliance;
+  a.inclusion_area_fraction /= area;
   return a;
+}
+
+}  // namespace psm::cases
+
+namespace psm::cases {
+
+std::vector<std::pair<std::string, double>> apparent_moduli_quantities(const CaseSpec& spec,
+                                                                       const ApparentModuli& a) {
+  if (!spec.inclusions.empty())
+    return {{"E2", a.e2},
+            {"nu2", a.nu2},
+            {"E2_reuss", a.e2_reuss},
+            {"E2_over_reuss", a.e2 / a.e2_reuss},
+            {"inclusion_area_fraction", a.inclusion_area_fraction}};
+  return {{"E2", a.e2},         {"E2_exact", a.e2_exact},   {"E2_error", a.e2_error},
+          {"nu2", a.nu2},       {"nu2_exact", a.nu2_exact}, {"nu2_error", a.nu2_error},
+          {"E2_reuss", a.e2_reuss}};
 }
 
 }  // namespace psm::cases

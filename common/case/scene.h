@@ -1,6 +1,8 @@
 #pragma once
 // From a case to what both solvers discretise: the mesh, the particles each boundary condition
 // and load acts on, and the check that the conditions leave no rigid-body mode.
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "common/case/case_spec.h"
@@ -11,8 +13,13 @@ namespace psm::cases {
 /// The domain of a rectangle or dog-bone geometry (not for gmsh).
 mesh::Domain build_domain(const Geometry& g);
 
-/// The mesh of a case: generated from the particle distribution, or read from the Gmsh file.
+/// The mesh of a case: generated from the particle distribution, or read from the Gmsh file;
+/// triangle t is in material region k + 1 when its centroid is inside inclusion k, else 0 (a
+/// Gmsh file's physical tags are not materials: they are replaced). Throws CaseError for an
+/// inclusion that holds no triangle.
 mesh::Mesh build_mesh(const CaseSpec& spec);
+/// The same with the regions as generated or read (0, or a Gmsh file's physical tags).
+mesh::Mesh build_mesh_geometry(const CaseSpec& spec);
 
 /// Nodes a selector picks, sorted. Throws CaseError (key `key`) when it picks none.
 std::vector<int> select_nodes(const mesh::Mesh& mesh, const Selector& s, const std::string& file,
@@ -46,9 +53,18 @@ std::vector<double> build_load_vector(const CaseSpec& spec, const mesh::Mesh& me
 struct ApparentModuli {
   double e2 = 0.0, nu2 = 0.0;              ///< measured
   double e2_exact = 0.0, nu2_exact = 0.0;  ///< Eq. 17
-  double e2_error = 0.0, nu2_error = 0.0;  ///< |sim - exact| / exact
+  double e2_error = 0.0, nu2_error = 0.0;  ///< |sim - exact| / exact (homogeneous material)
+  /// Lower bound of e2 (Reuss, area-weighted compliance of the triangles' materials): exact
+  /// for one material, a bound with inclusions.
+  double e2_reuss = 0.0;
+  double inclusion_area_fraction = 0.0;  ///< area of the inclusions' triangles / total
 };
 ApparentModuli apparent_moduli(const CaseSpec& spec, const mesh::Mesh& mesh,
                                const std::vector<double>& u);
+/// The summary quantities of a measurement, the same for both solvers: E2, nu2, their exact
+/// values and errors (one material), or E2, nu2, the Reuss bound, E2 / bound and the inclusions'
+/// area fraction (with inclusions, where the one-material values mean nothing).
+std::vector<std::pair<std::string, double>> apparent_moduli_quantities(const CaseSpec& spec,
+                                                                       const ApparentModuli& a);
 
 }  // namespace psm::cases

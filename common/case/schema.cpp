@@ -215,6 +215,24 @@ Key build_root() {
                real_key("shear_fracture_energy", m.shear_fracture_energy,
                         "G_fc [J/m^2] (0: strength criterion only)", at_least(0))});
 
+  Key inclusions = make_key(
+      "inclusions", Type::list,
+      "circular inclusions of another elastic material: the triangles whose centroid is inside "
+      "take its constants (elastic scenes only; the interface is the mesh's staircase)");
+  Key inclusion_nu = make_key("poissons_ratio", Type::real,
+                              "nu of the inclusion [-] (default: the matrix's)");
+  inclusion_nu.range_note = "as material.poissons_ratio";
+  Key inclusion_rho = make_key("density", Type::real, "rho [kg/m^3] (default: the matrix's)");
+  inclusion_rho.min = positive;
+  Key inclusion_e = make_key("youngs_modulus", Type::real, "E of the inclusion [Pa]");
+  inclusion_e.min = positive;
+  inclusion_e.required = true;
+  Key inclusion_r = make_key("radius", Type::real, "radius [m]");
+  inclusion_r.min = positive;
+  inclusion_r.required = true;
+  inclusions.children = {required(real_pair("center", "[x, y] of the centre [m]")), inclusion_r,
+                         inclusion_e, inclusion_nu, inclusion_rho};
+
   Key model_key =
       map_key("model", "the particle-spring model",
               {enum_key("calibration", model.calibration, {},
@@ -315,7 +333,8 @@ Key build_root() {
   return map_key("", "",
                  {case_name, string_key("description", "", "one paragraph: what the case is"),
                   string_key("expected", "", "the expected answer with its derivation and units"),
-                  geometry, particles, material, model_key, bcs, loads, loading, solver, fem,
+                  geometry, particles, material, inclusions, model_key, bcs, loads, loading,
+                  solver, fem,
                   outputs, sweeps});
 }
 

@@ -923,3 +923,59 @@ TEST(CaseLoaderFile, InvalidUtf8IsRejected) {
 
 }  // namespace
 }  // namespace psm::cases
+
+namespace psm::cases {
+namespace {
+
+// ---- inclusions (the stiffness-contrast hard case) ---------------------------------------------
+
+std::string with_inclusion(const std::string& item) {
+  return changed("model:\n", "inclusions:\n  - " + item + "\nmodel:\n");
+}
+
+// Requirement: an inclusion shall be read with its centre, radius and E; nu and rho default to
+// the matrix's.
+TEST(CaseLoaderInclusions, ReadWithDefaultsFromTheMatrix) {
+  const CaseSpec s = load(with_inclusion("{center: [0.05, 0.1], radius: 0.02, youngs_modulus: 3.8e13}"));
+  ASSERT_EQ(s.inclusions.size(), 1u);
+  EXPECT_EQ(s.inclusions[0].center_x, 0.05);
+  EXPECT_EQ(s.inclusions[0].radius, 0.02);
+  const Material m = material_of_region(s, 1);
+  EXPECT_EQ(m.youngs_modulus, 3.8e13);
+  EXPECT_EQ(m.poissons_ratio, 0.23);
+  EXPECT_EQ(m.density, 2500.0);
+  EXPECT_EQ(material_of_region(s, 0).youngs_modulus, 38e9);
+  EXPECT_EQ(region_materials(s).size(), 2u);
+  EXPECT_THROW(material_of_region(s, 2), CaseError);
+}
+
+// Requirement: each bad inclusion shall be rejected naming the key, the value and the range.
+TEST(CaseLoaderInclusions, BadValuesNameKeyValueAndRange) {
+  expect_error(with_inclusion("{center: [0.05, 0.1], radius: -0.02, youngs_modulus: 3.8e13}"),
+               "inclusions.0.radius", "-0.02", {"> 0"});
+  expect_error(with_inclusion("{center: [0.05, 0.1], radius: 0.02, youngs_modulus: 0}"),
+               "inclusions.0.youngs_modulus", "0", {"> 0"});
+  expect_error(with_inclusion("{center: [0.05, 0.1], youngs_modulus: 3.8e13}"),
+               "inclusions.0.radius", "", {"missing required key"});
+  expect_error(with_inclusion("{center: [0.05], radius: 0.02, youngs_modulus: 3.8e13}"),
+               "inclusions.0.center", "[0.05]", {"2"});
+  expect_error(
+      with_inclusion("{center: [0.05, 0.1], radius: 0.02, youngs_modulus: 3.8e13, poissons_ratio: 0.5}"),
+      "inclusions.0.poissons_ratio", "0.5", {"plane-strain needs -1 < nu < 0.5"});
+  expect_error(
+      with_inclusion("{center: [0.05, 0.1], radius: 0.02, youngs_modulus: 3.8e13, density: -1}"),
+      "inclusions.0.density", "-1", {"> 0"});
+}
+
+// Requirement: inclusions shall be refused in a failure scene (elastic scenes only).
+TEST(CaseLoaderInclusions, RefusedWithFailure) {
+  std::string text =
+      with_inclusion("{center: [0.05, 0.1], radius: 0.02, youngs_modulus: 3.8e13}");
+  text.replace(text.find("  calibration: exact\n"), 20, "  calibration: exact\n  features: failure\n");
+  text.replace(text.find("  method: auto"), 14, "  method: explicit");
+  expect_error(text, "inclusions", "[{center: [0.05, 0.1], radius: 0.02, youngs_modulus: 3.8e13}]",
+               {"elastic scenes only", "model.features = failure"});
+}
+
+}  // namespace
+}  // namespace psm::cases

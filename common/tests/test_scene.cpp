@@ -77,3 +77,53 @@ TEST(Scene, SelectorsPickSidesAndCorners) {
 
 }  // namespace
 }  // namespace psm::cases
+
+namespace psm::cases {
+namespace {
+
+CaseSpec contrast(std::vector<Override> overrides = {}) {
+  return load_case(std::string(PSM_CASES_DIR) + "/hard-stiffness-contrast.yaml", overrides,
+                   kRegistries);
+}
+
+// Requirement: the triangles whose centroid is inside an inclusion shall be its region (1), the
+// others the matrix (0); the inclusion's area fraction is near pi r^2 / (W H).
+TEST(Scene, InclusionRegionsByCentroid) {
+  const CaseSpec spec = contrast();
+  const mesh::Mesh m = build_mesh(spec);
+  double area = 0.0, inside = 0.0;
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    const auto& tri = m.triangles[t];
+    const mesh::Point &p = m.points[tri[0]], &q = m.points[tri[1]], &r = m.points[tri[2]];
+    const double cx = (p.x + q.x + r.x) / 3, cy = (p.y + q.y + r.y) / 3;
+    const double a = 0.5 * std::abs((q.x - p.x) * (r.y - p.y) - (r.x - p.x) * (q.y - p.y));
+    const bool in = std::hypot(cx - 0.05, cy - 0.1) < 0.025;
+    EXPECT_EQ(m.region[t], in ? 1 : 0) << "triangle " << t;
+    area += a;
+    inside += in ? a : 0.0;
+  }
+  EXPECT_NEAR(inside / area, M_PI * 0.025 * 0.025 / 0.02, 0.01);  // staircase of h = 5 mm
+  // The Reuss bound of the measurement uses the same area fraction.
+  std::vector<double> u(2 * m.n_points(), 0.0);
+  for (int i = 0; i < m.n_points(); ++i) u[2 * i + 1] = -1e-6 * m.points[i].y / 0.2;
+  const ApparentModuli a = apparent_moduli(spec, m, u);
+  EXPECT_NEAR(a.inclusion_area_fraction, inside / area, 1e-12);
+  const double e2m = 38e9 / (1 - 0.23 * 0.23), e2i = 1000 * e2m;
+  EXPECT_NEAR(a.e2_reuss, 1.0 / ((1 - a.inclusion_area_fraction) / e2m + a.inclusion_area_fraction / e2i),
+              1e-9 * e2m);
+}
+
+// Requirement: an inclusion that holds no triangle shall be an error naming its radius.
+TEST(Scene, InclusionOutsideTheDomainIsAnError) {
+  const CaseSpec spec = contrast({{"inclusions.0.center", "[1.0, 1.0]"}});
+  try {
+    build_mesh(spec);
+    ADD_FAILURE() << "no error";
+  } catch (const CaseError& e) {
+    EXPECT_EQ(e.key(), "inclusions.0.radius");
+    EXPECT_NE(std::string(e.what()).find("no triangle"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace psm::cases

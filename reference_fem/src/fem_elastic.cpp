@@ -11,15 +11,14 @@ using dealii::types::global_dof_index;
 // ---- the elastic run --------------------------------------------------------------------------
 
 void FemProblem::Impl::run_elastic() {
-  const std::vector<Mat4> d(cells.size(), elastic_d);
   const std::vector<Vec4> zero(cells.size(), Vec4{});
-  assemble_system(d, zero);
+  assemble_system(cell_d, zero);
   system_rhs = f_ext; // K u = f_ext (f_int of u = 0 is 0)
   const double end = spec.loading.duration;
   solve(prescribed_at(end), solution);
   cell_stress.assign(cells.size(), Vec4{});
   for (std::size_t c = 0; c < cells.size(); ++c)
-    cell_stress[c] = stress_of(elastic_d, cell_strain(cells[c], solution));
+    cell_stress[c] = stress_of(cell_d[c], cell_strain(cells[c], solution));
   cell_state.assign(cells.size(), 0.0);
   nodal_from(solution);
   dealii::Vector<double> f_int;
@@ -35,12 +34,8 @@ void FemProblem::Impl::run_elastic() {
   record_peak();
   if (spec.outputs.apparent_moduli) {
     const cases::ApparentModuli a = cases::apparent_moduli(spec, mesh, u_node);  // cases.md §2
-    summary.set("E2", a.e2);
-    summary.set("E2_exact", a.e2_exact);
-    summary.set("E2_error", a.e2_error);
-    summary.set("nu2", a.nu2);
-    summary.set("nu2_exact", a.nu2_exact);
-    summary.set("nu2_error", a.nu2_error);
+    for (const auto& [key, value] : cases::apparent_moduli_quantities(spec, a))
+      summary.set(key, value);
   }
 }
 

@@ -93,6 +93,31 @@ void FemProblem::run() {
 
 // ---- setup_system -----------------------------------------------------------------------------
 
+namespace {
+
+// D (4x4 with the zz row: plane strain carries sigma_zz) of an isotropic material.
+Mat4 elasticity_of(const cases::Material& m) {
+  const double e = m.youngs_modulus, nu = m.poissons_ratio;
+  Mat4 d{};
+  if (m.plane_state == cases::PlaneState::plane_strain) {
+    const double lambda = e * nu / ((1 + nu) * (1 - 2 * nu)), mu = e / (2 * (1 + nu));
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j)
+        d[i][j] = lambda; // Eq. D = lambda 1 1^T + 2 mu I
+      d[i][i] += 2 * mu;
+    }
+    d[3][3] = mu;
+  } else {
+    const double f = e / (1 - nu * nu); // Eq. plane stress: sigma_zz = 0
+    d[0][0] = d[1][1] = f;
+    d[0][1] = d[1][0] = f * nu;
+    d[3][3] = f * (1 - nu) / 2;
+  }
+  return d;
+}
+
+}  // namespace
+
 void FemProblem::Impl::setup_system() {
   if (given_scene) {
     mesh = given_scene->mesh;
@@ -104,23 +129,13 @@ void FemProblem::Impl::setup_system() {
     cases::check_rigid_modes(spec, mesh, constraints);
     f_node = cases::build_load_vector(spec, mesh);
   }
-  const cases::Material& m = spec.material;
-  const double e = m.youngs_modulus, nu = m.poissons_ratio;
-  elastic_d = {};
-  if (m.plane_state == cases::PlaneState::plane_strain) {
-    const double lambda = e * nu / ((1 + nu) * (1 - 2 * nu)), mu = e / (2 * (1 + nu));
-    for (int i = 0; i < 3; ++i) {
-      for (int j = 0; j < 3; ++j)
-        elastic_d[i][j] = lambda; // Eq. D = lambda 1 1^T + 2 mu I
-      elastic_d[i][i] += 2 * mu;
-    }
-    elastic_d[3][3] = mu;
-  } else {
-    const double f = e / (1 - nu * nu); // Eq. plane stress: sigma_zz = 0
-    elastic_d[0][0] = elastic_d[1][1] = f;
-    elastic_d[0][1] = elastic_d[1][0] = f * nu;
-    elastic_d[3][3] = f * (1 - nu) / 2;
-  }
+  // D of each region (0: the matrix, k + 1: inclusion k), and of each cell.
+  std::vector<Mat4> region_d;
+  for (const cases::Material& m : cases::region_materials(spec)) region_d.push_back(elasticity_of(m));
+  elastic_d = region_d[0];
+  cell_d.resize(mesh.triangles.size());
+  for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+    cell_d[t] = region_d.at(mesh.region.empty() ? 0 : mesh.region[t]);
 
   // The triangulation of exactly the mesh's triangles: vertex i is mesh point i.
   std::vector<dealii::Point<2>> vertices;

@@ -55,7 +55,8 @@ struct FemProblem::Impl {
   dealii::Vector<double> solution, system_rhs, f_ext;
   std::map<dealii::types::global_dof_index, double> prescribed; ///< dof -> value at t = 0
   std::map<dealii::types::global_dof_index, double> velocity;   ///< dof -> v [m/s]
-  Mat4 elastic_d{};          ///< plane strain or plane stress; row zz gives sigma_zz
+  Mat4 elastic_d{};          ///< plane strain or plane stress; row zz gives sigma_zz (matrix)
+  std::vector<Mat4> cell_d;  ///< D of each cell's material (inclusions: elastic runs only)
   std::string linear_solver; ///< direct | cg-amg, resolved
   Timings timings;
 

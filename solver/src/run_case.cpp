@@ -87,8 +87,9 @@ void CaseRun::assemble_system() {
                  static_cast<long>(failure_->elastic().n_indefinite_triangles()));
     return;
   }
-  model_ = std::make_unique<SpringModel>(mesh_, spec_.material, spec_.geometry.thickness,
-                                         StiffnessSource{false, *cal}, kernel);
+  model_ = std::make_unique<SpringModel>(mesh_, cases::region_materials(spec_),
+                                         spec_.geometry.thickness, StiffnessSource{false, *cal},
+                                         kernel);
   summary_.set("force_kernel", std::string(name_of(model_->kernel())));
   summary_.set("criterion", std::string("none (elastic)"));
   summary_.set("n_indefinite_triangles", static_cast<long>(model_->n_indefinite_triangles()));
@@ -150,16 +151,13 @@ void CaseRun::solve() {
     summary_.set("method", std::string("static"));
   }
   if (spec_.outputs.apparent_moduli) {
-    const ApparentModuli a = apparent_moduli(spec_, mesh_, u_);
-    summary_.set("E2", a.e2);
-    summary_.set("E2_exact", a.e2_exact);
-    summary_.set("E2_error", a.e2_error);
-    summary_.set("nu2", a.nu2);
-    summary_.set("nu2_exact", a.nu2_exact);
-    summary_.set("nu2_error", a.nu2_error);
+    const ApparentModuli a = apparent_moduli(spec_, mesh_, u_);  // cases.md §2
+    for (const auto& [key, value] : cases::apparent_moduli_quantities(spec_, a))
+      summary_.set(key, value);
   }
   if (spec_.outputs.cst_comparison) {
-    const SpringModel cst(mesh_, spec_.material, spec_.geometry.thickness, StiffnessSource{true});
+    const SpringModel cst(mesh_, cases::region_materials(spec_), spec_.geometry.thickness,
+                          StiffnessSource{true});
     u_cst_ = solve_static(cst, constraints_, f_ext_).u;
     const FieldDifference dx = component_difference(u_, u_cst_, 0);
     double max_ux = 0.0;

@@ -42,16 +42,41 @@ std::string_view name_of(ForceKernel k) {
 SpringModel::SpringModel(const mesh::Mesh& mesh, const cases::Material& material,
                          double thickness, StiffnessSource source, ForceKernel kernel,
                          ForceSchedule schedule)
+    : SpringModel(mesh, std::vector<cases::Material>{material}, thickness, source, kernel,
+                  schedule) {}
+
+SpringModel::SpringModel(const mesh::Mesh& mesh,
+                         const std::vector<cases::Material>& region_materials, double thickness,
+                         StiffnessSource source, ForceKernel kernel, ForceSchedule schedule)
     : n_nodes_(mesh.n_points()), kernel_(kernel), triangles_(mesh.triangles),
-      elasticity_(make_elasticity(material)), schedule_(schedule) {
+      elasticity_(make_elasticity(region_materials.at(0))),
+      n_regions_(static_cast<int>(region_materials.size())), schedule_(schedule) {
+  const cases::Material& material = region_materials[0];
+  std::vector<Elasticity> region_d;
+  bool one_nu = true;  // the cst kernel scales region 0's D by E_r / E_0
+  for (const cases::Material& m : region_materials) {
+    region_d.push_back(make_elasticity(m));
+    one_nu = one_nu && m.poissons_ratio == material.poissons_ratio &&
+             m.plane_state == material.plane_state;
+  }
   const bool equals_cst = source.cst_oracle || source.calibration == Calibration::exact;
   if (kernel_ == ForceKernel::automatic)
-    kernel_ = equals_cst ? ForceKernel::cst : ForceKernel::element;
+    kernel_ = equals_cst && one_nu ? ForceKernel::cst : ForceKernel::element;
   if (kernel_ == ForceKernel::cst && !equals_cst)
     throw std::invalid_argument("force kernel 'cst' needs the exact calibration (its stiffness is "
                                 "the CST's); use 'element' or 'auto' for " +
                                 std::string(name_of(source.calibration)));
-  const Elasticity& d = elasticity_;
+  if (kernel_ == ForceKernel::cst && !one_nu)
+    throw std::invalid_argument("force kernel 'cst' needs one Poisson's ratio and plane state in "
+                                "all regions; use 'element' or 'auto'");
+  const auto region_of = [&](int t) {
+    const int r = mesh.region.empty() ? 0 : mesh.region[t];
+    if (r < 0 || r >= n_regions_)
+      throw std::invalid_argument("triangle " + std::to_string(t) + " is in region " +
+                                  std::to_string(r) + ", which has no material (regions 0 to " +
+                                  std::to_string(n_regions_ - 1) + ")");
+    return r;
+  };
   const int n_tri = n_triangles();
   springs_.resize(n_tri);
   packed_.resize(21 * static_cast<size_t>(n_tri));
@@ -60,6 +85,9 @@ SpringModel::SpringModel(const mesh::Mesh& mesh, const cases::Material& material
     const std::array<int, 3>& tri = triangles_[t];
     const Corners x = {mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]]};
     const double area = triangle_area(x);
+    const int region = region_of(t);
+    const Elasticity& d = region_d[region];
+    const double rho = region_materials[region].density;
     Matrix6 k;
     if (source.cst_oracle) {
       k = cst_stiffness(x, d, thickness);
@@ -80,7 +108,9 @@ SpringModel::SpringModel(const mesh::Mesh& mesh, const cases::Material& material
         const mesh::Point& q = x[(i + 2) % 3];
         gradient_.push_back((q.x - p.x) / two_a);  // c_i = dN_i/dy
       }
-      gradient_.push_back(thickness * area);
+      // t A, with the region's D = (E_r / E_0) D_0 folded in (one nu: checked above).
+      const double scale = region_materials[region].youngs_modulus / material.youngs_modulus;
+      gradient_.push_back(thickness * area * scale);  // scale = 1 exactly in region 0
     }
     double* p = &packed_[21 * static_cast<size_t>(t)];
     for (int i = 0, n = 0; i < 6; ++i)
@@ -89,8 +119,8 @@ SpringModel::SpringModel(const mesh::Mesh& mesh, const cases::Material& material
         -1e-10 * k.diagonal().cwiseAbs().maxCoeff())
       ++n_indefinite_;
     for (int c = 0; c < 3; ++c) {  // Eq. 7: m_i = sum_j rho_j S_j t / 3
-      mass_[2 * tri[c]] += material.density * area * thickness / 3.0;
-      mass_[2 * tri[c] + 1] += material.density * area * thickness / 3.0;
+      mass_[2 * tri[c]] += rho * area * thickness / 3.0;
+      mass_[2 * tri[c] + 1] += rho * area * thickness / 3.0;
     }
   }
   if (schedule_ == ForceSchedule::automatic)

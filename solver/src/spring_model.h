@@ -97,6 +97,12 @@ public:
   SpringModel(const mesh::Mesh& mesh, const cases::Material& material, double thickness,
               StiffnessSource source, ForceKernel kernel = ForceKernel::element,
               ForceSchedule schedule = ForceSchedule::automatic);
+  /// One material per mesh region (triangle t takes region_materials[mesh.region[t]]). The cst
+  /// kernel needs one Poisson's ratio and plane state for all (it scales t A by E_r / E_0).
+  /// Throws std::invalid_argument for a region without a material.
+  SpringModel(const mesh::Mesh& mesh, const std::vector<cases::Material>& region_materials,
+              double thickness, StiffnessSource source, ForceKernel kernel = ForceKernel::element,
+              ForceSchedule schedule = ForceSchedule::automatic);
 
   int n_dofs() const override { return 2 * n_nodes_; }
   int n_nodes() const { return n_nodes_; }
@@ -125,7 +131,9 @@ public:
   /// kernels, so the elastic scene runs exactly as before). The failure model carries what is left
   /// of a damaged triangle in its own list.
   void deactivate_triangle(int t);
+  /// The elasticity of region 0 (the matrix), the one of every triangle in a one-material model.
   const Elasticity& elasticity() const { return elasticity_; }
+  bool has_regions() const { return n_regions_ > 1; }
 
   /// Global stiffness K (n_dofs x n_dofs), compressed.
   Eigen::SparseMatrix<double> assemble_stiffness() const;
@@ -146,6 +154,7 @@ private:
   std::vector<double> packed_;  ///< upper triangle of each 6x6, 21 per triangle, row-major
   std::vector<double> gradient_;  ///< cst kernel: b_0..2, c_0..2 (dN/dx, dN/dy) and t A
   Elasticity elasticity_;
+  int n_regions_ = 1;
   std::vector<double> mass_;
   int n_indefinite_ = 0;
   // Conflict-free schedule: chunks of consecutive triangles, coloured so that two chunks of one

@@ -157,3 +157,64 @@ TEST(Static, IndefiniteStiffnessIsReportedAndSolved) {
 
 }  // namespace
 }  // namespace psm::spring
+
+namespace psm::spring {
+namespace {
+
+// Requirement: with region materials each triangle shall carry its own region's CST stiffness,
+// the cst kernel (E folded into t A) shall equal the element kernel, and a second Poisson's ratio
+// shall make auto choose the element kernel and cst be refused. Checked on a packed block whose
+// right half is 1000x stiffer.
+TEST(Static, RegionMaterialsGiveEachTriangleItsOwnStiffness) {
+  mesh::ParticleOptions opt;
+  opt.distribution = mesh::Distribution::packed;
+  opt.spacing = 0.01;
+  mesh::Mesh m = mesh::generate(mesh::Domain::rectangle(0, 0, 0.1, 0.2), opt);
+  for (std::size_t t = 0; t < m.triangles.size(); ++t)
+    m.region[t] = m.points[m.triangles[t][0]].x > 0.05 ? 1 : 0;
+  cases::Material soft, stiff;
+  stiff.youngs_modulus = 1000 * soft.youngs_modulus;
+  stiff.density = 3 * soft.density;
+  const SpringModel cst(m, {soft, stiff}, 1.0, StiffnessSource{false, Calibration::exact},
+                        ForceKernel::automatic);
+  EXPECT_EQ(cst.kernel(), ForceKernel::cst);
+  const SpringModel element(m, {soft, stiff}, 1.0, StiffnessSource{false, Calibration::exact},
+                            ForceKernel::element);
+  mesh::Mesh one_region = m;
+  one_region.region.assign(m.triangles.size(), 0);
+  const SpringModel one(one_region, soft, 1.0, StiffnessSource{false, Calibration::exact});
+  double mass = 0.0, mass_expected = 0.0;
+  for (int t = 0; t < element.n_triangles(); ++t) {
+    const double factor = m.region[t] == 1 ? 1000.0 : 1.0;
+    const Matrix6 diff = element.element_stiffness(t) - factor * one.element_stiffness(t);
+    EXPECT_LT(diff.norm(), 1e-12 * factor * one.element_stiffness(t).norm()) << "triangle " << t;
+    const auto& tri = m.triangles[t];
+    const mesh::Point &p = m.points[tri[0]], &q = m.points[tri[1]], &r = m.points[tri[2]];
+    mass_expected += (m.region[t] == 1 ? 3.0 : 1.0) * soft.density * 0.5 *
+                     std::abs((q.x - p.x) * (r.y - p.y) - (r.x - p.x) * (q.y - p.y));
+  }
+  for (int i = 0; i < element.n_dofs(); i += 2) mass += element.lumped_mass()[i];
+  EXPECT_NEAR(mass, mass_expected, 1e-12 * mass_expected);  // Eq. 7 with rho per region
+  std::vector<double> u(cst.n_dofs()), f_cst(cst.n_dofs()), f_element(cst.n_dofs());
+  for (int i = 0; i < cst.n_dofs(); ++i) u[i] = 1e-6 * std::cos(3.7 * i);
+  cst.internal_forces(u.data(), f_cst.data());
+  element.internal_forces(u.data(), f_element.data());
+  double scale = 0.0;
+  for (double v : f_element) scale = std::max(scale, std::abs(v));
+  for (int i = 0; i < cst.n_dofs(); ++i) EXPECT_NEAR(f_cst[i], f_element[i], 1e-11 * scale);
+
+  cases::Material other_nu = stiff;
+  other_nu.poissons_ratio = 0.3;
+  const SpringModel mixed(m, {soft, other_nu}, 1.0, StiffnessSource{false, Calibration::exact},
+                          ForceKernel::automatic);
+  EXPECT_EQ(mixed.kernel(), ForceKernel::element);
+  EXPECT_THROW(SpringModel(m, {soft, other_nu}, 1.0, StiffnessSource{false, Calibration::exact},
+                           ForceKernel::cst),
+               std::invalid_argument);
+  m.region[0] = 2;  // a region without a material
+  EXPECT_THROW(SpringModel(m, {soft, stiff}, 1.0, StiffnessSource{false, Calibration::exact}),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace psm::spring
