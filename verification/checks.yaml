@@ -173,6 +173,39 @@ checks:
     expect: {at_most: 1.0e-4}
     source: "the static solve is the oracle (measured 3.0e-8 after 8.99e5 steps, 16 s)"
 
+  - id: hard.snap-back.peak
+    requirement: on the long brittle bar the particle-spring solver shall reach the uniform-stress peak sigma_t W t = 75 kN within 2 %
+    label: quick
+    case: hard-snap-back
+    quantity: peak_force
+    expect: {near: 75000, rel_tol: 0.02}
+    source: "case header: uniform stress until the first crack (measured 74.97 kN)"
+
+  - id: hard.snap-back.drop
+    requirement: under displacement control the snap-back shall show as a vertical drop, the force below 5 % of the peak within 5 % more displacement
+    label: quick
+    case: hard-snap-back
+    quantity: final_displacement_ratio
+    expect: {at_most: 1.05}
+    source: "case header: U = 1.12 J/m stored, G_ft W = 0 needed; the post-peak branch turns back"
+
+  - id: hard.snap-back.energy
+    requirement: through the snap-back the total energy (kinetic + strain) shall never exceed the work put in, and the stability guard shall not fire
+    label: quick
+    case: hard-snap-back
+    quantity: max_energy_ratio
+    expect: {at_most: 1.0}
+    source: "energy balance: a crack releases stored energy, it creates none (measured 0.995)"
+
+  - id: hard.snap-back.fem
+    requirement: the FEM's sequentially linear analysis shall trace the snap-back, its curve returning to smaller displacements after the peak
+    label: quick
+    case: hard-snap-back
+    solver: psm_fem
+    quantity: snap_back_ratio
+    expect: {at_most: 0.99}
+    source: "case header: SLA is not displacement-controlled (measured 0.15)"
+
   # ---- the FEM reference (reference_fem/) --------------------------------------------------
   - id: fem.ucs.peak
     requirement: the FEM with Mohr-Coulomb (phi = 30 deg, c = 3 MPa) shall reach the UCS peak 2c tan(45 + phi/2) = 10.392 MPa within 0.5 % (h = 5 mm)

@@ -64,6 +64,13 @@ void FemProblem::Impl::record_peak() {
   summary.set("peak_displacement", curve[k].displacement);
   summary.set("peak_stress", std::abs(curve[k].force) / section); // sigma = |F| / (W t)
   summary.set("peak_step", curve[k].step);
+  // Snap-back: the smallest |displacement| after the peak relative to the peak's (< 1: the
+  // curve turned back, which displacement control cannot follow).
+  double d_min = std::abs(curve[k].displacement);
+  for (std::size_t j = k + 1; j < curve.size(); ++j) d_min = std::min(d_min, std::abs(curve[j].displacement));
+  if (curve[k].displacement != 0.0)
+    summary.set("snap_back_ratio", d_min / std::abs(curve[k].displacement));
+  if (curve[k].force != 0.0) summary.set("final_force_ratio", curve.back().force / curve[k].force);
 }
 
 void FemProblem::Impl::nodal_from(const dealii::Vector<double>& u) {

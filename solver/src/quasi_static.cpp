@@ -2,6 +2,7 @@
 
 #include "solver/src/time_step.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -127,6 +128,7 @@ QuasiStaticResult run_quasi_static(FailureModel& model, const cases::Constraints
       }
       const double energy = kinetic + strain;
       const double put_in = std::abs(r.boundary_work) + std::abs(load_work);
+      if (put_in > 0.0) r.max_energy_ratio = std::max(r.max_energy_ratio, energy / put_in);
       if (!std::isfinite(energy) || !std::isfinite(p.force) ||
           energy > opt.growth_limit * put_in + 1e-300) {
         std::ostringstream msg;
@@ -147,6 +149,9 @@ QuasiStaticResult run_quasi_static(FailureModel& model, const cases::Constraints
     }
   }
   r.stiffness = initial_stiffness(r.curve);
+  if (!r.curve.empty() && r.peak_force > 0.0) r.final_force_ratio = r.curve.back().force / r.peak_force;
+  if (!r.curve.empty() && r.peak_displacement != 0.0)
+    r.final_displacement_ratio = r.curve.back().displacement / r.peak_displacement;
   r.u = cd.u();
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return r;

@@ -51,6 +51,12 @@ struct QuasiStaticResult {
   bool stopped_after_drop = false;
   double boundary_work = 0.0; ///< work done by the prescribed displacements [J]
   long hold_steps = 0;        ///< steps with the loading paused (hold_tolerance)
+  /// Largest (kinetic + strain energy) / (work put in) at the guard's checks: how far the run
+  /// stayed from the guard's growth_limit (a snap-back turns strain into kinetic energy, but
+  /// never creates energy).
+  double max_energy_ratio = 0.0;
+  double final_force_ratio = 0.0;  ///< force at the last curve point / peak force
+  double final_displacement_ratio = 0.0;  ///< displacement there / displacement at the peak
 };
 
 /// Loading time: the prescribed dofs move only on steps that are not held, so `duration` is the

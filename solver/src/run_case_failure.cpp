@@ -68,6 +68,9 @@ void CaseRun::solve_quasi_static() {
   summary_.set("contacts", failure_->n_contacts());
   summary_.set("stopped_after_drop", qs_.stopped_after_drop);
   summary_.set("boundary_work", qs_.boundary_work);
+  summary_.set("max_energy_ratio", qs_.max_energy_ratio);
+  summary_.set("final_force_ratio", qs_.final_force_ratio);
+  summary_.set("final_displacement_ratio", qs_.final_displacement_ratio);
   summary_.set("hold_steps", qs_.hold_steps);
   summary_.set("explicit_steps", qs_.steps);
   summary_.set("explicit_time_step", qs_.time_step);
