@@ -206,6 +206,76 @@ checks:
     expect: {at_most: 0.99}
     source: "case header: SLA is not displacement-controlled (measured 0.15)"
 
+  - id: hard.refinement.fem.brittle
+    requirement: with G_ft = 0 the FEM's dog-bone peak shall converge with h (smooth fillets, finite stress concentration), h = 1 mm within 3 % of h = 1.5 mm
+    label: quick
+    case: hard-refinement
+    solver: psm_fem
+    set: {material.tensile_fracture_energy: "0", particles.spacing: "0.001"}
+    quantity: peak_force
+    expect:
+      near: reference
+      rel_tol: 0.03
+      reference: {case: hard-refinement, solver: psm_fem, set: {material.tensile_fracture_energy: "0", particles.spacing: "0.0015"}}
+    source: "case header (measured 59.95, 57.69, 57.22, 58.14, 56.78 kN at h = 4 ... 1 mm)"
+
+  - id: hard.refinement.fem.crack-band
+    requirement: with G_ft = 10 J/m^2 the FEM's crack-band peak shall converge with h, h = 1 mm within 1 % of h = 1.5 mm
+    label: quick
+    case: hard-refinement
+    solver: psm_fem
+    set: {material.tensile_fracture_energy: "10", particles.spacing: "0.001"}
+    quantity: peak_force
+    expect:
+      near: reference
+      rel_tol: 0.01
+      reference: {case: hard-refinement, solver: psm_fem, set: {material.tensile_fracture_energy: "10", particles.spacing: "0.0015"}}
+    source: "crack band: the softening is regularised by the element size (measured 71.73, 68.00, 67.29, 67.12, 67.40 kN)"
+
+  - id: hard.refinement.psm.brittle
+    requirement: with G_ft = 0 the particle-spring dog-bone peak shall converge with h, h = 1 mm within 2 % of h = 1.5 mm
+    label: quick
+    case: hard-refinement
+    set: {material.tensile_fracture_energy: "0", particles.spacing: "0.001"}
+    quantity: peak_force
+    expect:
+      near: reference
+      rel_tol: 0.02
+      reference: {case: hard-refinement, set: {material.tensile_fracture_energy: "0", particles.spacing: "0.0015"}}
+    source: "case header (measured 70.82, 70.38, 70.00, 67.38, 67.07 kN at h = 4 ... 1 mm)"
+
+  - id: hard.refinement.psm.above-fem
+    requirement: with G_ft = 0 the particle-stress criterion shall give a higher dog-bone peak than the FEM's Rankine model at every spacing (the ordering measured for dogbone-tension)
+    label: quick
+    case: hard-refinement
+    set: {material.tensile_fracture_energy: "0"}
+    for_each: {particles.spacing: ["0.004", "0.003", "0.002", "0.0015", "0.001"]}
+    quantity: peak_force
+    expect:
+      greater_than: 1.0
+      reference: {case: hard-refinement, solver: psm_fem, set: {material.tensile_fracture_energy: "0"}}
+    source: "measured (+15.8 % on dogbone-tension at h = 0.9 mm; the paper has this variant 12 % below the FEM)"
+
+  - id: hard.refinement.psm.energy-condition-never-met
+    requirement: with G_ft = 10 J/m^2 and G_fc = 0 no pair shall break in tension by Eq. 30 at any spacing (sigma_1 eps_1 d/2 stays far below G_ft; shear, Eq. 31, comes first)
+    label: quick
+    case: hard-refinement
+    set: {material.tensile_fracture_energy: "10"}
+    for_each: {particles.spacing: ["0.004", "0.003", "0.002", "0.0015", "0.001"]}
+    quantity: broken_tension
+    expect: {at_most: 0}
+    source: "case header: Eq. 30 needs sigma_1 > sqrt(2 G E'/d) = 9.5 sigma_t at d = 1 mm, Eq. 31 (shear) is met first at 3.46 MPa"
+
+  - id: hard.refinement.psm.shear-cap
+    requirement: with G_ft = 10 J/m^2 and G_fc = 0 the particle-spring peak shall stay below the Mohr-Coulomb cap 2c/tan(45 + phi/2) W t = 86.6 kN at every spacing
+    label: quick
+    case: hard-refinement
+    set: {material.tensile_fracture_energy: "10"}
+    for_each: {particles.spacing: ["0.004", "0.003", "0.002", "0.0015", "0.001"]}
+    quantity: peak_force
+    expect: {at_most: 86603}
+    source: "Eq. 31 in uniaxial tension (sigma_3 = 0): sigma_1 = 2c/tan(pi/4 + phi/2) = 3.464 MPa on the 25 mm gauge (measured 79.9-83.4 kN)"
+
   # ---- the FEM reference (reference_fem/) --------------------------------------------------
   - id: fem.ucs.peak
     requirement: the FEM with Mohr-Coulomb (phi = 30 deg, c = 3 MPa) shall reach the UCS peak 2c tan(45 + phi/2) = 10.392 MPa within 0.5 % (h = 5 mm)
