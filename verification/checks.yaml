@@ -317,3 +317,118 @@ checks:
       rel_tol: 1.0e-8
       reference: {case: five-distributions, solver: psm}
     source: "the same mesh gives the same stiffness (spring-model.md: exact calibration = CST)"
+
+  # ---- failure studies (dogbone-tension, paper section 3.3): what the failure issue measured ---
+  # The paper's orderings are not reproduced (README, solver/README.md): these checks hold the
+  # ones we measured, so that a change of the failure model that moves them is caught.
+  - id: dogbone.stiffness.psm-equals-fem
+    requirement: the particle-stress variant's elastic stiffness shall equal the FEM's on the dog-bone within 1 % (exact calibration = CST)
+    label: quick
+    case: dogbone-tension
+    set: {particles.spacing: "0.002"}
+    quantity: elastic_stiffness
+    expect:
+      near: reference
+      rel_tol: 0.01
+      reference: {case: dogbone-tension, solver: psm_fem, set: {particles.spacing: "0.002", fem.failure_model: rankine}}
+    source: "paper Fig. 14: variants 1, 2, 5 match the FEM in the elastic part (measured 8.428 against 8.428 GN/m per m)"
+
+  - id: dogbone.stiffness.dem-softer
+    requirement: the conventional DEM variant (normal and tangential springs only) shall be softer than the exact calibration, by at least 1 %
+    label: quick
+    case: dogbone-tension
+    set: {particles.spacing: "0.002", model.calibration: dem, model.criterion: conventional}
+    quantity: elastic_stiffness
+    expect:
+      less_than: 0.99
+      reference: {case: dogbone-tension, set: {particles.spacing: "0.002"}}
+    source: "paper Fig. 14: variant 3 too soft (reproduced, but only by 1.7 %: 8.285 against 8.428 GN/m)"
+
+  - id: dogbone.peak.above-fem
+    requirement: the particle-stress criterion shall put the dog-bone peak 10-30 % above the FEM's Rankine peak (lower end)
+    label: quick
+    case: dogbone-tension
+    set: {particles.spacing: "0.002"}
+    quantity: peak_force
+    expect:
+      greater_than: 1.10
+      reference: {case: dogbone-tension, solver: psm_fem, set: {particles.spacing: "0.002", fem.failure_model: rankine}}
+    source: "measured +22 % at h = 2 mm (70.0 / 57.2 kN), +15.8 % at 0.9 mm; the paper reports 12 % below the FEM"
+
+  - id: dogbone.peak.above-fem.upper
+    requirement: the particle-stress criterion shall put the dog-bone peak 10-30 % above the FEM's Rankine peak (upper end)
+    label: quick
+    case: dogbone-tension
+    set: {particles.spacing: "0.002"}
+    quantity: peak_force
+    expect:
+      less_than: 1.30
+      reference: {case: dogbone-tension, solver: psm_fem, set: {particles.spacing: "0.002", fem.failure_model: rankine}}
+    source: "measured +22 % at h = 2 mm"
+
+  - id: dogbone.ordering.conventional-below
+    requirement: the conventional criterion (Eq. 18) shall break the dog-bone earlier than the particle-stress criterion, its peak below 80 % of it
+    label: quick
+    case: dogbone-tension
+    set: {particles.spacing: "0.002", model.criterion: conventional}
+    quantity: peak_force
+    expect:
+      less_than: 0.80
+      reference: {case: dogbone-tension, set: {particles.spacing: "0.002"}}
+    source: "measured 48.0 / 70.0 kN at h = 2 mm (44.1 / 66.5 kN at 0.9 mm); the paper has the conventional criterion far above the FEM"
+
+  - id: dogbone.rate.halving
+    requirement: halving the loading rate from 2.5 to 1.25 mm/s shall change the dog-bone peak by less than 3 %
+    label: quick
+    case: dogbone-tension
+    set: {particles.spacing: "0.002", boundary_conditions.2.vy: "0.00125", loading.duration: "0.016"}
+    quantity: peak_force
+    expect:
+      near: reference
+      rel_tol: 0.03
+      reference: {case: dogbone-tension, set: {particles.spacing: "0.002"}}
+    source: "measured 69.26 / 70.00 kN (-1.1 %) at h = 2 mm, -2.9 % at 0.9 mm; the 1 % rate independence of the failure issue is not met"
+
+  - id: dogbone.peak.above-fem.full
+    requirement: at the paper's size (h = 0.9 mm, 6151 particles) the particle-stress peak shall lie 10-30 % above the FEM's Rankine peak (lower end)
+    label: full
+    case: dogbone-tension
+    quantity: peak_force
+    expect:
+      greater_than: 1.10
+      reference: {case: dogbone-tension, solver: psm_fem, set: {fem.failure_model: rankine}}
+    source: "measured 66.5 / 57.4 kN (+15.8 %)"
+
+  - id: dogbone.ordering.conventional-below.full
+    requirement: at the paper's size the conventional criterion's peak shall lie below 80 % of the particle-stress one
+    label: full
+    case: dogbone-tension
+    set: {model.criterion: conventional}
+    quantity: peak_force
+    expect:
+      less_than: 0.80
+      reference: {case: dogbone-tension}
+    source: "measured 44.1 / 66.5 kN"
+
+  # ---- failure studies (ucs-compression, paper section 3.4) --------------------------------------
+  - id: ucs.psm.above-fem
+    requirement: in uniaxial compression the particle-spring peak stress shall lie above the FEM's Mohr-Coulomb peak already at the smallest sliding friction angle (psi = 10 deg)
+    label: full
+    case: ucs-compression
+    set: {material.sliding_friction_angle: "10"}
+    quantity: peak_stress
+    expect:
+      greater_than: 1.0
+      reference: {case: ucs-compression, solver: psm_fem}
+    source: "measured 10.80 MPa against 10.392 MPa; the paper finds psi = 17 deg matches the FEM"
+
+  - id: ucs.psm.rises-with-psi
+    requirement: the particle-spring UCS peak shall rise with the sliding friction angle, psi = 30 deg at least 10 % above psi = 10 deg
+    label: full
+    case: ucs-compression
+    set: {material.sliding_friction_angle: "30"}
+    quantity: peak_stress
+    expect:
+      greater_than: 1.10
+      reference: {case: ucs-compression, set: {material.sliding_friction_angle: "10"}}
+    source: "paper Fig. 19: the peak rises with psi (measured 12.70 against 10.80 MPa, +17.6 %)"

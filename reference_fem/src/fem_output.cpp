@@ -64,6 +64,14 @@ void FemProblem::Impl::record_peak() {
   summary.set("peak_displacement", curve[k].displacement);
   summary.set("peak_stress", std::abs(curve[k].force) / section); // sigma = |F| / (W t)
   summary.set("peak_step", curve[k].step);
+  // Elastic stiffness: the secant to the first point after the origin (SLA: the linear state
+  // before the first crack; incremental plasticity: the first increment, elastic while the
+  // increments are small).
+  for (std::size_t j = 0; j <= k; ++j)
+    if (curve[j].displacement != 0.0) {
+      summary.set("elastic_stiffness", curve[j].force / curve[j].displacement);
+      break;
+    }
   // Snap-back: the smallest |displacement| after the peak relative to the peak's (< 1: the
   // curve turned back, which displacement control cannot follow).
   double d_min = std::abs(curve[k].displacement);
