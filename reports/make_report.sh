@@ -51,7 +51,8 @@ Produced by \`bash reports/make_report.sh\` (part of \`bash scripts/main.sh\`) a
 reference (\`psm_fem\`); material rock-38 (E = 38 GPa, ν = 0.23, plane strain). The elastic
 studies use the static solve and no failure criterion; the failure studies the explicit
 quasi-static driver (particle-spring) and incremental Newton or sequentially linear analysis
-(FEM). Hard cases and acceptance checks: \`psm_verify run\` (verification/README.md).
+(FEM). Hard cases: the last section (their checks run by the harness); all acceptance checks:
+\`psm_verify run\` (verification/README.md).
 
 ## Table 1 — apparent moduli of five particle distributions (paper §3.2)
 
@@ -105,6 +106,7 @@ paper calibration buys nothing with refinement on the grid.
 MD
   if [[ "${PSM_REPORT_ELASTIC_ONLY:-0}" != 1 ]]; then
     bash "$root/reports/failure_section.sh" "$results" "$report" "$commit"
+    bash "$root/reports/hard_section.sh" "$results" "$report" "$commit"
   fi
 } > "$report/index.md.tmp"
 mv "$report/index.md.tmp" "$report/index.md"

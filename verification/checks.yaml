@@ -84,6 +84,24 @@ checks:
     expect: {at_most: 1.0e-6}
     source: "case header: uniform state, the exact calibration equals the CST on any triangle"
 
+  - id: hard.slivers.explicit-viscous
+    requirement: on the 3-degree sliver mesh the explicit solver with viscous (Underwood) damping shall reach the static solution within 1e-4, no NaN
+    label: quick
+    case: hard-slivers
+    set: {solver.method: explicit, solver.explicit.damping: viscous, solver.explicit.damping_coefficient: "0.9"}
+    quantity: explicit_vs_static
+    expect: {at_most: 1.0e-4}
+    source: "the static solve is the oracle (measured 6.4e-8 after 124 800 steps, 4.9 s)"
+
+  - id: hard.slivers.explicit-local-stalls
+    requirement: on the 3-degree sliver mesh the explicit solver with local (Cundall) damping shall stop at max_steps with a clear message naming the residual, not loop or return a wrong answer
+    label: full
+    case: hard-slivers
+    set: {solver.method: explicit}
+    quantity: status
+    expect: {fails_with: "did not reach equilibrium"}
+    source: "measured: unbalanced-force ratio 1.4e-5 after 2e6 steps with alpha = 0.7 (viscous damping converges, check above)"
+
   - id: hard.incompressible.static
     requirement: at nu = 0.49 (plane strain) the exact calibration shall reproduce nu2 within 1e-6 on every distribution
     label: quick

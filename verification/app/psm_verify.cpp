@@ -98,8 +98,9 @@ int run_checks(const std::vector<Check>& checks, const Args& a) {
   const std::vector<RunOutcome> outcomes = run_all(specs, timeouts, runner_options(a, a.out));
   size_t k = 0;
   int n_failed = 0;
-  std::ostringstream table;
-  table << "| check | requirement | result |\n|---|---|---|\n";
+  std::ostringstream table, csv;
+  table << "| check | label | requirement | measured (per run) | result |\n|---|---|---|---|---|\n";
+  csv << "check,label,result,detail\n";
   for (const Check& c : checks) {
     std::vector<Summary> runs, refs;
     for (size_t i = 0; i < c.runs.size(); ++i) runs.push_back(outcomes[k++].summary);
@@ -110,10 +111,18 @@ int run_checks(const std::vector<Check>& checks, const Args& a) {
               << "     source: " << c.source << "\n";
     std::istringstream lines(v.detail);
     for (std::string line; std::getline(lines, line);) std::cout << "     " << line << "\n";
-    table << "| " << c.id << " | " << c.requirement << " | " << (v.passed ? "pass" : "FAIL") << " |\n";
+    std::string detail = v.detail;  // one line per run -> "; "-separated, no '|' or '"'
+    while (!detail.empty() && detail.back() == '\n') detail.pop_back();
+    for (char& ch : detail)
+      if (ch == '\n') ch = ';';
+      else if (ch == '|' || ch == '"') ch = ' ';
+    table << "| " << c.id << " | " << c.label << " | " << c.requirement << " | " << detail << " | "
+          << (v.passed ? "pass" : "FAIL") << " |\n";
+    csv << c.id << "," << c.label << "," << (v.passed ? "pass" : "fail") << ",\"" << detail << "\"\n";
   }
   fs::create_directories(a.out);
   psm::io::write_file_atomic(a.out + "/checks.md", table.str());
+  psm::io::write_file_atomic(a.out + "/checks.csv", csv.str());
   std::cout << checks.size() - n_failed << " passed, " << n_failed << " failed\n";
   return n_failed;
 }
