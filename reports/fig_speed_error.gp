@@ -15,5 +15,6 @@ do for [term in 'pngcairo svg'] {
   plot in using (strcol(6) eq 'static' && strcol(5) eq 'exact' ? $2 : 1/0):1 skip 1 pt 7 title 'exact, static', \
        in using (strcol(6) eq 'static' && strcol(5) eq 'paper' ? $2 : 1/0):1 skip 1 pt 5 title 'paper (Eq. 16), static', \
        in using (strcol(6) eq 'static' && strcol(5) eq 'paper-fit8' ? $2 : 1/0):1 skip 1 pt 9 title 'paper-fit8, static', \
-       in using (strcol(6) eq 'explicit' ? $2 : 1/0):1 skip 1 pt 11 title 'exact, explicit (h = 5 mm)'
+       in using (strcol(6) eq 'explicit' ? $2 : 1/0):1 skip 1 pt 11 title 'exact, explicit (h = 5 mm)', \
+       in using (strcol(6) eq 'fem' ? $2 : 1/0):1 skip 1 pt 13 title 'FEM (deal.II, P1, direct)'
 }

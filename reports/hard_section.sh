@@ -31,6 +31,23 @@ done
 mv "$report/refinement.csv.tmp" "$report/refinement.csv"
 gp "in='$report/refinement.csv'; out='$report/fig-refinement'; tl='hard-refinement: dog-bone peak against h (packed D4, exact calibration, particle-stress criterion, 2.5 mm/s; FEM Rankine SLA on the same meshes); commit $commit'" fig_refinement.gp
 
+# Speed against error for the failure load: each run's wall time against the distance of its
+# peak from the finest run of its series.
+{
+  echo "series,h_mm,wall_seconds,peak_kN,error"
+  for series in psm-G0 psm-G10 fem-G0 fem-G10; do
+    ref=$(json "$r/$series-h0.001" peak_force)
+    for h in 0.004 0.003 0.002 0.0015; do
+      awk -v s="${series/-/_}" -v h="$h" -v t="$(json "$r/$series-h$h" wall_seconds)" \
+        -v p="$(json "$r/$series-h$h" peak_force)" -v ref="$ref" \
+        'BEGIN{e = (p - ref) / ref; if (e < 0) e = -e; if (e < 1e-6) e = 1e-6
+               printf "%s,%g,%.4g,%.3f,%.4g\n", s, h * 1000, t, p / 1000, e}'
+    done
+  done
+} > "$report/refinement_cost.csv.tmp"
+mv "$report/refinement_cost.csv.tmp" "$report/refinement_cost.csv"
+gp "in='$report/refinement_cost.csv'; out='$report/fig-refinement-cost'; tl='hard-refinement: wall time against the peak error relative to h = 1 mm (packed D4, exact calibration, particle-stress, 1 thread; FEM Rankine SLA); commit $commit'" fig_refinement_cost.gp
+
 echo "report: hard-case checks (psm_verify run --select hard.)" >&2
 v=$results/verify-hard
 "$bin/verification/psm_verify" run --select hard. --label quick --out "$v" > "$v.log" 2>&1 || true
@@ -71,4 +88,17 @@ G_ft > 0 not governed by G at all: the paper's Eq. 30 breaks a pair in tension o
 = 0) has broken it at 2c/tan(45° + φ/2) = 3.46 MPa; no spring breaks in tension and the peak sits
 just below the Mohr–Coulomb cap of 86.6 kN at every h. A fracture energy in Eq. 30 is therefore
 not a regularisation: it delays tensile failure by an amount that grows as h^(-1/2).
+
+![speed against error, refinement](fig-refinement-cost.png)
+
+Figure: speed against error for a failure load — wall time of each run against the distance of
+its peak from the h = 1 mm run of the same series (case hard-refinement, same runs as above;
+particle-spring explicit on 1 thread, FEM SLA; commit $commit; [SVG](fig-refinement-cost.svg),
+CSV [refinement_cost.csv](refinement_cost.csv)). The elastic speed-against-error figure above
+cannot rank the methods (a uniform state is exact for the CST); this one shows what convergence
+of a failure load costs. The error is measured against each series' own finest run, so it is
+convergence, not accuracy against a common truth. In the runs behind this report the FEM's
+one-tooth runs (G_ft = 0) cost 10–20× less than the explicit particle-spring runs at the same
+h, while the crack band (G_ft > 0, five teeth, hundreds of SLA events at h = 1 mm) costs about as
+much as the particle-spring run there: see the table's CSV for the figures of this commit.
 MD

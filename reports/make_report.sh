@@ -22,11 +22,26 @@ echo "report: five-distributions sweep (50 runs)" >&2
 run_sweep five-distributions
 echo "report: elastic-block sweep (3 runs)" >&2
 run_sweep elastic-block
+echo "report: five-distributions on the FEM (15 runs, for speed against error)" >&2
+fem=${PSM_BUILD_DIR:-$root/build}/reference_fem/psm_fem
+for dist in hex grid mesh packed jitter; do
+  for h in 0.005 0.0025 0.00125; do
+    out=$results/five-distributions-fem/$dist-$h
+    "$fem" run "$root/cases/five-distributions.yaml" --set particles.distribution=$dist \
+      --set particles.spacing=$h --out "$out" > "$out.log" 2>&1 ||
+      { tail -5 "$out.log" >&2; echo "make_report: FEM run $out failed" >&2; exit 1; }
+  done
+done
 
 # Tables and the CSV behind each figure.
 awk -f "$root/reports/table1.awk" "$results/five-distributions/table.csv" > "$report/table1.md"
 cp "$results/five-distributions/table.csv" "$report/five-distributions.csv"
 awk -f "$root/reports/speed_error.awk" "$results/five-distributions/table.csv" > "$report/speed_vs_error.csv"
+for s in "$results"/five-distributions-fem/*/summary.json; do  # the FEM's rows: method fem
+  awk -F': ' '{gsub(/[",]/, "", $2); gsub(/[" ]/, "", $1); v[$1] = $2}
+    END {e = v["E2_error"] + 0; n = v["nu2_error"] + 0; if (n > e) e = n; if (e < 1e-16) e = 1e-16
+         print v["wall_seconds"] "," e "," v["distribution"] "," v["spacing"] ",cst-fem,fem," v["n_particles"]}' "$s"
+done >> "$report/speed_vs_error.csv"
 cp "$results/elastic-block/table.csv" "$report/elastic-block.csv"
 for cal in exact paper paper-fit8; do
   cp "$results/elastic-block/calibration-$cal/field.csv" "$report/elastic-block-field-$cal.csv"

@@ -28,6 +28,10 @@ set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${_checks_tests})
 add_test(NAME baseline.elastic
          COMMAND psm_verify baseline compare elastic --out ${CMAKE_BINARY_DIR}/verify/baseline.elastic)
 set_tests_properties(baseline.elastic PROPERTIES LABELS "check;quick" TIMEOUT 600)
+# ... and of the failure studies at the quick sizes (dog-bone at h = 2 mm, the snap-back bar).
+add_test(NAME baseline.failure
+         COMMAND psm_verify baseline compare failure --out ${CMAKE_BINARY_DIR}/verify/baseline.failure)
+set_tests_properties(baseline.failure PROPERTIES LABELS "check;quick" TIMEOUT 600)
 
 add_executable(psm_verify_tests tests/test_checks.cpp)
 target_link_libraries(psm_verify_tests PRIVATE psm_verify_lib GTest::gtest_main)

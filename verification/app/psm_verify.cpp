@@ -1,7 +1,7 @@
 // psm_verify: the harness. Runs the declared checks (verification/checks.yaml) on both solvers,
 // judges them, keeps regression baselines.
 //   psm_verify list [--label quick|full]
-//   psm_verify run [--label L] [--select TEXT] [--jobs N] [--out DIR] [--set k=v]... [--reuse]
+//   psm_verify run [--label L] [--select TEXT[,TEXT...]] [--jobs N] [--out DIR] [--set k=v]... [--reuse]
 //   psm_verify check ID [--out DIR]                           (one check; what CTest calls)
 //   psm_verify baseline save NAME [--label L] [--select TEXT] [--out DIR]
 //   psm_verify baseline compare NAME [--out DIR] [--set k=v]... [--reuse]
@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <stdexcept>
 
 #include "common/io/atomic_file.h"
@@ -77,11 +78,19 @@ RunnerOptions runner_options(const Args& a, const std::string& out) {
   return o;
 }
 
+/// --select TEXT[,TEXT...]: the checks whose id contains any of the texts.
+bool matches(const std::string& id, const std::string& select) {
+  if (select.empty()) return true;
+  std::istringstream parts(select);
+  for (std::string part; std::getline(parts, part, ',');)
+    if (!part.empty() && id.find(part) != std::string::npos) return true;
+  return false;
+}
+
 std::vector<Check> selected(const Args& a) {
   std::vector<Check> all = load_checks(a.checks), out;
   for (Check& c : all)
-    if ((a.label.empty() || c.label == a.label) &&
-        (a.select.empty() || c.id.find(a.select) != std::string::npos))
+    if ((a.label.empty() || c.label == a.label) && matches(c.id, a.select))
       out.push_back(std::move(c));
   if (out.empty()) throw std::invalid_argument("no check matches the selection");
   return out;
