@@ -1,0 +1,21 @@
+solver: psm
+case: hard-slivers
+set:
+  {}
+status: ok
+build: commit 499db89be6bf+dirty, g++ 12.2.0, flags ' -O3 -DNDEBUG'
+quantities:
+  E2: 40122479146.89402
+  E2_error: 6.1400281002647008e-13
+  E2_exact: 40122479146.869385
+  E2_reuss: 40122479146.871849
+  max_angle_deg: 90
+  min_angle_deg: 3.0127875041832355
+  n_indefinite_triangles: 0
+  n_particles: 4011
+  n_triangles: 7600
+  nu2: 0.29870129870152917
+  nu2_error: 7.7161465622774139e-13
+  nu2_exact: 0.29870129870129869
+  obtuse_fraction: 0
+  spacing: 0.0050000000000000001

@@ -1,0 +1,33 @@
+solver: psm
+case: hard-snap-back
+set:
+  {}
+status: ok
+build: commit 499db89be6bf+dirty, g++ 12.2.0, flags ' -O3 -DNDEBUG'
+quantities:
+  boundary_work: 1.1309999108513007
+  broken_shear: 0
+  broken_springs: 182
+  broken_tension: 182
+  contacts: 0
+  damaged_triangles: 211
+  displacement_at_peak: 2.9849936786375504e-05
+  elastic_stiffness: 2508638251.1355267
+  explicit_critical_time_step: 9.6629129194754318e-07
+  explicit_steps: 18078
+  explicit_time_step: 6.6700043095667268e-07
+  final_displacement_ratio: 1.0098877157700636
+  final_force_ratio: 0.04985852712190348
+  free_particles: 7
+  hold_steps: 0
+  max_angle_deg: 90
+  max_energy_ratio: 0.99518317725582084
+  min_angle_deg: 44.999999999999702
+  n_edges: 1285
+  n_indefinite_triangles: 0
+  n_particles: 486
+  n_triangles: 800
+  obtuse_fraction: 0
+  peak_force: 74966.974141606828
+  peak_stress: 2998678.9656642731
+  spacing: 0.0050000000000000001
