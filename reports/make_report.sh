@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Writes the method-comparison report: runs the elastic studies (particle-spring) and the failure
 # studies (particle-spring and FEM), then tables (Markdown + CSV) and gnuplot figures (PNG + SVG)
-# into REPORT_DIR/index.md. PSM_REPORT_ELASTIC_ONLY=1 leaves the failure studies out.
+# into REPORT_DIR/index.md. PSM_REPORT_ELASTIC_ONLY=1 leaves the failure studies and hard cases
+# out; PSM_REPORT_FULL=1 adds the acceptance checks at the paper's sizes (label full).
 #   bash reports/make_report.sh [RESULTS_DIR] [REPORT_DIR]      (defaults: results, results/report)
 # Needs a build (scripts/build.sh). Every figure names the case, calibration, distribution,
 # spacing, solver and commit that produced it.
@@ -24,6 +25,7 @@ echo "report: elastic-block sweep (3 runs)" >&2
 run_sweep elastic-block
 echo "report: five-distributions on the FEM (15 runs, for speed against error)" >&2
 fem=${PSM_BUILD_DIR:-$root/build}/reference_fem/psm_fem
+mkdir -p "$results/five-distributions-fem"
 for dist in hex grid mesh packed jitter; do
   for h in 0.005 0.0025 0.00125; do
     out=$results/five-distributions-fem/$dist-$h
@@ -122,6 +124,9 @@ MD
   if [[ "${PSM_REPORT_ELASTIC_ONLY:-0}" != 1 ]]; then
     bash "$root/reports/failure_section.sh" "$results" "$report" "$commit"
     bash "$root/reports/hard_section.sh" "$results" "$report" "$commit"
+  fi
+  if [[ "${PSM_REPORT_FULL:-0}" == 1 ]]; then
+    bash "$root/reports/full_section.sh" "$results" "$report" "$commit"
   fi
 } > "$report/index.md.tmp"
 mv "$report/index.md.tmp" "$report/index.md"
