@@ -260,10 +260,10 @@ void SpringModel::internal_forces_team(const double* u, double* f) const {
   const int n_dof = n_dofs();
 #pragma omp for schedule(static)
   for (int i = 0; i < n_dof; ++i) f[i] = 0.0;
-  const int* tri = triangles_.data()->data();
+  const std::array<int, 3>* tri = triangles_.data();
   const auto to_particles = [f, tri](int t, int c, double fx, double fy) {
-    f[2 * tri[3 * t + c]] += fx;
-    f[2 * tri[3 * t + c] + 1] += fy;
+    f[2 * tri[t][c]] += fx;
+    f[2 * tri[t][c] + 1] += fy;
   };
   for (const std::vector<int>& chunks : color_chunks_) {
     const int n_chunks = static_cast<int>(chunks.size());

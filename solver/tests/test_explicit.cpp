@@ -173,5 +173,33 @@ TEST(Explicit, FusedStepGivesTheSameBitsAsTheGatheredStep) {
   omp_set_num_threads(threads);
 }
 
+// Requirement: on the interior of the equilateral lattice (boundary particles fixed, so that the
+// lighter half triangles at the sides do not count) the estimated critical step shall be the
+// infinite lattice's within 3 %, and not above it. Derivation (Bloch waves): for the lumped-mass
+// CST lattice of side h, one node per cell (mass 2 A rho t, A = sqrt(3)/4 h^2) and two triangles
+// per cell, the largest eigenvalue of the 2x2 dynamical matrix over the Brillouin zone gives
+// dt_crit = 2 / sqrt(lambda_max) = (sqrt(3)/2) h / c_p, c_p = sqrt(D11 / rho), for every nu
+// (evaluated for nu = 0, 0.23, 0.3, 0.45; the uniform right-isosceles grid gives h / (sqrt(2)
+// c_p)). spring-model.md prints 0.83 and 0.69. A finite fixed-boundary lattice has
+// lambda_max below the infinite one's, and the Lanczos estimate bounds lambda_max from above, so
+// the estimate may be below sqrt(3)/2 (measured 0.857 at h = 5, 2.5, 1.25 mm) but never above by
+// more than round-off. On the whole block the half triangles at the sides set the limit instead
+// (measured 0.50 h / c_p).
+TEST(Explicit, CriticalStepOfTheEquilateralLatticeInterior) {
+  const double h = 0.005;
+  Scene s = make_scene(mesh::Distribution::hex, h);
+  std::vector<char> fixed(s.model->n_dofs(), 0);
+  for (const mesh::BoundaryEdge& e : mesh::boundary_edges(s.mesh))
+    for (const int n : {e.a, e.b}) fixed[2 * n] = fixed[2 * n + 1] = 1;
+  const cases::Material rock;
+  const double c_p = std::sqrt(s.model->elasticity().d11 / rock.density);
+  const double interior = critical_time_step(estimate_max_eigenvalue(*s.model, fixed));
+  const double lattice = std::sqrt(3.0) / 2.0;
+  EXPECT_NEAR(interior / (h / c_p), lattice, 0.03 * lattice);
+  EXPECT_LE(interior / (h / c_p), lattice * (1 + 1e-9));
+  const double whole = critical_time_step(estimate_max_eigenvalue(*s.model, std::vector<char>(s.model->n_dofs(), 0)));
+  EXPECT_LT(whole, 0.7 * interior);
+}
+
 }  // namespace
 }  // namespace psm::spring
