@@ -90,6 +90,23 @@ void run_steps_on(benchmark::State& state, spring::ForceKernel kernel, const mes
       static_cast<double>(model.n_triangles()), benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// What run_explicit does between two equilibrium checks: 100 steps in one parallel region.
+void BM_AdvanceCst(benchmark::State& state) {
+  const mesh::Mesh& m = lattice(state.range(0), mesh::Renumbering::hilbert);
+  omp_set_num_threads(static_cast<int>(state.range(1)));
+  const spring::SpringModel model(m, cases::Material{}, 1.0,
+                                  spring::StiffnessSource{false, spring::Calibration::exact},
+                                  spring::ForceKernel::cst);
+  const std::vector<double> f_ext(model.n_dofs(), 1.0);
+  spring::CentralDifference cd(model, bottom_fixed(m), f_ext, spring::Damping::local, 0.7, 1e-9, {}, {});
+  for (auto _ : state) {
+    cd.advance(100);
+    benchmark::DoNotOptimize(cd.u().data());
+  }
+  state.counters["tri_updates_per_s"] = benchmark::Counter(
+      100.0 * model.n_triangles(), benchmark::Counter::kIsIterationInvariantRate);
+}
+
 void run_steps(benchmark::State& state, spring::ForceKernel kernel, mesh::Renumbering renumbering) {
   run_steps_on(state, kernel, lattice(state.range(0), renumbering));
 }
@@ -118,6 +135,7 @@ void thread_args(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_StepElement)->Apply(thread_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_StepCst)->Apply(thread_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_StepSprings)->Apply(thread_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_AdvanceCst)->Apply(thread_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_StepCstColours)->Apply(thread_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_StepCstGather)->Apply(thread_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_StepCstNoRenumbering)->Args({1000000, 1})->Unit(benchmark::kMicrosecond)->UseRealTime();

@@ -99,6 +99,69 @@ void CentralDifference::set_prescribed_velocities(std::vector<double> v_dof) {
   pv_ = std::move(v_dof);
 }
 
+// The update of one step without statistics, work-shared over the calling team (ends in the
+// barrier of its loop). Fused: the particle sums of the corner forces are formed here.
+void CentralDifference::update_team(bool fuse, bool f_stale) {
+  const int n = op_.n_dofs(), n_nodes = n / 2;
+  const double cdt = 0.5 * c_viscous_ * dt_, dt = dt_, alpha = alpha_;
+  const double inv_one_plus_cdt = 1.0 / (1.0 + cdt);
+  const Damping damping = damping_;
+  const bool controlled = !pv_.empty() && !paused_;
+  const ForceOperator::CornerForces corners = op_.corner_forces();
+  // Pointers private to each thread, not read through the region's shared block every iteration.
+  double* __restrict u = u_.data();
+  double* __restrict v = v_.data();
+  const double* __restrict fm = f_.data();
+  const double* __restrict fe = f_ext_.data();
+  const double* __restrict inv_m = inv_m_.data();  // multiplications, not divisions
+  const double* __restrict pv = pv_.data();  // 0 on free dofs; v_new is 0 on fixed ones
+  if (fuse && f_stale) {
+    constexpr int kBlock = 64;  // particles; their forces stay in L1
+    const int n_blocks = (n_nodes + kBlock - 1) / kBlock;
+#pragma omp for schedule(static)
+    for (int b = 0; b < n_blocks; ++b) {
+      double force[2 * kBlock];
+      const int i0 = kBlock * b, n_block = 2 * (std::min(i0 + kBlock, n_nodes) - i0);
+      for (int k = 0; k < n_block / 2; ++k)
+        gather_corner_forces(corners, i0 + k, force[2 * k], force[2 * k + 1]);
+      double* __restrict ub = u + 2 * i0;
+      double* __restrict vb = v + 2 * i0;
+      const double* __restrict feb = fe + 2 * i0;
+      const double* __restrict imb = inv_m + 2 * i0;
+      if (controlled) {
+        const double* __restrict pvb = pv + 2 * i0;
+#pragma omp simd
+        for (int k = 0; k < n_block; ++k) {
+          vb[k] = new_velocity(damping, feb[k] - force[k], vb[k], imb[k], dt, alpha, cdt,
+                               inv_one_plus_cdt);
+          ub[k] += dt * (vb[k] + pvb[k]);
+        }
+      } else {
+#pragma omp simd
+        for (int k = 0; k < n_block; ++k) {
+          vb[k] = new_velocity(damping, feb[k] - force[k], vb[k], imb[k], dt, alpha, cdt,
+                               inv_one_plus_cdt);
+          ub[k] += dt * vb[k];
+        }
+      }
+    }
+  } else if (controlled) {  // simd: the arrays do not overlap (GCC cannot see that here)
+#pragma omp for simd schedule(static)
+    for (int i = 0; i < n; ++i) {
+      v[i] = new_velocity(damping, fe[i] - fm[i], v[i], inv_m[i], dt, alpha, cdt,
+                          inv_one_plus_cdt);
+      u[i] += dt * (v[i] + pv[i]);
+    }
+  } else {
+#pragma omp for simd schedule(static)
+    for (int i = 0; i < n; ++i) {
+      v[i] = new_velocity(damping, fe[i] - fm[i], v[i], inv_m[i], dt, alpha, cdt,
+                          inv_one_plus_cdt);
+      u[i] += dt * v[i];
+    }
+  }
+}
+
 CentralDifference::StepStats CentralDifference::step(bool with_stats) {
   const int n = op_.n_dofs();
   double unbalanced2 = 0.0, shadow = 0.0;
@@ -139,56 +202,39 @@ CentralDifference::StepStats CentralDifference::step(bool with_stats) {
         v[i] = v_new;
         u[i] += controlled ? dt * (v_new + pv[i]) : dt * v_new;
       }
-    } else if (fuse && f_stale) {
-      constexpr int kBlock = 64;  // particles; their forces stay in L1
-      const int n_blocks = (n_nodes + kBlock - 1) / kBlock;
-#pragma omp for schedule(static)
-      for (int b = 0; b < n_blocks; ++b) {
-        double force[2 * kBlock];
-        const int i0 = kBlock * b, n_block = 2 * (std::min(i0 + kBlock, n_nodes) - i0);
-        for (int k = 0; k < n_block / 2; ++k)
-          gather_corner_forces(corners, i0 + k, force[2 * k], force[2 * k + 1]);
-        double* __restrict ub = u + 2 * i0;
-        double* __restrict vb = v + 2 * i0;
-        const double* __restrict feb = fe + 2 * i0;
-        const double* __restrict imb = inv_m + 2 * i0;
-        if (controlled) {
-          const double* __restrict pvb = pv + 2 * i0;
-#pragma omp simd
-          for (int k = 0; k < n_block; ++k) {
-            vb[k] = new_velocity(damping, feb[k] - force[k], vb[k], imb[k], dt, alpha, cdt,
-                                 inv_one_plus_cdt);
-            ub[k] += dt * (vb[k] + pvb[k]);
-          }
-        } else {
-#pragma omp simd
-          for (int k = 0; k < n_block; ++k) {
-            vb[k] = new_velocity(damping, feb[k] - force[k], vb[k], imb[k], dt, alpha, cdt,
-                                 inv_one_plus_cdt);
-            ub[k] += dt * vb[k];
-          }
-        }
-      }
-    } else if (controlled) {  // simd: the arrays do not overlap (GCC cannot see that here)
-#pragma omp for simd schedule(static)
-      for (int i = 0; i < n; ++i) {
-        v[i] = new_velocity(damping, fe[i] - fm[i], v[i], inv_m[i], dt, alpha, cdt,
-                            inv_one_plus_cdt);
-        u[i] += dt * (v[i] + pv[i]);
-      }
     } else {
-#pragma omp for simd schedule(static)
-      for (int i = 0; i < n; ++i) {
-        v[i] = new_velocity(damping, fe[i] - fm[i], v[i], inv_m[i], dt, alpha, cdt,
-                            inv_one_plus_cdt);
-        u[i] += dt * v[i];
-      }
+      update_team(fuse, f_stale);
     }
     if (fuse) op_.corner_forces_team(u);  // f(u(n+1)) as corner forces
     else op_.internal_forces_team(u, fm);  // overwrites f with f(u(n+1))
   }
   f_current_ = !fuse;
   return {unbalanced2, shadow};
+}
+
+void CentralDifference::advance(long n_steps) {
+  if (n_steps <= 0) return;
+  const bool fuse = op_.has_corner_forces();
+  bool f_stale = !f_current_;
+  // One parallel region for all the steps: a barrier between them instead of a fork and a join.
+#pragma omp parallel if (op_.use_threads()) firstprivate(f_stale)
+  {
+    double* u = u_.data();
+    double* fm = f_.data();
+    for (long s = 0; s < n_steps; ++s) {
+      if (f_stale && !fuse) {  // only where f was left as corners and this operator cannot fuse
+        const ForceOperator::CornerForces corners = op_.corner_forces();
+#pragma omp for schedule(static)
+        for (int i = 0; i < op_.n_dofs() / 2; ++i)
+          gather_corner_forces(corners, i, fm[2 * i], fm[2 * i + 1]);
+      }
+      update_team(fuse, f_stale);
+      if (fuse) op_.corner_forces_team(u);
+      else op_.internal_forces_team(u, fm);
+      f_stale = fuse;
+    }
+  }
+  f_current_ = !fuse;
 }
 
 ExplicitResult run_explicit(const ForceOperator& op, const cases::Constraints& constraints,
@@ -224,10 +270,13 @@ ExplicitResult run_explicit(const ForceOperator& op, const cases::Constraints& c
   if (opt.damping == Damping::viscous) cd.update_viscous_coefficient(fallback_omega);
 
   for (long step = 1; step <= opt.max_steps; ++step) {
-    const bool check = step % opt.check_interval == 0 || step == opt.max_steps;
-    const CentralDifference::StepStats stats = cd.step(check);
+    // The steps up to the next check in one go (the same bits as one step(false) each).
+    const long next_check = std::min(
+        (step + opt.check_interval - 1) / opt.check_interval * opt.check_interval, opt.max_steps);
+    cd.advance(next_check - step);
+    step = next_check;
+    const CentralDifference::StepStats stats = cd.step(true);
     r.steps = step;
-    if (!check) continue;
 
     // Unbalanced-force ratio (at the state before this step's update).
     const double f_norm = std::sqrt(dot(cd.f(), cd.f()));

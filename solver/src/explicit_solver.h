@@ -79,6 +79,9 @@ public:
   /// One step; with_stats = false skips the two sums of StepStats (returned as 0), which lets
   /// the update loop vectorise: ask for them only on the steps that check.
   StepStats step(bool with_stats = true);
+  /// n_steps steps without statistics in one parallel region: the same bits as n_steps calls of
+  /// step(false), without a fork and a join per step.
+  void advance(long n_steps);
   /// Displacement control: prescribed dof i moves by dt * v_dof[i] each step (v_dof has n_dofs
   /// entries, zero on the free dofs; empty: prescribed dofs keep their values).
   void set_prescribed_velocities(std::vector<double> v_dof);
@@ -93,6 +96,7 @@ public:
   std::vector<double>& v() { return v_; }
 
 private:
+  void update_team(bool fuse, bool f_stale);
   const ForceOperator& op_;
   const std::vector<double>& f_ext_;
   const std::vector<double>& m_;

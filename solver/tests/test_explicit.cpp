@@ -140,9 +140,10 @@ TEST(Explicit, DampedExplicitEqualsStatic) {
 }
 
 // Requirement: the fused step (the particle sums of the gather schedule formed in the update
-// loop) shall give the same bits as the step that gathers f first, for every damping law, with
-// and without displacement control, on one thread and two; f() after a fused step shall equal
-// the operator's forces at u bit for bit. (Regression: the fusion must not reorder a sum.)
+// loop) and advance(n) (n steps in one parallel region) shall give the same bits as the step that
+// gathers f first, for every damping law, with and without displacement control, on one thread
+// and two; f() after them shall equal the operator's forces at u bit for bit. (Regression: the
+// fusion must not reorder a sum.)
 TEST(Explicit, FusedStepGivesTheSameBitsAsTheGatheredStep) {
   Scene s = make_scene(mesh::Distribution::packed, 0.001);
   ASSERT_TRUE(s.model->has_corner_forces());
@@ -154,17 +155,24 @@ TEST(Explicit, FusedStepGivesTheSameBitsAsTheGatheredStep) {
     for (const bool controlled : {false, true}) {
       std::vector<double> u_ref;
       for (const int n_threads : {1, 2})
-        for (const bool fused : {false, true}) {
+        for (const int mode : {0, 1, 2}) {  // gathered steps, fused steps, advance()
+          const bool fused = mode > 0;
           omp_set_num_threads(n_threads);
           CentralDifference cd(*s.model, s.fixed_bottom, s.load_top, damping, 0.3, 2e-8,
                                disturbance(s), {});
           if (controlled) cd.set_prescribed_velocities(pv);
           if (damping == Damping::viscous) cd.update_viscous_coefficient(1e4);
-          for (int step = 0; step < 50; ++step) cd.step(!fused);
+          if (mode == 2) {
+            cd.advance(30);
+            cd.step(true);  // a step with statistics after fused ones gathers f first
+            cd.advance(19);
+          } else {
+            for (int step = 0; step < 50; ++step) cd.step(!fused);
+          }
           if (u_ref.empty()) u_ref = cd.u();
           for (int i = 0; i < s.model->n_dofs(); ++i)
             ASSERT_EQ(cd.u()[i], u_ref[i]) << "dof " << i << " threads " << n_threads
-                                           << (fused ? " fused" : " gathered");
+                                           << " mode " << mode;
           std::vector<double> f(s.model->n_dofs());
           s.model->internal_forces(cd.u().data(), f.data());
           for (int i = 0; i < s.model->n_dofs(); ++i) ASSERT_EQ(cd.f()[i], f[i]) << "dof " << i;
