@@ -90,13 +90,18 @@ void run_steps_on(benchmark::State& state, spring::ForceKernel kernel, const mes
       static_cast<double>(model.n_triangles()), benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// The exact calibration with the cst kernel, to run on state.range(1) threads.
+spring::SpringModel cst_model_on_threads(const mesh::Mesh& m, const benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(1)));
+  return spring::SpringModel(m, cases::Material{}, 1.0,
+                             spring::StiffnessSource{false, spring::Calibration::exact},
+                             spring::ForceKernel::cst);
+}
+
 // What run_explicit does between two equilibrium checks: 100 steps in one parallel region.
 void BM_AdvanceCst(benchmark::State& state) {
   const mesh::Mesh& m = lattice(state.range(0), mesh::Renumbering::hilbert);
-  omp_set_num_threads(static_cast<int>(state.range(1)));
-  const spring::SpringModel model(m, cases::Material{}, 1.0,
-                                  spring::StiffnessSource{false, spring::Calibration::exact},
-                                  spring::ForceKernel::cst);
+  const spring::SpringModel model = cst_model_on_threads(m, state);
   const std::vector<double> f_ext(model.n_dofs(), 1.0);
   spring::CentralDifference cd(model, bottom_fixed(m), f_ext, spring::Damping::local, 0.7, 1e-9, {}, {});
   for (auto _ : state) {
@@ -144,10 +149,7 @@ BENCHMARK(BM_StepCstShuffled)->Args({1000000, 1})->Unit(benchmark::kMicrosecond)
 // The force evaluation alone (no integration), for comparison with the step.
 void BM_ForcesCst(benchmark::State& state) {
   const mesh::Mesh& m = lattice(state.range(0), mesh::Renumbering::hilbert);
-  omp_set_num_threads(static_cast<int>(state.range(1)));
-  const spring::SpringModel model(m, cases::Material{}, 1.0,
-                                  spring::StiffnessSource{false, spring::Calibration::exact},
-                                  spring::ForceKernel::cst);
+  const spring::SpringModel model = cst_model_on_threads(m, state);
   std::vector<double> u(model.n_dofs(), 1e-6), f(model.n_dofs());
   for (auto _ : state) {
     model.internal_forces(u.data(), f.data());
