@@ -272,7 +272,7 @@ checks:
     expect:
       greater_than: 1.0
       reference: {case: hard-refinement, solver: psm_fem, set: {material.tensile_fracture_energy: "0"}}
-    source: "measured (+15.8 % on dogbone-tension at h = 0.9 mm; the paper has this variant 12 % below the FEM)"
+    source: "measured (+17.3 % on dogbone-tension at h = 0.9 mm; the paper has this variant 12 % below the FEM)"
 
   - id: hard.refinement.psm.energy-condition-never-met
     requirement: with G_ft = 10 J/m^2 and G_fc = 0 no pair shall break in tension by Eq. 30 at any spacing (sigma_1 eps_1 d/2 stays far below G_ft; shear, Eq. 31, comes first)
@@ -371,7 +371,7 @@ checks:
     expect:
       greater_than: 1.10
       reference: {case: dogbone-tension, solver: psm_fem, set: {particles.spacing: "0.002", fem.failure_model: rankine}}
-    source: "measured +22 % at h = 2 mm (70.0 / 57.2 kN), +15.8 % at 0.9 mm; the paper reports 12 % below the FEM"
+    source: "measured +22 % at h = 2 mm (70.0 / 57.2 kN), +17.3 % at 0.9 mm; the paper reports 12 % below the FEM"
 
   - id: dogbone.peak.above-fem.upper
     requirement: the particle-stress criterion shall put the dog-bone peak 10-30 % above the FEM's Rankine peak (upper end)
@@ -393,7 +393,7 @@ checks:
     expect:
       less_than: 0.80
       reference: {case: dogbone-tension, set: {particles.spacing: "0.002"}}
-    source: "measured 48.0 / 70.0 kN at h = 2 mm (44.1 / 66.5 kN at 0.9 mm); the paper has the conventional criterion far above the FEM"
+    source: "measured 48.0 / 70.0 kN at h = 2 mm (44.0 / 67.4 kN at 0.9 mm); the paper has the conventional criterion far above the FEM"
 
   - id: dogbone.rate.halving
     requirement: halving the loading rate from 2.5 to 1.25 mm/s shall change the dog-bone peak by less than 3 %
@@ -415,7 +415,7 @@ checks:
     expect:
       greater_than: 1.10
       reference: {case: dogbone-tension, solver: psm_fem, set: {fem.failure_model: rankine}}
-    source: "measured 66.5 / 57.4 kN (+15.8 %)"
+    source: "measured 67.4 / 57.4 kN (+17.3 %; 66.5 kN before the force pass summed in another order: the crack path is sensitive to round-off by about 1.4 %)"
 
   - id: dogbone.ordering.conventional-below.full
     requirement: at the paper's size the conventional criterion's peak shall lie below 80 % of the particle-stress one
@@ -426,7 +426,7 @@ checks:
     expect:
       less_than: 0.80
       reference: {case: dogbone-tension}
-    source: "measured 44.1 / 66.5 kN"
+    source: "measured 44.0 / 67.4 kN"
 
   # ---- failure studies (ucs-compression, paper section 3.4) --------------------------------------
   - id: ucs.psm.above-fem
