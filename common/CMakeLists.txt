@@ -8,7 +8,8 @@ add_library(psm_mesh mesh/geometry.cpp mesh/mesh.cpp mesh/distributions.cpp
 target_include_directories(psm_mesh PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(psm_mesh PUBLIC psm_io PRIVATE CGAL::CGAL)
 
-add_library(psm_case case/case_spec.cpp case/schema.cpp case/schema_check.cpp case/scene.cpp)
+add_library(psm_case case/case_spec.cpp case/cli.cpp case/schema.cpp case/schema_check.cpp
+                     case/scene.cpp)
 target_include_directories(psm_case PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(psm_case PUBLIC psm_mesh PRIVATE yaml-cpp Eigen3::Eigen)
 

@@ -2,6 +2,7 @@
 //   psm_fem run CASE.yaml [--set key=value]... [--out DIR]
 // Exit status (as psm): 0 success, 1 a run failed (Newton after all cutbacks, solver), 2 bad
 // input or usage.
+#include "common/case/cli.h"
 #include "common/case/case_spec.h"
 #include "common/mesh/mesh.h"
 #include "reference_fem/src/fem_problem.h"
@@ -67,19 +68,5 @@ int run(const Args& a) {
 
 int main(int argc, char** argv) {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1); // Trilinos (AMG) needs MPI
-  try {
-    return run(parse(argc, argv));
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "psm_fem: " << e.what() << "\n" << kUsage;
-    return 2;
-  } catch (const cases::CaseError& e) {
-    std::cerr << "psm_fem: " << e.what() << "\n";
-    return 2;
-  } catch (const mesh::MeshError& e) {
-    std::cerr << "psm_fem: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "psm_fem: " << e.what() << "\n";
-    return 1;
-  }
+  return cases::run_command_line("psm_fem", kUsage, [&] { return run(parse(argc, argv)); });
 }

@@ -11,11 +11,11 @@
 
 #include <omp.h>
 
+#include "common/case/cli.h"
 #include "common/case/scene.h"
 #include "common/mesh/distributions.h"
 #include "common/mesh/io.h"
 #include "solver/src/calibration.h"
-#include "solver/src/explicit_solver.h"
 #include "solver/src/run_case.h"
 
 namespace {
@@ -113,22 +113,5 @@ int run(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(parse(argc, argv));
-  } catch (const std::invalid_argument& e) {
-    std::cerr << "psm: " << e.what() << "\n" << kUsage;
-    return 2;
-  } catch (const cases::CaseError& e) {
-    std::cerr << "psm: " << e.what() << "\n";
-    return 2;
-  } catch (const mesh::MeshError& e) {
-    std::cerr << "psm: " << e.what() << "\n";
-    return 2;
-  } catch (const spring::StabilityError& e) {
-    std::cerr << "psm: " << e.what() << "\n";
-    return 1;
-  } catch (const std::exception& e) {
-    std::cerr << "psm: " << e.what() << "\n";
-    return 1;
-  }
+  return psm::cases::run_command_line("psm", kUsage, [&] { return run(parse(argc, argv)); });
 }
