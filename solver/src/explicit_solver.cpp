@@ -214,25 +214,17 @@ CentralDifference::StepStats CentralDifference::step(bool with_stats) {
 
 void CentralDifference::advance(long n_steps) {
   if (n_steps <= 0) return;
+  // f can be left as corner forces only by a fused step, so an operator that cannot fuse always
+  // has f current here.
   const bool fuse = op_.has_corner_forces();
   bool f_stale = !f_current_;
   // One parallel region for all the steps: a barrier between them instead of a fork and a join.
 #pragma omp parallel if (op_.use_threads()) firstprivate(f_stale)
-  {
-    double* u = u_.data();
-    double* fm = f_.data();
-    for (long s = 0; s < n_steps; ++s) {
-      if (f_stale && !fuse) {  // only where f was left as corners and this operator cannot fuse
-        const ForceOperator::CornerForces corners = op_.corner_forces();
-#pragma omp for schedule(static)
-        for (int i = 0; i < op_.n_dofs() / 2; ++i)
-          gather_corner_forces(corners, i, fm[2 * i], fm[2 * i + 1]);
-      }
-      update_team(fuse, f_stale);
-      if (fuse) op_.corner_forces_team(u);
-      else op_.internal_forces_team(u, fm);
-      f_stale = fuse;
-    }
+  for (long s = 0; s < n_steps; ++s) {
+    update_team(fuse, f_stale);
+    if (fuse) op_.corner_forces_team(u_.data());
+    else op_.internal_forces_team(u_.data(), f_.data());
+    f_stale = fuse;
   }
   f_current_ = !fuse;
 }
