@@ -4,8 +4,21 @@
 // other failure, the solvers' stability guard included, exits 1.
 #include <functional>
 #include <string>
+#include <vector>
+
+#include "common/case/case_spec.h"
 
 namespace psm::cases {
+
+/// `PROGRAM COMMAND [CASE.yaml] [--set key=value]... [--out PATH] [--threads N]`. Throws
+/// std::invalid_argument (usage) for an unknown option, a missing value, a second positional
+/// argument, or --threads where `accepts_threads` is false or N is not a whole number >= 1.
+struct CommandLine {
+  std::string command, case_file, out;  ///< case_file, out: "" when not given
+  std::vector<Override> overrides;
+  int threads = 0;  ///< 0: not given
+};
+CommandLine parse_command_line(int argc, char** argv, bool accepts_threads);
 
 /// Runs `body` and returns its exit status; an exception becomes a message on stderr prefixed
 /// with `program` and the status above.

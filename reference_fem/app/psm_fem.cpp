@@ -22,32 +22,10 @@ constexpr const char* kUsage =
     "      one FEM run of the case as written (plus overrides); results in DIR\n"
     "      (params.yaml, summary.json, field.csv, mesh.vtu, curve.csv)\n";
 
-struct Args {
-  std::string command, case_file, out;
-  std::vector<cases::Override> overrides;
-};
+using Args = cases::CommandLine;
 
 Args parse(int argc, char** argv) {
-  Args a;
-  if (argc < 2) throw std::invalid_argument("no command");
-  a.command = argv[1];
-  for (int i = 2; i < argc; ++i) {
-    const std::string arg = argv[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
-      return argv[++i];
-    };
-    if (arg == "--set")
-      a.overrides.push_back(cases::parse_override(value()));
-    else if (arg == "--out")
-      a.out = value();
-    else if (!arg.empty() && arg[0] == '-')
-      throw std::invalid_argument("unknown option " + arg);
-    else if (a.case_file.empty())
-      a.case_file = arg;
-    else
-      throw std::invalid_argument("unexpected argument " + arg);
-  }
+  Args a = cases::parse_command_line(argc, argv, false);
   if (a.command != "run") throw std::invalid_argument("unknown command '" + a.command + "'");
   if (a.case_file.empty()) throw std::invalid_argument("missing CASE.yaml");
   return a;

@@ -162,20 +162,6 @@ void FailureModel::internal_forces_team(const double* u, double* f) const {
   // (the single's implicit barrier ends the team call)
 }
 
-void FailureModel::internal_forces(const double* u, double* f) const {
-#pragma omp parallel if (use_threads())
-  internal_forces_team(u, f);
-}
-
-double FailureModel::strain_energy(const double* u) const {
-  std::vector<double> f(n_dofs());
-  internal_forces(u, f.data());
-  double e = 0.0;
-  for (int i = 0; i < n_dofs(); ++i)
-    e += u[i] * f[i];
-  return 0.5 * e;
-}
-
 void FailureModel::conventional_forces(int e, const double* u, double& fn, double& fs) const {
   const Edge& ed = edges_[e];
   fn = fs = 0.0;

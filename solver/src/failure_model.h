@@ -55,10 +55,8 @@ public:
   FailureModel& operator=(const FailureModel&) = delete;
 
   int n_dofs() const override { return elastic_.n_dofs(); }
-  void internal_forces(const double* u, double* f) const override;
   void internal_forces_team(const double* u, double* f) const override;
   bool use_threads() const override { return elastic_.use_threads(); }
-  double strain_energy(const double* u) const override;
   const std::vector<double>& lumped_mass() const override { return elastic_.lumped_mass(); }
 
   const SpringModel& elastic() const { return elastic_; }

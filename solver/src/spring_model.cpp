@@ -273,12 +273,12 @@ void SpringModel::internal_forces_team(const double* u, double* f) const {
   }
 }
 
-void SpringModel::internal_forces(const double* u, double* f) const {
+void ForceOperator::internal_forces(const double* u, double* f) const {
 #pragma omp parallel if (use_threads())
   internal_forces_team(u, f);
 }
 
-double SpringModel::strain_energy(const double* u) const {
+double ForceOperator::strain_energy(const double* u) const {
   std::vector<double> f(n_dofs());
   internal_forces(u, f.data());
   double e = 0.0;

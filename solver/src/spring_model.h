@@ -20,15 +20,17 @@ class ForceOperator {
 public:
   virtual ~ForceOperator() = default;
   virtual int n_dofs() const = 0;
-  /// f = dPi/du (the negative of the internal restoring force), overwritten.
-  virtual void internal_forces(const double* u, double* f) const = 0;
+  /// f = dPi/du (the negative of the internal restoring force), overwritten: by default the team
+  /// call in a parallel region of its own.
+  virtual void internal_forces(const double* u, double* f) const;
   /// f = dPi/du, overwritten, work-shared over the calling OpenMP team (orphaned `omp for`):
   /// called by every thread of a parallel region, or outside one (then serial); ends in a
   /// barrier. Lets an integrator fuse its update and the force evaluation in one region.
   virtual void internal_forces_team(const double* u, double* f) const = 0;
   /// Is the system large enough for a thread team to pay off?
   virtual bool use_threads() const = 0;
-  virtual double strain_energy(const double* u) const = 0;
+  /// 1/2 u . f(u) by default (a linear operator's strain energy).
+  virtual double strain_energy(const double* u) const;
   virtual const std::vector<double>& lumped_mass() const = 0;  ///< per dof [kg]
 
   /// Optional split form of internal_forces_team, for an integrator that sums each particle's
@@ -107,7 +109,6 @@ public:
   int n_dofs() const override { return 2 * n_nodes_; }
   int n_nodes() const { return n_nodes_; }
   int n_triangles() const { return static_cast<int>(triangles_.size()); }
-  void internal_forces(const double* u, double* f) const override;
   void internal_forces_team(const double* u, double* f) const override;
   bool use_threads() const override { return n_triangles() >= kParallelThreshold; }
   bool has_corner_forces() const override { return schedule_ == ForceSchedule::gather; }
@@ -115,7 +116,6 @@ public:
     return {node_corner_begin_.data(), corner_force_.data()};
   }
   void corner_forces_team(const double* u) const override;
-  double strain_energy(const double* u) const override;
   const std::vector<double>& lumped_mass() const override { return mass_; }
 
   ForceKernel kernel() const { return kernel_; }  ///< never automatic
