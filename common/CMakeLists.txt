@@ -38,7 +38,7 @@ target_link_libraries(psm_norms PUBLIC psm_mesh Eigen3::Eigen)
 add_library(psm_case case/case_spec.cpp case/cli.cpp case/schema.cpp case/schema_check.cpp case/schema_scene.cpp
                      case/scene_select.cpp case/scene_loads.cpp case/scene_memory.cpp
                      case/scene.cpp case/case_expressions.cpp case/scene_norms.cpp
-                     case/scene_load_samples.cpp)
+                     case/scene_load_samples.cpp case/results.cpp)
 target_include_directories(psm_case PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(psm_case PUBLIC psm_mesh psm_expr psm_norms PRIVATE yaml-cpp Eigen3::Eigen)
 
@@ -57,7 +57,7 @@ target_link_libraries(psm_model_tests PRIVATE psm_model GTest::gtest_main)
 gtest_discover_tests(psm_model_tests PROPERTIES LABELS "unit")
 
 add_executable(psm_case_tests tests/test_case_loader.cpp tests/test_case_expressions.cpp tests/test_scene.cpp
-                              tests/test_scene_geometry.cpp tests/test_scene_gmsh.cpp)
+                              tests/test_scene_geometry.cpp tests/test_scene_gmsh.cpp tests/test_results.cpp)
 target_link_libraries(psm_case_tests PRIVATE psm_case GTest::gtest_main)
 target_compile_definitions(psm_case_tests PRIVATE PSM_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"
                                                   PSM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data")

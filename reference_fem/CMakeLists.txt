@@ -59,7 +59,8 @@ endif()
 
 # The cross-check: both executables on the same case files, field.csv compared.
 if(TARGET psm)
-  add_executable(psm_fem_crosscheck_tests tests/fem_test_main.cpp tests/test_crosscheck.cpp)
+  add_executable(psm_fem_crosscheck_tests tests/fem_test_main.cpp tests/test_crosscheck.cpp
+                                          tests/test_results_both.cpp)
   target_link_libraries(psm_fem_crosscheck_tests PRIVATE psm_fem psm_dealii GTest::gtest)
   add_dependencies(psm_fem_crosscheck_tests psm psm_fem_app)
   target_compile_definitions(psm_fem_crosscheck_tests PRIVATE

@@ -24,9 +24,8 @@ echo "report: ucs-compression (psi = 10..30 deg + FEM Mohr-Coulomb)" >&2
 json() { sed -n "s/^  \"$2\": \\(.*\\),\$/\\1/p" "$1/summary.json" | tr -d '"'; }
 d=$results/dogbone-tension
 fem_peak=$(json "$d/fem-rankine" peak_force)
-# The FEM's elastic stiffness: its first curve point (SLA is linear up to the first crack).
-fem_k=$(awk -F, 'NR==1 {for (i = 1; i <= NF; ++i) c[$i] = i; next}
-  $c["displacement"] != 0 {k = $c["force"] / $c["displacement"]; printf "%.10g", (k < 0 ? -k : k); exit}' "$d/fem-rankine/curve.csv")
+# The FEM's elastic stiffness: the summary's, one definition for both solvers (docs/results.md).
+fem_k=$(json "$d/fem-rankine" elastic_stiffness)
 cp "$d/table.csv" "$report/dogbone-tension.csv"
 files="" titles=""
 for v in criterion-particle-stress criterion-conventional calibration-dem_criterion-conventional distribution-mesh_spacing-0.00115; do

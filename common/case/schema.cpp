@@ -257,7 +257,10 @@ Key build_root() {
        int_key("increments", l.increments, "load increments of a static incremental solve (FEM)",
                at_least(1)),
        real_key("stop_after_drop", l.stop_after_drop,
-                "stop once the force fell below this fraction of its peak after it (0: never)",
+                "a fraction of the peak force: after its peak, the run stops once the force falls "
+                "below this fraction of the peak (0.3: stop when the force falls below 30 % of "
+                "the peak; 0: run the whole duration); the particle-spring solver only once a "
+                "spring has broken",
                 at_least(0), below(1)),
        real_key("hold_tolerance", l.hold_tolerance,
                 "particle-spring: after a spring breaks, hold the prescribed displacements until "
@@ -342,7 +345,8 @@ Key build_root() {
                          bool_key("fields", o.fields, "VTU + CSV of the displacement field"),
                          enum_key("curve", o.curve, {"none", "bottom", "top", "left", "right"},
                                   "reaction force on that side against its displacement (y for "
-                                  "bottom/top, x for left/right), as curve.csv"),
+                                  "bottom/top, x for left/right), as curve.csv (a static run: "
+                                  "one point; docs/results.md)"),
                          int_key("curve_points", o.curve_points,
                                  "samples of the curve over the loading", at_least(2)),
                          probes_key()});

@@ -20,13 +20,14 @@ void FemProblem::Impl::run_elastic() {
   nodal_from(solution);
   dealii::Vector<double> f_int;
   internal_forces(cell_stress, f_int);
-  std::vector<double> f_int_node(u_node.size());
+  std::vector<double> f_nodes(u_node.size());
   for (std::size_t i = 0; i < u_node.size(); ++i)
-    f_int_node[i] = f_int[node_dof[i]];
-  finish_elastic(f_int_node);
+    f_nodes[i] = f_int[node_dof[i]];
+  finish_elastic(f_nodes);
 }
 
-void FemProblem::Impl::finish_elastic(const std::vector<double>& f_int_node) {
+void FemProblem::Impl::finish_elastic(const std::vector<double>& f_int) {
+  f_int_node = f_int;
   std::vector<bool> constrained(f_int_node.size(), false);
   for (int d : constraints.dofs)
     constrained[d] = true;

@@ -73,18 +73,33 @@ CurvePoint FemProblem::Impl::curve_point_nodal(long step, double time, const std
 }
 
 void FemProblem::Impl::record_peak() {
-  if (curve.empty()) return;
-  const io::CurveStats c = io::curve_stats(curve);  // one definition for both solvers
-  summary.set("curve_points", static_cast<long>(curve.size()));
-  summary.set("peak_force", c.peak_force);
-  summary.set("displacement_at_peak", c.displacement_at_peak);
-  const double length = cases::curve_side(spec, mesh).length;
-  if (length > 0.0) summary.set("peak_stress", c.peak_force / (length * spec.geometry.thickness));
-  summary.set("peak_step", curve[c.peak_index].step);
-  summary.set("elastic_stiffness", c.elastic_stiffness);
-  summary.set("snap_back_ratio", c.snap_back_ratio);
-  summary.set("final_force_ratio", c.final_force_ratio);
-  summary.set("final_displacement_ratio", c.final_displacement_ratio);
+  for (const auto& [key, value] : cases::curve_quantities(spec, mesh, curve))
+    summary.set(key, value); // one definition and one set of keys for both solvers
+}
+
+void FemProblem::Impl::record_reactions() {
+  if (u_node.empty() || fe_high) return; // another rank of a distributed run; degree > 1
+  if (f_int_node.empty() && !cells.empty()) { // a failure run: f_int of its final stresses
+    dealii::Vector<double> f;
+    internal_forces(cell_stress, f);
+    f_int_node.resize(u_node.size());
+    for (std::size_t i = 0; i < f_int_node.size(); ++i)
+      f_int_node[i] = f[node_dof[i]];
+  }
+  if (f_int_node.empty()) return;
+  for (const auto& [key, value] : cases::reaction_quantities(spec, mesh, f_int_node, f_node))
+    summary.set(key, value);
+}
+
+std::vector<cases::StressState> FemProblem::Impl::triangle_stresses() const {
+  if (cell_stress.size() != mesh.triangles.size()) // rank 0 of a distributed run: P1, exact
+    return cases::cst_stresses(spec, mesh, u_node);
+  std::vector<cases::StressState> ts(cell_stress.size());
+  for (std::size_t c = 0; c < ts.size(); ++c) { // Vec4: xx, yy, zz, xy
+    const Vec4& q = cell_stress[c];
+    ts[c] = cases::stress_state(q[0], q[1], q[3], q[2]);
+  }
+  return ts;
 }
 
 void FemProblem::Impl::nodal_from(const dealii::Vector<double>& u) {
@@ -112,12 +127,9 @@ void FemProblem::Impl::output_results() {
 void FemProblem::Impl::write_files() {
   io::write_file_atomic(out_dir + "/params.yaml", spec.effective_yaml);
   if (spec.outputs.fields) {
-    io::AtomicFile csv(out_dir + "/field.csv");
-    csv.stream() << "particle,x,y,ux,uy\n";
-    for (int i = 0; i < mesh.n_points(); ++i)
-      csv.stream() << i << ',' << mesh.points[i].x << ',' << mesh.points[i].y << ','
-                   << u_node[2 * i] << ',' << u_node[2 * i + 1] << '\n';
-    csv.commit();
+    const std::vector<cases::StressState> ts = triangle_stresses();
+    cases::write_field_csv(out_dir + "/field.csv", mesh, u_node, cases::particle_average(mesh, ts));
+    cases::write_triangles_csv(out_dir + "/triangles.csv", mesh, ts);
     if (!distributed) write_vtu();
   }
   if (!curve.empty()) io::write_curve(out_dir + "/curve.csv", curve);
@@ -137,6 +149,31 @@ void FemProblem::Impl::write_vtu() const {
   }
   data_out.add_data_vector(state, "failed", dealii::DataOut<2>::type_cell_data);
   data_out.add_data_vector(syy, "stress_yy", dealii::DataOut<2>::type_cell_data);
+  // The stresses both solvers write (docs/results.md): per cell sxx ... s2, and for P1 their
+  // nodal means as point data particle_sxx ... particle_s2 (two components per dof vector).
+  const std::vector<cases::StressState> ts = triangle_stresses();
+  std::vector<dealii::Vector<double>> cell_fields;
+  for (const cases::Column& c : cases::stress_fields(ts, ""))
+    cell_fields.emplace_back(c.values.begin(), c.values.end());
+  const std::vector<std::string>& names = cases::stress_names();
+  for (std::size_t k = 0; k < cell_fields.size(); ++k)
+    data_out.add_data_vector(cell_fields[k], names[k], dealii::DataOut<2>::type_cell_data);
+  std::vector<dealii::Vector<double>> node_fields;
+  if (!fe_high) {
+    const std::vector<cases::Column> ps =
+        cases::stress_fields(cases::particle_average(mesh, ts), "particle_");
+    for (std::size_t k = 0; k + 1 < ps.size(); k += 2) {
+      dealii::Vector<double> v(dof_handler.n_dofs());
+      for (std::size_t i = 0; i < mesh.points.size(); ++i)
+        v[node_dof[2 * i]] = ps[k].values[i], v[node_dof[2 * i + 1]] = ps[k + 1].values[i];
+      node_fields.push_back(std::move(v));
+    }
+    const std::vector<dealii::DataComponentInterpretation::DataComponentInterpretation> scalar(
+        2, dealii::DataComponentInterpretation::component_is_scalar);
+    for (std::size_t k = 0; k < node_fields.size(); ++k)
+      data_out.add_data_vector(node_fields[k], {ps[2 * k].name, ps[2 * k + 1].name},
+                               dealii::DataOut<2>::type_dof_data, scalar);
+  }
   data_out.build_patches(mapping);
   io::AtomicFile vtu(out_dir + "/mesh.vtu");
   data_out.write_vtu(vtu.stream());

@@ -113,6 +113,7 @@ void FemProblem::run() {
     p.run_rankine_sla();
     break;
   }
+  p.record_reactions();
   p.summary.set("static_assemble_seconds", p.timings.assemble);
   p.summary.set("static_solve_seconds", p.timings.solve);
   p.summary.set("linear_solves", p.timings.solves);

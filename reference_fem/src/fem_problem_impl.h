@@ -2,6 +2,7 @@
 // Private to psm_fem: the state of a FemProblem, shared by fem_problem.cpp (set-up, elasticity,
 // output), fem_plasticity.cpp (Mohr-Coulomb, Newton), fem_sla.cpp (Rankine, sequentially
 // linear analysis) and fem_distributed.cpp (elasticity on MPI ranks, whose state stays there).
+#include "common/case/results.h"
 #include "reference_fem/src/fem_problem.h"
 #include "reference_fem/src/mohr_coulomb.h"
 
@@ -94,6 +95,9 @@ struct FemProblem::Impl {
   std::vector<CurvePoint> curve;
   std::vector<double> cell_state; ///< per cell: 0 elastic, 1 plastic / cracked (VTU)
   std::vector<Vec4> cell_stress;  ///< per cell [Pa]
+  /// Internal forces at the solution in node order (2 per node): elastic runs (rank 0 of a
+  /// distributed one) and, from cell_stress, serial P1 failure runs; empty otherwise.
+  std::vector<double> f_int_node;
 
   void setup_system();
   /// The mesh, constraints, loads and materials (on every rank of a distributed run).
@@ -148,10 +152,16 @@ struct FemProblem::Impl {
   CurvePoint curve_point_nodal(long step, double time, const std::vector<double>& u,
                                const std::vector<double>& f_int) const;
   void record_peak();
+  /// The reactions of the supports (cases::reaction_quantities) into the summary, where the
+  /// internal forces are known (P1).
+  void record_reactions();
+  /// Per triangle stresses (cell_stress, or the CST of u_node where this rank has no cells)
+  /// and their area-weighted means at the nodes (docs/results.md).
+  std::vector<cases::StressState> triangle_stresses() const;
   void nodal_from(const dealii::Vector<double>& u);
   /// After the elastic solve, from u_node and the internal forces in node order (2 per node):
   /// the residual, the curve point, the peak and the apparent moduli.
-  void finish_elastic(const std::vector<double>& f_int_node);
+  void finish_elastic(const std::vector<double>& f_int);
   void write_vtu() const;
   void write_files(); ///< params.yaml, field.csv, mesh.vtu (serial), curve.csv, summary
 };

@@ -7,6 +7,7 @@
 #include <omp.h>
 
 #include "common/case/exact.h"
+#include "common/case/results.h"
 #include "common/io/atomic_file.h"
 #include "common/io/build_info.h"
 #include "common/mesh/io.h"
@@ -191,16 +192,20 @@ void CaseRun::output_results() {
     output_failure_results();
     return;
   }
+  if (!curve_.empty()) io::write_curve(out_dir_ + "/curve.csv", curve_);
   if (spec_.outputs.fields) {
-    io::AtomicFile csv(out_dir_ + "/field.csv");
-    csv.stream() << "particle,x,y,ux,uy" << (u_cst_.empty() ? "" : ",ux_cst,uy_cst") << "\n";
-    for (int i = 0; i < mesh_.n_points(); ++i) {
-      csv.stream() << i << ',' << mesh_.points[i].x << ',' << mesh_.points[i].y << ','
-                   << u_[2 * i] << ',' << u_[2 * i + 1];
-      if (!u_cst_.empty()) csv.stream() << ',' << u_cst_[2 * i] << ',' << u_cst_[2 * i + 1];
-      csv.stream() << '\n';
+    // The CST stress of every triangle and its area-weighted mean at the particles (the
+    // particle-stress criterion's cst-average), docs/results.md.
+    const std::vector<cases::StressState> ts = cases::cst_stresses(spec_, mesh_, u_);
+    const std::vector<cases::StressState> ps = cases::particle_average(mesh_, ts);
+    std::vector<cases::Column> extra;
+    if (!u_cst_.empty()) {
+      extra = {{"ux_cst", {}}, {"uy_cst", {}}};
+      for (int i = 0; i < mesh_.n_points(); ++i)
+        extra[0].values.push_back(u_cst_[2 * i]), extra[1].values.push_back(u_cst_[2 * i + 1]);
     }
-    csv.commit();
+    cases::write_field_csv(out_dir_ + "/field.csv", mesh_, u_, ps, extra);
+    cases::write_triangles_csv(out_dir_ + "/triangles.csv", mesh_, ts);
     std::vector<mesh::Field> point_fields = {{"displacement", 2, u_}};
     if (!u_cst_.empty()) {
       point_fields.push_back({"displacement_cst", 2, u_cst_});
@@ -208,9 +213,40 @@ void CaseRun::output_results() {
       for (size_t i = 0; i < u_.size(); ++i) diff[i] = u_[i] - u_cst_[i];
       point_fields.push_back({"difference", 2, diff});
     }
-    mesh::write_vtu(out_dir_ + "/mesh.vtu", mesh_, point_fields, {});
+    write_vtu_with_stresses(point_fields, {}, ts, ps);
   }
   write_summary();
+}
+
+void CaseRun::write_vtu_with_stresses(std::vector<mesh::Field> point_fields,
+                                      std::vector<mesh::Field> cell_fields,
+                                      const std::vector<cases::StressState>& triangle,
+                                      const std::vector<cases::StressState>& particle) const {
+  std::vector<double> tag(mesh_.points.size());
+  for (size_t i = 0; i < tag.size(); ++i)
+    tag[i] = i < mesh_.node_tag.size() ? static_cast<double>(mesh_.node_tag[i])
+                                       : static_cast<double>(i);
+  point_fields.push_back({"node_tag", 1, tag});
+  for (cases::Column& c : cases::stress_fields(particle, "particle_"))
+    point_fields.push_back({c.name, 1, std::move(c.values)});
+  for (cases::Column& c : cases::stress_fields(triangle, ""))
+    cell_fields.push_back({c.name, 1, std::move(c.values)});
+  mesh::write_vtu(out_dir_ + "/mesh.vtu", mesh_, point_fields, cell_fields);
+}
+
+void CaseRun::set_results_summary() {
+  // Reactions of the supports (f_int - f_ext at the constrained dofs), every run.
+  const ForceOperator& op =
+      failure_ ? static_cast<const ForceOperator&>(*failure_) : static_cast<const ForceOperator&>(*model_);
+  f_int_.assign(u_.size(), 0.0);
+  op.internal_forces(u_.data(), f_int_.data());
+  for (const auto& [key, value] : cases::reaction_quantities(spec_, mesh_, f_int_, f_ext_))
+    summary_.set(key, value);
+  if (failure_ || spec_.outputs.curve == "none") return;
+  // A static run with outputs.curve: its one point, as the FEM's (docs/results.md).
+  curve_ = {cases::static_curve_point(spec_, mesh_, u_, f_int_)};
+  for (const auto& [key, value] : cases::curve_quantities(spec_, mesh_, curve_))
+    summary_.set(key, value);
 }
 
 void CaseRun::write_summary() {
@@ -227,6 +263,7 @@ void CaseRun::run() {
   assemble_system();
   summary_.set("assemble_seconds", seconds_since(t1));
   solve();
+  set_results_summary();
   summary_.set("solve_seconds", solve_seconds_);  // the solve itself, not its oracles
   summary_.set("wall_seconds", seconds_since(started_));
   summary_.set("status", std::string("ok"));

@@ -7,7 +7,9 @@
 #include <vector>
 
 #include "common/case/case_spec.h"
+#include "common/case/results.h"
 #include "common/case/scene.h"
+#include "common/mesh/io.h"
 #include "common/mesh/mesh.h"
 #include "solver/src/event_driven.h"
 #include "solver/src/failure_model.h"
@@ -62,12 +64,21 @@ private:
   void solve_quasi_static();
   double wave_round_trip() const;              ///< 2 L / c_p along the curve's direction [s]
   void solve_event_driven();
-  void set_failure_summary(const std::vector<CurvePoint>& curve, double side_length);
+  void set_failure_summary(const std::vector<CurvePoint>& curve);
   void output_failure_results();
+  /// The reactions of every run and the one-point curve of a static run (outputs.curve).
+  void set_results_summary();
+  /// mesh.vtu: the point and cell fields, the node tags, the triangle stresses (cell data
+  /// sxx ... s2) and the particle stresses (point data particle_sxx ... particle_s2).
+  void write_vtu_with_stresses(std::vector<mesh::Field> point_fields,
+                               std::vector<mesh::Field> cell_fields,
+                               const std::vector<cases::StressState>& triangle,
+                               const std::vector<cases::StressState>& particle) const;
   void write_summary();  ///< summary.json, wall_seconds set to the whole run so far
   std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
   double solve_seconds_ = 0.0;  ///< the solve itself (static, explicit or a failure driver)
   std::vector<double> u_;
+  std::vector<double> f_int_;  ///< internal forces at u_ (K u; f_int - f_ext: the reactions)
   std::vector<double> u_cst_;  ///< CST oracle on the same mesh (cst_comparison)
   Summary summary_;
 };

@@ -1,6 +1,6 @@
 // CaseRun stages of a failure or displacement-controlled scene: the quasi-static explicit driver
 // or the event-driven driver, and their outputs (curve.csv, broken_springs.csv in break order,
-// mesh.vtu and particles.csv with the particle fields).
+// mesh.vtu, field.csv, triangles.csv and particles.csv with the particle fields).
 #include "common/io/atomic_file.h"
 #include "common/mesh/io.h"
 #include "solver/src/run_case.h"
@@ -23,21 +23,14 @@ std::vector<int> CaseRun::curve_dofs(double& side_length) const {
   return dofs;
 }
 
-void CaseRun::set_failure_summary(const std::vector<CurvePoint>& curve, double side_length) {
+void CaseRun::set_failure_summary(const std::vector<CurvePoint>& curve) {
   long tension = 0, shear = 0;
   for (int e = 0; e < failure_->n_edges(); ++e) {
     tension += failure_->broken_mode(e) == FailureMode::tension;
     shear += failure_->broken_mode(e) == FailureMode::shear;
   }
-  const io::CurveStats c = io::curve_stats(curve);
-  summary_.set("peak_force", c.peak_force);
-  summary_.set("displacement_at_peak", c.displacement_at_peak);
-  summary_.set("elastic_stiffness", c.elastic_stiffness);
-  if (side_length > 0.0)
-    summary_.set("peak_stress", c.peak_force / (side_length * spec_.geometry.thickness));
-  summary_.set("final_force_ratio", c.final_force_ratio);
-  summary_.set("final_displacement_ratio", c.final_displacement_ratio);
-  summary_.set("snap_back_ratio", c.snap_back_ratio);
+  for (const auto& [key, value] : cases::curve_quantities(spec_, mesh_, curve))
+    summary_.set(key, value);  // the keys and definitions of both solvers
   summary_.set("broken_springs", static_cast<long>(failure_->n_broken()));
   summary_.set("broken_tension", tension);
   summary_.set("broken_shear", shear);
@@ -99,7 +92,7 @@ void CaseRun::solve_quasi_static() {
   curve_ = qs_.curve;
   breaks_ = qs_.breaks;
   summary_.set("method", std::string("quasi-static explicit"));
-  set_failure_summary(curve_, side_length);
+  set_failure_summary(curve_);
   summary_.set("contacts", failure_->n_contacts());
   summary_.set("stopped_after_drop", qs_.stopped_after_drop);
   summary_.set("boundary_work", qs_.boundary_work);
@@ -147,7 +140,7 @@ void CaseRun::solve_event_driven() {
   curve_ = ev_.curve;
   breaks_ = ev_.events;
   summary_.set("method", std::string("event-driven"));
-  set_failure_summary(curve_, side_length);
+  set_failure_summary(curve_);
   summary_.set("n_events", static_cast<long>(ev_.events.size()));
   summary_.set("peak_event", ev_.peak_event);
   summary_.set("stop_reason", ev_.stop_reason);
@@ -182,12 +175,24 @@ void CaseRun::output_failure_results() {
       damaged[t] = failure_->is_damaged(t) ? 1.0 : 0.0;
     const std::vector<double> damage = failure_->particle_damage();
     const std::vector<double> shear = failure_->equivalent_shear_strain(u_.data());  // Eq. 36
-    mesh::write_vtu(out_dir_ + "/mesh.vtu", mesh_,
-                    {{"displacement", 2, u_},
-                     {"damage", 1, damage},
-                     {"equivalent_shear_strain", 1, shear},
-                     {"stress", 3, stress}},
-                    {{"damaged", 1, damaged}});
+    // The stresses both solvers write (docs/results.md): per triangle what it carries (D B u
+    // while intact, the virial of its springs once damaged), per particle the criterion's.
+    std::vector<double> ts3;
+    failure_->triangle_stresses(u_.data(), ts3);
+    std::vector<cases::StressState> ts(mesh_.triangles.size()), ps(mesh_.points.size());
+    for (size_t t = 0; t < ts.size(); ++t)
+      ts[t] = cases::stress_state(spec_.material, ts3[3 * t], ts3[3 * t + 1], ts3[3 * t + 2]);
+    for (size_t i = 0; i < ps.size(); ++i)
+      ps[i] = cases::stress_state(spec_.material, stress[3 * i], stress[3 * i + 1],
+                                  stress[3 * i + 2]);
+    cases::write_field_csv(out_dir_ + "/field.csv", mesh_, u_, ps,
+                           {{"damage", damage}, {"equivalent_shear_strain", shear}});
+    cases::write_triangles_csv(out_dir_ + "/triangles.csv", mesh_, ts);
+    write_vtu_with_stresses({{"displacement", 2, u_},
+                             {"damage", 1, damage},
+                             {"equivalent_shear_strain", 1, shear},
+                             {"stress", 3, stress}},
+                            {{"damaged", 1, damaged}}, ts, ps);
     // The same particle fields as CSV, for plots (reports/fig_particle_field.gp).
     io::AtomicFile particles(out_dir_ + "/particles.csv");
     particles.stream().precision(10);

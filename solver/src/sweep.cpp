@@ -19,7 +19,7 @@ namespace {
 const std::vector<std::string> kColumns = {
     "distribution", "spacing", "calibration", "method", "n_particles", "n_triangles",
     "min_angle_deg", "obtuse_fraction", "n_indefinite_triangles", "factorization", "E2",
-    "E2_error", "nu2", "nu2_error", "ux_max_diff_rel", "ux_rms_diff_rel", "criterion",
+    "E2_exact", "E2_error", "nu2", "nu2_exact", "nu2_error", "ux_max_diff_rel", "ux_rms_diff_rel", "criterion",
     "peak_force", "peak_stress", "displacement_at_peak", "elastic_stiffness", "broken_springs",
     "explicit_steps", "explicit_vs_static", "l2_error", "l2_error_relative", "energy_error",
     "energy_error_relative", "point_stress_error", "solve_seconds", "wall_seconds", "status"};
@@ -86,12 +86,20 @@ std::vector<Summary> run_sweep(const std::string& case_file,
       }
   io::AtomicFile csv(out_dir + "/table.csv");
   io::AtomicFile md(out_dir + "/table.md");
+  std::string sets;  // the overrides, as given on the command line
+  for (const cases::Override& o : overrides) sets += " --set " + o.key + "=" + o.value;
   md.stream() << "# " << base.name << " (particle-spring solver)\n\n"
               << base.description << "\n\nExpected: " << base.expected << "\n\n"
-              << "Produced by `psm sweep " << case_file << "`; " << io::build_identity()
-              << ". Material: E = " << std::setprecision(6) << base.material.youngs_modulus
+              << "Produced by `psm sweep " << case_file << sets << "`; " << io::build_identity()
+              << ". Material" << (overrides.empty() ? "" : " (after the overrides)") << ": E = "
+              << std::setprecision(6) << base.material.youngs_modulus
               << " Pa, nu = " << base.material.poissons_ratio << ", "
-              << cases::to_string(base.material.plane_state) << ".\n\n|";
+              << cases::to_string(base.material.plane_state) << ".\n\n";
+  if (!overrides.empty())  // the file's text was written for the file's values
+    md.stream() << "The description and the expected answer above are the case file's, for its "
+                   "own values; this table was made with" << sets << ": the `E2_exact` and "
+                   "`nu2_exact` columns, where present, are those of the overridden material.\n\n";
+  md.stream() << '|';
   for (size_t i = 0; i < columns.size(); ++i) {
     csv.stream() << (i ? "," : "") << columns[i];
     md.stream() << ' ' << columns[i] << " |";

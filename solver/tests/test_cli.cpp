@@ -88,6 +88,33 @@ TEST(PsmCli, MemoryAndSweepLimits) {
   expect_exit("sweep " + c, 2, {"many.yaml", "sweeps = 1.001e+09 variants", "at most 10000 ("});
 }
 
+// Requirement: table.md after --set names the overrides in its "Produced by" line and shows the
+// overridden material and its expected values (E2_exact, nu2_exact of Eq. 17).
+TEST(PsmCli, SweepTableShowsOverrides) {
+  TempDir dir("cli_table");
+  const fs::path out = dir.path / "five";
+  const Result r = psm("sweep " + kFive + kSmall +
+                       " --set material.poissons_ratio=0.3 --set sweeps=[] --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::string md = read(out / "table.md");
+  EXPECT_NE(md.find("--set particles.spacing=0.02 --set material.poissons_ratio=0.3"),
+            std::string::npos) << md;
+  EXPECT_NE(md.find("Material (after the overrides): E = 3.8e+10 Pa, nu = 0.3, plane-strain"),
+            std::string::npos) << md;
+  EXPECT_NE(md.find("nu2_exact"), std::string::npos) << md;
+  // plane strain: nu2 = nu / (1 - nu) = 0.428571 (Eq. 17), E2 = E / (1 - nu^2) = 4.17582e10
+  EXPECT_NE(md.find("| 0.428571 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 4.176e+10 |"), std::string::npos) << md;
+}
+
+// Requirement: loading.stop_after_drop says what its value means.
+TEST(PsmCli, StopAfterDropHelpSaysWhat) {
+  const Result r = psm("describe");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.output.find("0.3: stop when the force falls below 30 % of the peak"),
+            std::string::npos);
+}
+
 // Requirement: --out is checked before the run: not a directory, or not writable, exits 2.
 TEST(PsmCli, OutputFolderChecked) {
   TempDir dir("cli_out");

@@ -1,0 +1,145 @@
+// Results a user can read, from both executables run as a user runs them (docs/results.md):
+// stresses per triangle and per particle, reactions per constrained selector, the curve of a
+// static run, the input mesh's node tags, all with the same names in both solvers.
+#include "common/io/curve.h"
+#include "reference_fem/tests/process_helpers.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+using psm::fem::testing::read_text;
+using psm::fem::testing::summary_number;
+
+const char* kSolvers[2] = {PSM_BINARY, PSM_FEM_BINARY};
+
+fs::path scene_dir(const std::string& name) {
+  const fs::path dir = fs::path(PSM_WORK_DIR) / ("results-" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+int run(const std::string& binary, const std::string& args) {
+  return psm::fem::testing::exit_status(binary + " " + args + " > /dev/null 2>&1");
+}
+
+std::string header(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+// Requirement: a plate under a uniform traction sigma has, in both solvers, sxx = sigma in every
+// triangle and at every particle (to 1e-12), syy = sxy = 0, szz = nu (sxx + syy) (plane strain),
+// s1 = sigma; the reaction of the held side is -sigma H t and the reactions sum to minus the
+// applied load; a static run with outputs.curve writes its one-point curve; field.csv and
+// triangles.csv have the same columns in both solvers.
+TEST(BothSolvers, StressesReactionsAndCurveOfAStaticPlate) {
+  const fs::path dir = scene_dir("plate");
+  const double sigma = 2e6, h = 0.01, nu = 0.23;
+  std::ofstream(dir / "plate.yaml")
+      << "case: plate\ngeometry: {width: 0.02, height: 0.01}\nparticles: {spacing: 0.004}\n"
+         "boundary_conditions:\n  - {on: left, ux: 0}\n  - {on: bottom-left, uy: 0}\n"
+         "loads:\n  - {on: right, traction: [2.0e6, 0]}\noutputs: {curve: right}\n";
+  std::string headers[2][2];
+  for (int k = 0; k < 2; ++k) {
+    const fs::path out = dir / (k == 0 ? "psm" : "fem");
+    ASSERT_EQ(run(kSolvers[k], "run " + (dir / "plate.yaml").string() + " --out " + out.string()),
+              0);
+    for (const char* file : {"triangles.csv", "field.csv"}) {
+      const psm::io::Table t = psm::io::read_table((out / file).string());
+      ASSERT_FALSE(t.rows.empty()) << file;
+      for (const auto& r : t.rows) {
+        const double sxx = r[t.column("sxx")], syy = r[t.column("syy")];
+        EXPECT_NEAR(sxx, sigma, 1e-12 * sigma) << out << "/" << file;
+        EXPECT_NEAR(syy, 0.0, 1e-12 * sigma) << file;
+        EXPECT_NEAR(r[t.column("sxy")], 0.0, 1e-12 * sigma) << file;
+        EXPECT_NEAR(r[t.column("szz")], nu * (sxx + syy), 1e-12 * sigma) << file;
+        EXPECT_NEAR(r[t.column("s1")], sigma, 1e-12 * sigma) << file;
+        EXPECT_NEAR(r[t.column("s2")], 0.0, 1e-12 * sigma) << file;
+      }
+    }
+    headers[k][0] = header(out / "field.csv");
+    headers[k][1] = header(out / "triangles.csv");
+    const std::string json = read_text((out / "summary.json").string());
+    const double rx = summary_number(json, "reaction_left_x"),
+                 ry = summary_number(json, "reaction_bottom-left_y");
+    EXPECT_NEAR(rx, -sigma * h, 1e-9 * sigma * h) << out; // the support holds the load
+    EXPECT_NEAR(ry, 0.0, 1e-9 * sigma * h) << out;
+    EXPECT_NEAR(rx + sigma * h, 0.0, 1e-9 * sigma * h); // reactions + loads = 0
+    const psm::io::Table c = psm::io::read_table((out / "curve.csv").string());
+    ASSERT_EQ(c.rows.size(), 1u) << out;
+    EXPECT_NEAR(c.rows[0][c.column("force")], sigma * h, 1e-9 * sigma * h);
+    EXPECT_NEAR(summary_number(json, "peak_force"), sigma * h, 1e-9 * sigma * h);
+  }
+  EXPECT_EQ(headers[0][0], headers[1][0]);
+  EXPECT_EQ(headers[0][1], headers[1][1]);
+  EXPECT_EQ(headers[0][0], "particle,x,y,ux,uy,node_tag,sxx,syy,sxy,szz,s1,s2");
+}
+
+// Requirement: field.csv carries the Gmsh file's node tags (both solvers renumber); a Gmsh run
+// reports no spacing; plane stress gives szz = 0.
+TEST(BothSolvers, FieldCarriesGmshNodeTags) {
+  const fs::path dir = scene_dir("tags");
+  std::ofstream(dir / "square.msh")
+      << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n4\n"
+         "40 0 0 0\n17 1 0 0\n23 1 1 0\n5 0 1 0\n$EndNodes\n$Elements\n2\n"
+         "1 2 0 40 17 23\n2 2 0 40 23 5\n$EndElements\n";
+  std::ofstream(dir / "square.yaml")
+      << "case: square\ngeometry: {type: gmsh, mesh_file: square.msh}\n"
+         "material: {plane_state: plane-stress}\n"
+         "boundary_conditions:\n  - {on: left, ux: 0}\n  - {on: bottom-left, uy: 0}\n"
+         "loads:\n  - {on: right, traction: [1.0e6, 0]}\n";
+  for (int k = 0; k < 2; ++k) {
+    const fs::path out = dir / (k == 0 ? "psm" : "fem");
+    ASSERT_EQ(run(kSolvers[k], "run " + (dir / "square.yaml").string() + " --out " + out.string()),
+              0);
+    const psm::io::Table t = psm::io::read_table((out / "field.csv").string());
+    ASSERT_EQ(t.rows.size(), 4u);
+    for (const auto& r : t.rows) {
+      const double x = r[t.column("x")], y = r[t.column("y")];
+      const double tag = x == 0 ? (y == 0 ? 40 : 5) : (y == 0 ? 17 : 23);
+      EXPECT_EQ(r[t.column("node_tag")], tag) << out << " at " << x << ", " << y;
+      EXPECT_EQ(r[t.column("szz")], 0.0);
+      EXPECT_NEAR(r[t.column("sxx")], 1e6, 1e-6);
+    }
+    const std::string json = read_text((out / "summary.json").string());
+    EXPECT_EQ(json.find("\"spacing\""), std::string::npos) << out;
+  }
+}
+
+// Requirement: a displacement-controlled run reports the reactions of every constrained
+// selector; the FEM's static solve balances them (sum 0), and the particle solver's pulled side
+// carries the curve's last force.
+TEST(BothSolvers, ReactionsOfADisplacementControlledRun) {
+  const fs::path dir = scene_dir("pull");
+  std::ofstream(dir / "pull.yaml")
+      << "case: pull\ngeometry: {width: 0.02, height: 0.01}\nparticles: {spacing: 0.005}\n"
+         "material: {plane_state: plane-stress}\n"
+         "boundary_conditions:\n  - {on: left, ux: 0}\n  - {on: bottom-left, uy: 0}\n"
+         "  - {on: right, vx: 0.01}\nloading: {duration: 1.0e-4}\n"
+         "outputs: {curve: right, curve_points: 5}\n";
+  for (int k = 0; k < 2; ++k) {
+    const fs::path out = dir / (k == 0 ? "psm" : "fem");
+    ASSERT_EQ(run(kSolvers[k], "run " + (dir / "pull.yaml").string() + " --out " + out.string()),
+              0);
+    const std::string json = read_text((out / "summary.json").string());
+    const double left = summary_number(json, "reaction_left_x"),
+                 right = summary_number(json, "reaction_right_x");
+    ASSERT_TRUE(std::isfinite(left) && std::isfinite(right)) << json;
+    const psm::io::Table c = psm::io::read_table((out / "curve.csv").string());
+    EXPECT_NEAR(right, c.rows.back()[c.column("force")], 1e-9 * std::abs(right)) << out;
+    if (k == 1) { // the FEM is static: the supports balance, F = E (u / L) H t = 19 kN
+      EXPECT_NEAR(left + right, 0.0, 1e-9 * right);
+      EXPECT_NEAR(right, 38e9 * (1e-6 / 0.02) * 0.01, 1e-9 * right);
+    }
+  }
+}
+
+} // namespace
