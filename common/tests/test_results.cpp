@@ -145,5 +145,22 @@ TEST(Results, StaticCurvePointAndKeys) {
   EXPECT_DOUBLE_EQ(std::get<double>(q[3].second), 1500.0);
 }
 
+// Requirement: a force that rises again after a drop (something broke, the force fell below 75 %
+// of the largest so far) does not move the first peak; the elastic stiffness is the
+// least-squares slope over the points before the peak within 10-50 % of it (by hand).
+TEST(Results, FirstPeakSurvivesALaterRise) {
+  const std::vector<io::CurvePoint> curve = {
+      {0, 0.0, 0.0, 0.0, 0},   {1, 0.0, 1.0, 20.0, 0},  {2, 0.0, 2.0, 40.0, 0},
+      {3, 0.0, 3.0, 100.0, 0}, {4, 0.0, 4.0, 50.0, 3},  {5, 0.0, 5.0, 300.0, 3},
+      {6, 0.0, 6.0, 30.0, 9}};
+  const io::CurveStats c = io::curve_stats(curve);
+  EXPECT_EQ(c.peak_index, 3);
+  EXPECT_DOUBLE_EQ(c.peak_force, 100.0); // not the 300 after the drop to 50
+  EXPECT_DOUBLE_EQ(c.displacement_at_peak, 3.0);
+  EXPECT_DOUBLE_EQ(c.elastic_stiffness, 20.0); // points (1, 20) and (2, 40): 10-50 % of 100
+  EXPECT_DOUBLE_EQ(c.final_force_ratio, 0.3);
+  EXPECT_DOUBLE_EQ(c.final_displacement_ratio, 2.0);
+}
+
 } // namespace
 } // namespace psm::cases

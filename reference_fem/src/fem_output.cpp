@@ -78,7 +78,9 @@ void FemProblem::Impl::record_peak() {
 }
 
 void FemProblem::Impl::record_reactions() {
-  if (u_node.empty() || fe_high) return; // another rank of a distributed run; degree > 1
+  // Not on another rank of a distributed run, for degree > 1, or for a given scene (whose
+  // constraints are not the case's conditions).
+  if (u_node.empty() || fe_high || given_scene) return;
   if (f_int_node.empty() && !cells.empty()) { // a failure run: f_int of its final stresses
     dealii::Vector<double> f;
     internal_forces(cell_stress, f);
