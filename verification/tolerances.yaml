@@ -17,6 +17,10 @@ rules:
   # 42 with OpenBLAS (the AMG setup calls BLAS). A change of more than 5 % (and 2) is a change of
   # the method or the preconditioner.
   - {match: iterations, rel: 0.05, abs: 2}
+  # Reactions (docs/results.md): those of an elastic run are the loads plus round-off (an
+  # unloaded corner: 1e-11 ... 4e-4 N, the explicit solver's equilibrium tolerance); those at
+  # the end of a failure run follow its breaks, compared as loosely as the broken counts.
+  - {match: reaction_, rel: 2.0e-2, abs: 1.0}
   - {match: peak, rel: 1.0e-3}
   - {match: stiffness, rel: 1.0e-6}
   - {match: broken, rel: 0.02}

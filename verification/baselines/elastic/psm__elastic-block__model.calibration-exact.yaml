@@ -12,6 +12,8 @@ quantities:
   n_particles: 115
   n_triangles: 190
   obtuse_fraction: 0
+  reaction_bottom_x: 1.4006218407303095e-10
+  reaction_bottom_y: 179999.99999999959
   spacing: 0.02
   ux_max_diff_rel: 1.0506857184844482e-13
   ux_rms_diff_rel: 5.6290311363314579e-14

@@ -12,6 +12,8 @@ quantities:
   n_particles: 115
   n_triangles: 190
   obtuse_fraction: 0
+  reaction_bottom_x: -1.0913936421275139e-10
+  reaction_bottom_y: 179999.99999999994
   spacing: 0.02
   ux_max_diff_rel: 0.031785918470119558
   ux_rms_diff_rel: 0.0083404048789759155

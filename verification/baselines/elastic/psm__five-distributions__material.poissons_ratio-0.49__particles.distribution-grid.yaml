@@ -19,4 +19,6 @@ quantities:
   nu2_error: 2.1377457627221128e-14
   nu2_exact: 0.96078431372549011
   obtuse_fraction: 0
+  reaction_bottom-left_x: 2.5613889875342153e-08
+  reaction_bottom_y: 99999.999999919397
   spacing: 0.0050000000000000001

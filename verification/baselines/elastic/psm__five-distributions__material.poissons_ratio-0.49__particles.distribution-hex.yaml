@@ -19,4 +19,6 @@ quantities:
   nu2_error: 2.1955226752281158e-15
   nu2_exact: 0.96078431372549011
   obtuse_fraction: 0
+  reaction_bottom-left_x: -1.969047704700601e-10
+  reaction_bottom_y: 100000.00000002305
   spacing: 0.0050000000000000001

@@ -19,4 +19,6 @@ quantities:
   nu2_error: 1.5137551076572798e-14
   nu2_exact: 0.96078431372549011
   obtuse_fraction: 0.062036055143160129
+  reaction_bottom-left_x: 2.2583400075119507e-08
+  reaction_bottom_y: 99999.99999997759
   spacing: 0.0050000000000000001

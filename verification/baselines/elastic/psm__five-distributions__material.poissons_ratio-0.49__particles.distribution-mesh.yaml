@@ -19,4 +19,6 @@ quantities:
   nu2_error: 1.5021997251560794e-15
   nu2_exact: 0.96078431372549011
   obtuse_fraction: 0.14917395529640429
+  reaction_bottom-left_x: 3.8425749385634689e-09
+  reaction_bottom_y: 100000.00000002419
   spacing: 0.0050000000000000001

@@ -19,4 +19,6 @@ quantities:
   nu2_error: 7.0487833257323717e-15
   nu2_exact: 0.96078431372549011
   obtuse_fraction: 0.1631054131054131
+  reaction_bottom-left_x: -1.1827535040582468e-08
+  reaction_bottom_y: 100000.00000000201
   spacing: 0.0050000000000000001

@@ -23,4 +23,6 @@ quantities:
   nu2_error: 2.1768018000379207e-10
   nu2_exact: 0.96078431372549011
   obtuse_fraction: 0
+  reaction_bottom-left_x: 0.00038810684966705079
+  reaction_bottom_y: 99999.999949835168
   spacing: 0.0050000000000000001

@@ -19,4 +19,6 @@ quantities:
   nu2_error: 9.2920840104496801e-16
   nu2_exact: 0.29870129870129869
   obtuse_fraction: 0
+  reaction_bottom-left_x: 1.7391167888583185e-10
+  reaction_bottom_y: 100000.00000000156
   spacing: 0.0050000000000000001

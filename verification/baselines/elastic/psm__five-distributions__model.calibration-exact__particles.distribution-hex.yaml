@@ -19,4 +19,6 @@ quantities:
   nu2_error: 1.6725751218809426e-14
   nu2_exact: 0.29870129870129869
   obtuse_fraction: 0
+  reaction_bottom-left_x: 1.1000182038007846e-09
+  reaction_bottom_y: 100000.00000001442
   spacing: 0.0050000000000000001

@@ -19,4 +19,6 @@ quantities:
   nu2_error: 7.6195088885687381e-15
   nu2_exact: 0.29870129870129869
   obtuse_fraction: 0.062036055143160129
+  reaction_bottom-left_x: -6.1287038607434035e-10
+  reaction_bottom_y: 100000.00000000311
   spacing: 0.0050000000000000001

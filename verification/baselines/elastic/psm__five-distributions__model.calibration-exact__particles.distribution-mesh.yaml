@@ -19,4 +19,6 @@ quantities:
   nu2_error: 1.858416802089936e-15
   nu2_exact: 0.29870129870129869
   obtuse_fraction: 0.14917395529640429
+  reaction_bottom-left_x: 4.7217090768480817e-10
+  reaction_bottom_y: 99999.999999996056
   spacing: 0.0050000000000000001

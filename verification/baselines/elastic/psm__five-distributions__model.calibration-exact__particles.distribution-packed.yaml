@@ -19,4 +19,6 @@ quantities:
   nu2_error: 2.9734668833438977e-15
   nu2_exact: 0.29870129870129869
   obtuse_fraction: 0.1631054131054131
+  reaction_bottom-left_x: 1.0596621140526458e-11
+  reaction_bottom_y: 99999.999999997817
   spacing: 0.0050000000000000001

@@ -19,4 +19,6 @@ quantities:
   nu2_error: 0.0057581940006067216
   nu2_exact: 0.29870129870129869
   obtuse_fraction: 0
+  reaction_bottom-left_x: -9.0619778347900137e-10
+  reaction_bottom_y: 99999.999999997817
   spacing: 0.0050000000000000001

@@ -19,4 +19,6 @@ quantities:
   nu2_error: 0.014471836902551653
   nu2_exact: 0.29870129870129869
   obtuse_fraction: 0.14917395529640429
+  reaction_bottom-left_x: 4.0699887904338539e-10
+  reaction_bottom_y: 99999.999999999462
   spacing: 0.0050000000000000001

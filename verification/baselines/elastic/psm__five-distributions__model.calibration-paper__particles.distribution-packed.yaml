@@ -19,4 +19,6 @@ quantities:
   nu2_error: 0.013630019188040628
   nu2_exact: 0.29870129870129869
   obtuse_fraction: 0.1631054131054131
+  reaction_bottom-left_x: -6.7467453845893033e-10
+  reaction_bottom_y: 100000.00000000128
   spacing: 0.0050000000000000001

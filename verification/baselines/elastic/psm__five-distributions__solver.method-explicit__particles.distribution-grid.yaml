@@ -23,4 +23,6 @@ quantities:
   nu2_error: 3.3743411398390322e-09
   nu2_exact: 0.29870129870129869
   obtuse_fraction: 0
+  reaction_bottom-left_x: 0.00035027477870539354
+  reaction_bottom_y: 99999.999988203141
   spacing: 0.0050000000000000001

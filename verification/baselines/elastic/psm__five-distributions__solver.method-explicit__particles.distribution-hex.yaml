@@ -23,4 +23,6 @@ quantities:
   nu2_error: 3.7883105444884132e-09
   nu2_exact: 0.29870129870129869
   obtuse_fraction: 0
+  reaction_bottom-left_x: 0.00040214308017243655
+  reaction_bottom_y: 99999.999982653695
   spacing: 0.0050000000000000001

@@ -25,4 +25,6 @@ quantities:
   nu2_error: 7.6666446572868658e-09
   nu2_exact: 0.29870129870129869
   obtuse_fraction: 0
+  reaction_bottom-left_x: 0.00083479219437276994
+  reaction_bottom_y: 99999.99999025029
   spacing: 0.0050000000000000001

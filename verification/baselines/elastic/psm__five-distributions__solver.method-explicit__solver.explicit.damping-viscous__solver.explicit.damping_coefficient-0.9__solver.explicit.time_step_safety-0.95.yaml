@@ -25,4 +25,6 @@ quantities:
   nu2_error: 7.3708876586849837e-09
   nu2_exact: 0.29870129870129869
   obtuse_fraction: 0
+  reaction_bottom-left_x: 0.00080258828175702756
+  reaction_bottom_y: 99999.999990626544
   spacing: 0.0050000000000000001

@@ -19,3 +19,5 @@ quantities:
   nu2_error: 7.7161465622774139e-13
   nu2_exact: 0.29870129870129869
   obtuse_fraction: 0
+  reaction_bottom-left_x: -5.492368100839226e-08
+  reaction_bottom_y: 99999.999999870342

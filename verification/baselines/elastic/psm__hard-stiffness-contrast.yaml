@@ -16,4 +16,6 @@ quantities:
   n_triangles: 2058
   nu2: 0.30689684299471148
   obtuse_fraction: 0.14917395529640429
+  reaction_bottom-left_x: 1.6286383430763607e-07
+  reaction_bottom_y: 99999.999999341147
   spacing: 0.0050000000000000001

@@ -19,4 +19,6 @@ quantities:
   nu2_error: 1.1893867533375591e-14
   nu2_exact: 0.29870129870129869
   obtuse_fraction: 0
+  reaction_bottom-left_x: 1.1720715791533387e-09
+  reaction_bottom_y: 99999.999999993393
   spacing: 0.0050000000000000001

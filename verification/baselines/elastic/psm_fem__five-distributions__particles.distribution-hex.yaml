@@ -19,4 +19,6 @@ quantities:
   nu2_error: 5.2035670458518207e-15
   nu2_exact: 0.29870129870129869
   obtuse_fraction: 0
+  reaction_bottom-left_x: 4.0010842918092298e-10
+  reaction_bottom_y: 99999.999999992855
   spacing: 0.0050000000000000001

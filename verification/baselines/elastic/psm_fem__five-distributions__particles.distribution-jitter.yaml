@@ -19,4 +19,6 @@ quantities:
   nu2_error: 3.3451502437618847e-15
   nu2_exact: 0.29870129870129869
   obtuse_fraction: 0.062036055143160129
+  reaction_bottom-left_x: -5.0404562546297669e-11
+  reaction_bottom_y: 99999.999999998734
   spacing: 0.0050000000000000001

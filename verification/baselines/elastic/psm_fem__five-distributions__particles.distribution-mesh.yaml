@@ -19,4 +19,6 @@ quantities:
   nu2_error: 2.6017835229259103e-15
   nu2_exact: 0.29870129870129869
   obtuse_fraction: 0.14917395529640429
+  reaction_bottom-left_x: -2.6504848739877084e-10
+  reaction_bottom_y: 100000.00000000183
   spacing: 0.0050000000000000001

@@ -19,4 +19,6 @@ quantities:
   nu2_error: 2.4159418427169167e-15
   nu2_exact: 0.29870129870129869
   obtuse_fraction: 0.1631054131054131
+  reaction_bottom-left_x: -5.6488080500061965e-10
+  reaction_bottom_y: 99999.999999999243
   spacing: 0.0050000000000000001

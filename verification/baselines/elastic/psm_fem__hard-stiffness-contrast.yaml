@@ -17,4 +17,6 @@ quantities:
   n_triangles: 2058
   nu2: 0.30689684299568054
   obtuse_fraction: 0.14917395529640429
+  reaction_bottom-left_x: 2.9096949738516287e-08
+  reaction_bottom_y: 100000.00000013194
   spacing: 0.0050000000000000001

@@ -24,6 +24,9 @@ quantities:
   peak_force: 74999.999999998923
   peak_step: 1
   peak_stress: 2999999.9999999567
+  reaction_bottom-left_x: -4.2889496398856863e-09
+  reaction_bottom_y: -1540.6048635632033
+  reaction_top_y: 1540.6048635694808
   sla_events: 21
   sla_last_load_factor: 0.48470849709258995
   sla_teeth: 1

@@ -26,5 +26,8 @@ quantities:
   peak_force: 519615.24227066309
   peak_step: 52
   peak_stress: 10392304.845413262
+  reaction_bottom-left_x: -2.2502562603182489e-12
+  reaction_bottom_y: 519615.24227066338
+  reaction_top_y: -519615.24227066373
   snap_back_ratio: 1
   spacing: 0.0050000000000000001

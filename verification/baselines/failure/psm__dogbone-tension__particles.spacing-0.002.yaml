@@ -10,6 +10,7 @@ quantities:
   broken_springs: 66
   broken_tension: 66
   contacts: 0
+  curve_points: 212
   damaged_triangles: 76
   displacement_at_peak: 8.5779034290717997e-06
   elastic_stiffness: 8430648739.2118359
@@ -38,6 +39,10 @@ quantities:
   peak_force_raw: 70558.460029288311
   peak_force_window: 68612.465224344924
   peak_force_window_lag_bound: 713.59131263476536
+  peak_step: 14075
   peak_stress: 1411169.2005857662
+  reaction_bottom-left_x: -259.02343879313599
+  reaction_bottom_y: -25581.24371939266
+  reaction_top_y: 21131.790576364234
   snap_back_ratio: 1
   spacing: 0.002

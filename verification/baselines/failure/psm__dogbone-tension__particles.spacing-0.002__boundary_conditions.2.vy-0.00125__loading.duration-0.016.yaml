@@ -12,6 +12,7 @@ quantities:
   broken_springs: 71
   broken_tension: 71
   contacts: 0
+  curve_points: 179
   damaged_triangles: 87
   displacement_at_peak: 8.6510365311327084e-06
   elastic_stiffness: 8439181281.8956575
@@ -40,6 +41,10 @@ quantities:
   peak_force_raw: 69615.97363962009
   peak_force_window: 68737.807335606296
   peak_force_window_lag_bound: 354.74171264205643
+  peak_step: 28390
   peak_stress: 1392319.4727924017
+  reaction_bottom-left_x: 1907.1180139479209
+  reaction_bottom_y: -17752.006674670727
+  reaction_top_y: 20842.80649340641
   snap_back_ratio: 1
   spacing: 0.002

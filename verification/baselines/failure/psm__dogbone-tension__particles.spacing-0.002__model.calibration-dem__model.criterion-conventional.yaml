@@ -12,6 +12,7 @@ quantities:
   broken_springs: 37
   broken_tension: 33
   contacts: 0
+  curve_points: 107
   damaged_triangles: 42
   displacement_at_peak: 4.8800202212415292e-06
   elastic_stiffness: 8281367667.9490509
@@ -40,6 +41,10 @@ quantities:
   peak_force_raw: 41616.025098160957
   peak_force_window: 40308.880539052989
   peak_force_window_lag_bound: 734.97240931460658
+  peak_step: 7301
   peak_stress: 832320.50196321914
+  reaction_bottom-left_x: 481.55926722221864
+  reaction_bottom_y: -7605.5645017045927
+  reaction_top_y: 12421.653626581539
   snap_back_ratio: 1
   spacing: 0.002

@@ -11,6 +11,7 @@ quantities:
   broken_shear: 0
   broken_springs: 16
   broken_tension: 16
+  curve_points: 18
   damaged_triangles: 16
   displacement_at_peak: 6.7456534862129217e-06
   elastic_stiffness: 8416968018.3141336
@@ -34,6 +35,10 @@ quantities:
   obtuse_fraction: 0.17279411764705882
   peak_event: 1
   peak_force: 56777.949656083401
+  peak_step: 1
   peak_stress: 1135558.993121668
+  reaction_bottom-left_x: -0.00023601546324115985
+  reaction_bottom_y: -13855.830289595122
+  reaction_top_y: 13855.830767858535
   snap_back_ratio: 0.26723714976845858
   spacing: 0.001

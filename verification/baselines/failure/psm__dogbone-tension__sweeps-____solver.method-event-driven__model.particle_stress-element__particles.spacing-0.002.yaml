@@ -11,6 +11,7 @@ quantities:
   broken_shear: 0
   broken_springs: 15
   broken_tension: 15
+  curve_points: 17
   damaged_triangles: 18
   displacement_at_peak: 6.7896561185987954e-06
   elastic_stiffness: 8427911562.1210766
@@ -34,6 +35,10 @@ quantities:
   obtuse_fraction: 0.16722689075630251
   peak_event: 1
   peak_force: 57222.6213047649
+  peak_step: 1
   peak_stress: 1144452.426095298
+  reaction_bottom-left_x: -0.00013829886800342805
+  reaction_bottom_y: -16907.693336977147
+  reaction_top_y: 16907.693534988008
   snap_back_ratio: 0.38087915955285068
   spacing: 0.002

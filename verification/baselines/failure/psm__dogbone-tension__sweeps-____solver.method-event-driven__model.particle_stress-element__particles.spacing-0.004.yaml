@@ -11,6 +11,7 @@ quantities:
   broken_shear: 0
   broken_springs: 9
   broken_tension: 9
+  curve_points: 11
   damaged_triangles: 9
   displacement_at_peak: 7.082629284403433e-06
   elastic_stiffness: 8463899199.0959816
@@ -34,6 +35,10 @@ quantities:
   obtuse_fraction: 0.16336633663366337
   peak_event: 1
   peak_force: 59946.660327755962
+  peak_step: 1
   peak_stress: 1198933.2065551192
+  reaction_bottom-left_x: -5.2793936283102028e-05
+  reaction_bottom_y: -16369.750029509058
+  reaction_top_y: 16369.750073878626
   snap_back_ratio: 0.41433788982992242
   spacing: 0.0040000000000000001

@@ -11,6 +11,7 @@ quantities:
   broken_shear: 1
   broken_springs: 97
   broken_tension: 96
+  curve_points: 99
   damaged_triangles: 110
   displacement_at_peak: 7.100284435217718e-06
   elastic_stiffness: 8416968018.3141317
@@ -34,6 +35,10 @@ quantities:
   obtuse_fraction: 0.17279411764705882
   peak_event: 1
   peak_force: 59762.86701216115
+  peak_step: 1
   peak_stress: 1195257.3402432229
+  reaction_bottom-left_x: 0.00010903590997612955
+  reaction_bottom_y: -14554.592793323807
+  reaction_top_y: 14554.593807613575
   snap_back_ratio: 0.46576214836644697
   spacing: 0.001

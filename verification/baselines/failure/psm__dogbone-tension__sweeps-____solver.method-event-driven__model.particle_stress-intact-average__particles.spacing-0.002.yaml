@@ -11,6 +11,7 @@ quantities:
   broken_shear: 0
   broken_springs: 57
   broken_tension: 57
+  curve_points: 59
   damaged_triangles: 65
   displacement_at_peak: 7.350608980338246e-06
   elastic_stiffness: 8427911562.1210775
@@ -34,6 +35,10 @@ quantities:
   obtuse_fraction: 0.16722689075630251
   peak_event: 2
   peak_force: 61809.853580207317
+  peak_step: 2
   peak_stress: 1236197.0716041462
+  reaction_bottom-left_x: -0.00017790042105467196
+  reaction_bottom_y: -17820.087278792609
+  reaction_top_y: 17820.087584052788
   snap_back_ratio: 0.63064129850785622
   spacing: 0.002

@@ -11,6 +11,7 @@ quantities:
   broken_shear: 0
   broken_springs: 25
   broken_tension: 25
+  curve_points: 27
   damaged_triangles: 29
   displacement_at_peak: 8.5002745974430235e-06
   elastic_stiffness: 8463899199.0959826
@@ -34,6 +35,10 @@ quantities:
   obtuse_fraction: 0.16336633663366337
   peak_event: 8
   peak_force: 68504.194128459989
+  peak_step: 8
   peak_stress: 1370083.8825691997
+  reaction_bottom-left_x: 1.896598054162979e-06
+  reaction_bottom_y: -20352.689021133319
+  reaction_top_y: 20352.689277192541
   snap_back_ratio: 0.72136121787081298
   spacing: 0.0040000000000000001

@@ -10,6 +10,7 @@ quantities:
   broken_springs: 182
   broken_tension: 182
   contacts: 0
+  curve_points: 207
   damaged_triangles: 211
   displacement_at_peak: 2.9849936786375504e-05
   elastic_stiffness: 2508638251.1355267
@@ -38,6 +39,10 @@ quantities:
   peak_force_raw: 74966.974141606828
   peak_force_window: 74363.609044276105
   peak_force_window_lag_bound: 593.47075443849155
+  peak_step: 17901
   peak_stress: 2998678.9656642731
+  reaction_bottom-left_x: 1.0832033010002635e-10
+  reaction_bottom_y: 0
+  reaction_top_y: 3737.7359699166823
   snap_back_ratio: 1
   spacing: 0.0050000000000000001

@@ -8,6 +8,7 @@ quantities:
   broken_shear: 0
   broken_springs: 19
   broken_tension: 19
+  curve_points: 21
   damaged_triangles: 28
   displacement_at_peak: 2.9908420827565587e-05
   elastic_stiffness: 2507654962.2560267
@@ -31,6 +32,10 @@ quantities:
   obtuse_fraction: 0
   peak_event: 1
   peak_force: 74999.999901486342
+  peak_step: 1
   peak_stress: 2999999.9960594536
+  reaction_bottom-left_x: -6.8199937491782801e-12
+  reaction_bottom_y: 7.8011548094872665e-15
+  reaction_top_y: 0
   snap_back_ratio: 0.36309851243326641
   spacing: 0.0050000000000000001

@@ -9,6 +9,7 @@ quantities:
   broken_shear: 1
   broken_springs: 6
   broken_tension: 5
+  curve_points: 8
   damaged_triangles: 10
   displacement_at_peak: 2.0303435941873321e-05
   elastic_stiffness: 2507654962.2560267
@@ -32,6 +33,10 @@ quantities:
   obtuse_fraction: 0
   peak_event: 1
   peak_force: 50914.011890485999
+  peak_step: 1
   peak_stress: 2036560.47561944
+  reaction_bottom-left_x: 0
+  reaction_bottom_y: 0
+  reaction_top_y: 0
   snap_back_ratio: 0.10541208668102696
   spacing: 0.0050000000000000001

@@ -12,6 +12,7 @@ quantities:
   broken_shear: 13
   broken_springs: 13
   broken_tension: 0
+  curve_points: 15
   damaged_triangles: 21
   displacement_at_peak: 2.5901452391322819e-05
   elastic_stiffness: 20061239604.12891
@@ -35,6 +36,10 @@ quantities:
   obtuse_fraction: 0.11786148238153099
   peak_event: 1
   peak_force: 519615.24251726479
+  peak_step: 1
   peak_stress: 10392304.850345295
+  reaction_bottom-left_x: 0.0001615059021033427
+  reaction_bottom_y: 458710.33002037473
+  reaction_top_y: -458710.33106070914
   snap_back_ratio: 0.88486824297333089
   spacing: 0.0028

@@ -24,6 +24,9 @@ quantities:
   peak_force: 74999.999999999753
   peak_step: 1
   peak_stress: 2999999.9999999898
+  reaction_bottom-left_x: 1.4516756713378598e-08
+  reaction_bottom_y: -1021.098337310205
+  reaction_top_y: 1021.0983373124882
   sla_events: 11
   sla_last_load_factor: 0.32843466120314485
   sla_teeth: 1
