@@ -86,19 +86,9 @@ std::vector<StressState> particle_average(const mesh::Mesh& mesh,
   return out;
 }
 
-std::vector<std::pair<std::string, double>>
-reaction_quantities(const CaseSpec& spec, const mesh::Mesh& mesh,
-                    const std::vector<double>& f_int, const std::vector<double>& f_ext) {
-  std::vector<std::pair<std::string, double>> out;
+std::vector<ReactionGroup> reaction_groups(const CaseSpec& spec, const mesh::Mesh& mesh) {
+  std::vector<ReactionGroup> groups;
   std::vector<bool> counted(2 * mesh.points.size(), false);
-  const auto add = [&](const std::string& key, double value) {
-    for (auto& [k, v] : out)
-      if (k == key) {
-        v += value;
-        return;
-      }
-    out.emplace_back(key, value);
-  };
   for (std::size_t k = 0; k < spec.boundary_conditions.size(); ++k) {
     const BoundaryCondition& bc = spec.boundary_conditions[k];
     const std::string name = bc.on.where == "point" ? "point-" + std::to_string(k) : bc.on.where;
@@ -106,16 +96,46 @@ reaction_quantities(const CaseSpec& spec, const mesh::Mesh& mesh,
         select_nodes(mesh, bc.on, spec.file, "boundary_conditions." + std::to_string(k));
     for (int c = 0; c < 2; ++c) {
       if (!(c == 0 ? bc.has_ux || bc.has_vx : bc.has_uy || bc.has_vy)) continue;
-      double r = 0.0;
+      const std::string key = "reaction_" + name + (c == 0 ? "_x" : "_y");
+      auto g = std::find_if(groups.begin(), groups.end(),
+                            [&](const ReactionGroup& r) { return r.key == key; });
+      if (g == groups.end()) g = groups.insert(groups.end(), ReactionGroup{key, {}});
       for (int n : nodes) {
-        const std::size_t d = 2 * static_cast<std::size_t>(n) + c;
-        if (counted[d]) continue;
+        const int d = 2 * n + c;
+        if (counted[d]) continue; // a dof constrained twice counts for the first condition
         counted[d] = true;
-        r += f_int[d] - f_ext[d]; // the support's force on the body: f_int = f_ext + r
+        g->dofs.push_back(d);
       }
-      add("reaction_" + name + (c == 0 ? "_x" : "_y"), r);
     }
   }
+  return groups;
+}
+
+std::vector<std::string> reaction_keys(const std::vector<ReactionGroup>& groups) {
+  std::vector<std::string> keys;
+  for (const ReactionGroup& g : groups) keys.push_back(g.key);
+  return keys;
+}
+
+std::vector<double> reactions(const std::vector<ReactionGroup>& groups,
+                              const std::vector<double>& f_int, const std::vector<double>& f_ext,
+                              double load_factor) {
+  std::vector<double> r;
+  for (const ReactionGroup& g : groups) {
+    double sum = 0.0;
+    for (int d : g.dofs) sum += f_int[d] - load_factor * f_ext[d]; // f_int = f_ext + r
+    r.push_back(sum);
+  }
+  return r;
+}
+
+std::vector<std::pair<std::string, double>>
+reaction_quantities(const CaseSpec& spec, const mesh::Mesh& mesh,
+                    const std::vector<double>& f_int, const std::vector<double>& f_ext) {
+  const std::vector<ReactionGroup> groups = reaction_groups(spec, mesh);
+  const std::vector<double> r = reactions(groups, f_int, f_ext);
+  std::vector<std::pair<std::string, double>> out;
+  for (std::size_t g = 0; g < groups.size(); ++g) out.emplace_back(groups[g].key, r[g]);
   return out;
 }
 

@@ -40,6 +40,21 @@ std::vector<StressState> cst_stresses(const CaseSpec& spec, const mesh::Mesh& me
 std::vector<StressState> particle_average(const mesh::Mesh& mesh,
                                           const std::vector<StressState>& triangle);
 
+/// The constrained dofs (2 node + component) whose reaction each key sums: one group per
+/// constrained component of each condition (see reaction_quantities), in condition order.
+struct ReactionGroup {
+  std::string key; ///< reaction_<selector>_x | _y
+  std::vector<int> dofs;
+};
+std::vector<ReactionGroup> reaction_groups(const CaseSpec& spec, const mesh::Mesh& mesh);
+/// The keys of the groups, in order (the curve's reaction columns).
+std::vector<std::string> reaction_keys(const std::vector<ReactionGroup>& groups);
+/// sum over each group of f_int - load_factor f_ext (the loads scaled as the curve's driver
+/// scales them).
+std::vector<double> reactions(const std::vector<ReactionGroup>& groups,
+                              const std::vector<double>& f_int, const std::vector<double>& f_ext,
+                              double load_factor = 1.0);
+
 /// Reactions of the boundary conditions, the force the supports exert on the body [N]:
 /// f_int - f_ext summed over each condition's constrained components at its particles, in the
 /// global axes (a dof constrained by several conditions counts for the first). Keys

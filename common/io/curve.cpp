@@ -11,12 +11,22 @@
 
 namespace psm::io {
 
-void write_curve(const std::string& path, const std::vector<CurvePoint>& curve) {
+void write_curve(const std::string& path, const std::vector<CurvePoint>& curve,
+                 const std::vector<std::string>& reaction_names) {
   AtomicFile f(path); // precision 17: the file round-trips
-  f.stream() << kCurveHeader << '\n';
-  for (const CurvePoint& p : curve)
+  f.stream() << kCurveHeader;
+  for (const std::string& n : reaction_names) f.stream() << ',' << n;
+  f.stream() << '\n';
+  for (const CurvePoint& p : curve) {
+    if (p.reactions.size() != reaction_names.size())
+      throw std::logic_error(path + ": curve point " + std::to_string(p.step) + " has " +
+                             std::to_string(p.reactions.size()) + " reactions, the header " +
+                             std::to_string(reaction_names.size()));
     f.stream() << p.step << ',' << p.time << ',' << p.displacement << ',' << p.force << ','
-               << p.broken << '\n';
+               << p.broken;
+    for (double r : p.reactions) f.stream() << ',' << r;
+    f.stream() << '\n';
+  }
   f.commit();
 }
 

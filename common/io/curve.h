@@ -9,6 +9,8 @@
 //   force         sum of the internal forces on them in the same direction [N]: the reaction,
 //                 positive when the side is loaded in its loading direction
 //   broken        springs broken (particle-spring) or triangles cracked (FEM) so far
+//   reaction_*    the reactions of the constrained selectors [N] (cases::reaction_groups):
+//                 the summary's keys, the force the supports exert on the body, global axes
 #include <string>
 #include <vector>
 
@@ -20,6 +22,8 @@ struct CurvePoint {
   double displacement = 0.0;
   double force = 0.0;
   long broken = 0;
+  /// The reactions of the constrained selectors, in the order of write_curve's names.
+  std::vector<double> reactions{};
 };
 
 /// What both solvers report of a curve, one definition each (docs/results.md).
@@ -66,8 +70,10 @@ private:
 /// The header every curve.csv starts with.
 inline constexpr const char* kCurveHeader = "step,time,displacement,force,broken";
 
-/// Writes path atomically (temporary file, then rename).
-void write_curve(const std::string& path, const std::vector<CurvePoint>& curve);
+/// Writes path atomically (temporary file, then rename): kCurveHeader, then a column per
+/// reaction name. Throws std::logic_error for a point with another number of reactions.
+void write_curve(const std::string& path, const std::vector<CurvePoint>& curve,
+                 const std::vector<std::string>& reaction_names = {});
 
 /// A CSV table read by column name.
 struct Table {

@@ -162,5 +162,22 @@ TEST(Results, FirstPeakSurvivesALaterRise) {
   EXPECT_DOUBLE_EQ(c.final_displacement_ratio, 2.0);
 }
 
+// Requirement: the curve's reaction columns follow its header; a point without them is refused
+// (never a row of another length).
+TEST(Results, CurveReactionColumns) {
+  psm::testing::TempDir dir("results_curve_columns");
+  const std::string path = (dir.path / "curve.csv").string();
+  std::vector<io::CurvePoint> curve = {{1, 0.5, 2.0, 3.0, 0, {-3.0, 0.25}}};
+  io::write_curve(path, curve, {"reaction_left_x", "reaction_bottom_y"});
+  const io::Table t = io::read_table(path);
+  ASSERT_EQ(t.rows.size(), 1u);
+  EXPECT_EQ(t.rows[0][t.column("reaction_left_x")], -3.0);
+  EXPECT_EQ(t.rows[0][t.column("reaction_bottom_y")], 0.25);
+  EXPECT_EQ(t.rows[0][t.column("force")], 3.0);
+  curve.push_back({2, 1.0, 4.0, 6.0, 0});
+  EXPECT_THROW(io::write_curve(path, curve, {"reaction_left_x", "reaction_bottom_y"}),
+               std::logic_error);
+}
+
 } // namespace
 } // namespace psm::cases

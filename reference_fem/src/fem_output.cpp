@@ -64,12 +64,23 @@ double FemProblem::Impl::curve_sign() const {
 
 CurvePoint FemProblem::Impl::curve_point(long step, double time, const dealii::Vector<double>& u,
                                          const dealii::Vector<double>& f_int, long broken) const {
-  return sample(step, time, curve_dofs(), curve_sign(), u, f_int, broken);
+  CurvePoint p = sample(step, time, curve_dofs(), curve_sign(), u, f_int, broken);
+  // The reactions: the loads grow with time like the displacements (load factor t / duration).
+  const double lf = spec.loading.duration > 0.0 ? time / spec.loading.duration : 1.0;
+  for (const cases::ReactionGroup& g : reaction_groups) {
+    double r = 0.0;
+    for (int d : g.dofs) r += f_int[node_dof[d]] - lf * f_node[d]; // f_int = f_ext + r
+    p.reactions.push_back(r);
+  }
+  return p;
 }
 
 CurvePoint FemProblem::Impl::curve_point_nodal(long step, double time, const std::vector<double>& u,
                                                const std::vector<double>& f_int) const {
-  return sample(step, time, curve_nodes(), curve_sign(), u, f_int, 0L);
+  CurvePoint p = sample(step, time, curve_nodes(), curve_sign(), u, f_int, 0L);
+  const double lf = spec.loading.duration > 0.0 ? time / spec.loading.duration : 1.0;
+  p.reactions = cases::reactions(reaction_groups, f_int, f_node, lf);
+  return p;
 }
 
 void FemProblem::Impl::record_peak() {
@@ -134,7 +145,8 @@ void FemProblem::Impl::write_files() {
     cases::write_triangles_csv(out_dir + "/triangles.csv", mesh, ts);
     if (!distributed) write_vtu();
   }
-  if (!curve.empty()) io::write_curve(out_dir + "/curve.csv", curve);
+  if (!curve.empty())
+    io::write_curve(out_dir + "/curve.csv", curve, cases::reaction_keys(reaction_groups));
   summary.set("wall_seconds", seconds_since(started)); // the whole run, its files included
   io::write_file_atomic(out_dir + "/summary.json", summary.to_json());
 }

@@ -68,6 +68,8 @@ struct FemProblem::Impl {
   mesh::Mesh mesh;
   cases::Constraints constraints;
   std::vector<double> f_node; ///< nodal loads [N], node order
+  /// The constrained selectors' node-order dofs: the curve's reactions (empty: a given scene).
+  std::vector<cases::ReactionGroup> reaction_groups;
   dealii::Triangulation<2> triangulation;
   dealii::FESystem<2> fe{dealii::FE_SimplexP<2>(1), 2};
   /// fem.degree 2 or 3: FE_SimplexP<2>(degree)^2 (fem_elastic_high.cpp); null for degree 1.

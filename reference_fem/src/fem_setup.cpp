@@ -54,6 +54,7 @@ void FemProblem::Impl::setup_scene() {
     constraints = cases::build_constraints(spec, mesh);
     cases::check_rigid_modes(spec, mesh, constraints);
     f_node = cases::build_load_vector(spec, mesh);
+    reaction_groups = cases::reaction_groups(spec, mesh);
   }
   region_d.clear();
   for (const cases::Material& m : cases::region_materials(spec))

@@ -85,7 +85,8 @@ void FemProblem::Impl::run_rankine_sla() {
   long events = 0, n_cracked_now = 0;
   double peak = 0.0, last_scale = 0.0;
   bool stopped_after_drop = false, reached_end = false;
-  if (!curve_dofs().empty()) curve.push_back({0, 0.0, 0.0, 0.0});
+  if (!curve_dofs().empty()) // the origin: no load, no reaction
+    curve.push_back({0, 0.0, 0.0, 0.0, 0, std::vector<double>(reaction_groups.size(), 0.0)});
   while (events < spec.fem.sla_max_events) {
     assemble_system(secant, zero);
     system_rhs = f_ext;

@@ -76,6 +76,7 @@ TEST(BothSolvers, StressesReactionsAndCurveOfAStaticPlate) {
     const psm::io::Table c = psm::io::read_table((out / "curve.csv").string());
     ASSERT_EQ(c.rows.size(), 1u) << out;
     EXPECT_NEAR(c.rows[0][c.column("force")], sigma * h, 1e-9 * sigma * h);
+    EXPECT_EQ(c.rows[0][c.column("reaction_left_x")], rx); // the summary's, as a column
     EXPECT_NEAR(summary_number(json, "peak_force"), sigma * h, 1e-9 * sigma * h);
   }
   EXPECT_EQ(headers[0][0], headers[1][0]);
@@ -115,8 +116,9 @@ TEST(BothSolvers, FieldCarriesGmshNodeTags) {
 }
 
 // Requirement: a displacement-controlled run reports the reactions of every constrained
-// selector; the FEM's static solve balances them (sum 0), and the particle solver's pulled side
-// carries the curve's last force.
+// selector, in its summary and as curve columns at every point; the FEM's static solve balances
+// them (sum 0), and the pulled side's reaction is the curve's force at every point (both drivers
+// of the particle solver, the FEM).
 TEST(BothSolvers, ReactionsOfADisplacementControlledRun) {
   const fs::path dir = scene_dir("pull");
   std::ofstream(dir / "pull.yaml")
@@ -125,17 +127,27 @@ TEST(BothSolvers, ReactionsOfADisplacementControlledRun) {
          "boundary_conditions:\n  - {on: left, ux: 0}\n  - {on: bottom-left, uy: 0}\n"
          "  - {on: right, vx: 0.01}\nloading: {duration: 1.0e-4}\n"
          "outputs: {curve: right, curve_points: 5}\n";
-  for (int k = 0; k < 2; ++k) {
-    const fs::path out = dir / (k == 0 ? "psm" : "fem");
-    ASSERT_EQ(run(kSolvers[k], "run " + (dir / "pull.yaml").string() + " --out " + out.string()),
-              0);
+  const std::string event_driven =
+      " --set model.features=failure --set solver.method=event-driven";
+  for (int k = 0; k < 3; ++k) {
+    const fs::path out = dir / (k == 0 ? "psm" : k == 1 ? "fem" : "psm-event-driven");
+    ASSERT_EQ(run(kSolvers[k % 2], "run " + (dir / "pull.yaml").string() + " --out " +
+                                       out.string() + (k == 2 ? event_driven : "")),
+              0)
+        << out;
     const std::string json = read_text((out / "summary.json").string());
     const double left = summary_number(json, "reaction_left_x"),
                  right = summary_number(json, "reaction_right_x");
     ASSERT_TRUE(std::isfinite(left) && std::isfinite(right)) << json;
     const psm::io::Table c = psm::io::read_table((out / "curve.csv").string());
+    ASSERT_GE(c.rows.size(), 1u);
     EXPECT_NEAR(right, c.rows.back()[c.column("force")], 1e-9 * std::abs(right)) << out;
-    if (k == 1) { // the FEM is static: the supports balance, F = E (u / L) H t = 19 kN
+    for (const auto& row : c.rows) // the curve side is pulled in +x: its reaction is the force
+      EXPECT_NEAR(row[c.column("reaction_right_x")], row[c.column("force")],
+                  1e-9 * std::abs(right)) << out;
+    if (k >= 1) { // static solves: the supports balance, F = E (u / L) H t = 19 kN
+      for (const auto& row : c.rows)
+        EXPECT_NEAR(row[c.column("reaction_left_x")], -row[c.column("force")], 1e-9 * right);
       EXPECT_NEAR(left + right, 0.0, 1e-9 * right);
       EXPECT_NEAR(right, 38e9 * (1e-6 / 0.02) * 0.01, 1e-9 * right);
     }

@@ -62,6 +62,10 @@ private:
   /// The reference state of the current damage, its pairs settled; returns the solves needed.
   long solve(long event);
   double curve_force() const;
+  /// The internal force on dof d at u_ (K u plus the broken pairs' friction `fric`).
+  double internal_force(int d, const std::vector<double>& fric) const;
+  /// The reactions of opt_.reaction_dofs at u_ (the reference state, load factor 1).
+  std::vector<double> reactions() const;
   double curve_displacement() const;
   void break_edge(int e, FailureMode mode);
 
@@ -231,6 +235,13 @@ std::vector<double> EventDriver::friction_forces() const {
   return f;
 }
 
+double EventDriver::internal_force(int d, const std::vector<double>& fric) const {
+  double f = 0.0;
+  for (Eigen::SparseMatrix<double>::InnerIterator it(k_, d); it; ++it)
+    f += it.value() * u_[it.row()]; // the internal force on dof d (column d = row d)
+  return f + fric[d];
+}
+
 double EventDriver::curve_force() const {
   const std::vector<double> fric = friction_forces();
   double f = 0.0;
@@ -240,6 +251,17 @@ double EventDriver::curve_force() const {
     f += fric[d];
   }
   return sign_ * f;
+}
+
+std::vector<double> EventDriver::reactions() const {
+  const std::vector<double> fric = friction_forces();
+  std::vector<double> r;
+  for (const std::vector<int>& group : opt_.reaction_dofs) {
+    double sum = 0.0;
+    for (int d : group) sum += internal_force(d, fric) - f_ext_[d]; // f_int = f_ext + r
+    r.push_back(sum);
+  }
+  return r;
 }
 
 double EventDriver::curve_displacement() const {
@@ -365,15 +387,20 @@ void EventDriver::break_edge(int e, FailureMode mode) {
 EventDrivenResult EventDriver::run() {
   const auto t0 = Clock::now();
   EventDrivenResult r;
-  r.curve.push_back({0, 0.0, 0.0, 0.0, 0});
+  const std::vector<double> no_reactions(opt_.reaction_dofs.size(), 0.0);
+  r.curve.push_back({0, 0.0, 0.0, 0.0, 0, no_reactions});
+  std::vector<double> r_ref; // the reference state's reactions, scaled like its force
   const auto point = [&](long step, double lambda, double d, double f) {
-    return CurvePoint{step, lambda * opt_.duration, lambda * d, lambda * f,
-                      static_cast<long>(model_.n_broken())};
+    CurvePoint p{step, lambda * opt_.duration, lambda * d, lambda * f,
+                 static_cast<long>(model_.n_broken()), r_ref};
+    for (double& x : p.reactions) x *= lambda;
+    return p;
   };
   double u_scale = 0.0; // the largest displacement of the first (intact) reference state
   for (long event = 1;; ++event) {
     r.max_pair_iterations = std::max(r.max_pair_iterations, solve(event));
     const double d_ref = curve_displacement(), f_ref = curve_force();
+    r_ref = reactions();
     double u_max = 0.0;
     bool finite = std::isfinite(d_ref) && std::isfinite(f_ref);
     for (double v : u_)
@@ -389,7 +416,7 @@ EventDrivenResult EventDriver::run() {
       // free). The curve ends with force 0 there.
       const CurvePoint& last = r.curve.back();
       r.curve.push_back({event, last.time, last.displacement, 0.0,
-                         static_cast<long>(model_.n_broken())});
+                         static_cast<long>(model_.n_broken()), no_reactions});
       r.stop_reason = "collapse";
       break;
     }

@@ -35,6 +35,9 @@ struct EventDrivenOptions {
   double pair_tolerance = 1e-8; ///< fixed point of the sliding pairs: max |du| / max |u|
   long max_pair_iterations = 200;
   std::vector<int> curve_dofs; ///< the curve side's dofs in the loading direction
+  /// Each constrained selector's dofs: every point's reactions, the reference state's
+  /// sum of f_int - f_ext over each, scaled by the load factor.
+  std::vector<std::vector<int>> reaction_dofs;
 };
 
 struct EventDrivenResult {

@@ -61,6 +61,11 @@ QuasiStaticResult run_quasi_static(FailureModel& model, const cases::Constraints
     p.displacement *= sign * inv_n;
     p.force *= sign;
     p.broken = model.n_broken();
+    for (const std::vector<int>& group : opt.reaction_dofs) {
+      double r = 0.0;
+      for (int d : group) r += cd.force(d) - f_ext[d]; // f_int = f_ext + r (docs/results.md)
+      p.reactions.push_back(r);
+    }
     return p;
   };
   r.curve.push_back(sample(0));

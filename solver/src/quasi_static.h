@@ -43,6 +43,8 @@ struct QuasiStaticOptions {
   double servo_tolerance = 3e-3;
   long servo_interval = 10; ///< steps between the servo's evaluations of the ratio
   std::vector<int> curve_dofs;  ///< the side's dofs in the curve's direction
+  /// Each constrained selector's dofs: every sample's reactions, sum of f_int - f_ext over each.
+  std::vector<std::vector<int>> reaction_dofs;
 };
 
 /// A curve sample (common/io/curve.h): the mean displacement of the curve dofs, loading direction

@@ -34,6 +34,7 @@ void CaseRun::setup_system() {
   constraints_ = cases::build_constraints(spec_, mesh_);
   cases::check_rigid_modes(spec_, mesh_, constraints_);
   f_ext_ = cases::build_load_vector(spec_, mesh_);
+  reaction_groups_ = cases::reaction_groups(spec_, mesh_);
   const mesh::MeshQuality q = mesh::quality(mesh_);
   summary_.set("case", spec_.name);
   summary_.set("variant", variant_id_);
@@ -192,7 +193,8 @@ void CaseRun::output_results() {
     output_failure_results();
     return;
   }
-  if (!curve_.empty()) io::write_curve(out_dir_ + "/curve.csv", curve_);
+  if (!curve_.empty())
+    io::write_curve(out_dir_ + "/curve.csv", curve_, cases::reaction_keys(reaction_groups_));
   if (spec_.outputs.fields) {
     // The CST stress of every triangle and its area-weighted mean at the particles (the
     // particle-stress criterion's cst-average), docs/results.md.
@@ -240,11 +242,12 @@ void CaseRun::set_results_summary() {
       failure_ ? static_cast<const ForceOperator&>(*failure_) : static_cast<const ForceOperator&>(*model_);
   f_int_.assign(u_.size(), 0.0);
   op.internal_forces(u_.data(), f_int_.data());
-  for (const auto& [key, value] : cases::reaction_quantities(spec_, mesh_, f_int_, f_ext_))
-    summary_.set(key, value);
+  const std::vector<double> r = cases::reactions(reaction_groups_, f_int_, f_ext_);
+  for (size_t g = 0; g < r.size(); ++g) summary_.set(reaction_groups_[g].key, r[g]);
   if (failure_ || spec_.outputs.curve == "none") return;
   // A static run with outputs.curve: its one point, as the FEM's (docs/results.md).
   curve_ = {cases::static_curve_point(spec_, mesh_, u_, f_int_)};
+  curve_.back().reactions = r;
   for (const auto& [key, value] : cases::curve_quantities(spec_, mesh_, curve_))
     summary_.set(key, value);
 }

@@ -53,6 +53,7 @@ private:
   mesh::Mesh mesh_;
   cases::Constraints constraints_;
   std::vector<double> f_ext_;
+  std::vector<cases::ReactionGroup> reaction_groups_;  ///< the constrained selectors' dofs
   std::unique_ptr<SpringModel> model_;
   std::unique_ptr<FailureModel> failure_;  ///< failure or displacement-controlled scenes
   QuasiStaticResult qs_;

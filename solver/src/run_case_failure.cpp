@@ -74,6 +74,7 @@ void CaseRun::solve_quasi_static() {
   opt.curve_points = spec_.outputs.curve_points;
   double side_length = 0.0;
   opt.curve_dofs = curve_dofs(side_length);
+  for (const cases::ReactionGroup& g : reaction_groups_) opt.reaction_dofs.push_back(g.dofs);
   opt.rate_control = spec_.loading.rate_control == "servo"
                          ? QuasiStaticOptions::RateControl::servo
                          : QuasiStaticOptions::RateControl::fixed;
@@ -129,6 +130,7 @@ void CaseRun::solve_event_driven() {
   opt.max_pair_iterations = es.max_pair_iterations;
   double side_length = 0.0;
   opt.curve_dofs = curve_dofs(side_length);
+  for (const cases::ReactionGroup& g : reaction_groups_) opt.reaction_dofs.push_back(g.dofs);
   try {
     ev_ = run_event_driven(*failure_, constraints_, f_ext_, opt);
   } catch (const std::invalid_argument& e) {
@@ -154,7 +156,7 @@ void CaseRun::solve_event_driven() {
 }
 
 void CaseRun::output_failure_results() {
-  io::write_curve(out_dir_ + "/curve.csv", curve_);
+  io::write_curve(out_dir_ + "/curve.csv", curve_, cases::reaction_keys(reaction_groups_));
   io::AtomicFile broken(out_dir_ + "/broken_springs.csv");
   broken.stream() << "order,step,time,load_factor,displacement,force,mode,edge,a,b,x,y\n";
   for (size_t k = 0; k < breaks_.size(); ++k) {
