@@ -11,7 +11,7 @@ add_dependencies(psm_io psm_build_info)
 target_include_directories(psm_io PRIVATE ${CMAKE_BINARY_DIR}/generated)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _psm_bt)
 set_source_files_properties(io/build_info.cpp PROPERTIES COMPILE_DEFINITIONS
-  "PSM_CXX_FLAGS=\"${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_psm_bt}}\"")
+  "PSM_CXX_FLAGS=\"${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_psm_bt}}\";PSM_COMPILER=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\"")
 
 # Model-level rules shared by both solvers (no input parsing, no mesh generation).
 add_library(psm_model model/events.cpp)

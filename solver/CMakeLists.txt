@@ -20,14 +20,24 @@ add_library(psm_solver
   src/updatable_cholesky.cpp
   src/sweep.cpp)
 target_include_directories(psm_solver PUBLIC ${PROJECT_SOURCE_DIR})
+# METIS (the triangles' partition of the colour schedule) and CHOLMOD (SuiteSparse: the
+# event-driven driver's factorization with rank updates) as imported targets: the Debian packages
+# ship no CMake config for them.
 find_library(METIS_LIBRARY metis REQUIRED)
-# CHOLMOD (SuiteSparse): the event-driven driver's factorization with rank updates.
+find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
+add_library(METIS::METIS UNKNOWN IMPORTED)
+set_target_properties(METIS::METIS PROPERTIES IMPORTED_LOCATION ${METIS_LIBRARY}
+                                              INTERFACE_INCLUDE_DIRECTORIES ${METIS_INCLUDE_DIR})
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 find_path(CHOLMOD_INCLUDE_DIR suitesparse/cholmod.h REQUIRED)
-find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
-target_include_directories(psm_solver PRIVATE ${METIS_INCLUDE_DIR} ${CHOLMOD_INCLUDE_DIR})
+add_library(SuiteSparse::CHOLMOD UNKNOWN IMPORTED)
+set_target_properties(SuiteSparse::CHOLMOD PROPERTIES IMPORTED_LOCATION ${CHOLMOD_LIBRARY}
+                                                      INTERFACE_INCLUDE_DIRECTORIES ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(psm_solver PUBLIC psm_case psm_mesh psm_model Eigen3::Eigen OpenMP::OpenMP_CXX
-                      PRIVATE ${METIS_LIBRARY} ${CHOLMOD_LIBRARY})
+                      PRIVATE METIS::METIS SuiteSparse::CHOLMOD)
+
+# sqrt without the errno branch (the same bits): the failure screen's loops vectorize.
+target_compile_options(psm_solver PRIVATE -fno-math-errno)
 
 add_executable(psm app/psm.cpp)
 target_link_libraries(psm PRIVATE psm_solver)

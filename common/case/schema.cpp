@@ -517,7 +517,7 @@ void describe_rows(const Key& k, const std::string& path, const Registries* regi
     std::string range = range_text(c);
     if (c.type == Type::enumeration) {
       const auto names = valid_names(c, registries);
-      range = names.empty() ? "a name of the solver's calibration registry" : join(names);
+      range = names.empty() ? "a name of the solver's registry (`psm describe` lists them)" : join(names);
     }
     if (c.type == Type::list && c.n_items > 0)
       range = "at least " + std::to_string(c.n_items) + " item(s)";

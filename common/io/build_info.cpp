@@ -6,19 +6,15 @@
 #ifndef PSM_CXX_FLAGS
 #define PSM_CXX_FLAGS ""
 #endif
+#ifndef PSM_COMPILER  // CMake's compiler id and version (common/CMakeLists.txt)
+#define PSM_COMPILER "an unknown compiler"
+#endif
 
 namespace psm::io {
 
 std::string build_identity() {
   std::ostringstream s;
-#if defined(__clang__)
-  s << "commit " << PSM_GIT_COMMIT << ", clang " << __clang_version__;
-#elif defined(__GNUC__)
-  s << "commit " << PSM_GIT_COMMIT << ", g++ " << __VERSION__;
-#else
-  s << "commit " << PSM_GIT_COMMIT << ", an unknown compiler";
-#endif
-  s << ", flags '" << PSM_CXX_FLAGS << "'";
+  s << "commit " << PSM_GIT_COMMIT << ", " << PSM_COMPILER << ", flags '" << PSM_CXX_FLAGS << "'";
   return s.str();
 }
 

@@ -50,7 +50,8 @@ void print_summary(const spring::Summary& s) {
 int run(const Args& a) {
   if (a.threads > 0) omp_set_num_threads(a.threads);
   if (a.command == "describe") {
-    std::cout << cases::describe_schema() << "\nCalibrations (model.calibration):\n";
+    std::cout << cases::describe_schema(spring::solver_registries())
+              << "\nCalibrations (model.calibration):\n";
     for (const spring::CalibrationInfo& c : spring::calibration_registry())
       std::cout << "  " << c.name << ": " << c.help << "\n";
     std::cout << "\nDistributions (particles.distribution):\n";

@@ -100,6 +100,10 @@ bool may_fail_at_a_mean(const Eigen::Ref<const Eigen::Vector3d>& sig, const Stre
   return tension > -slack || shear > -slack;
 }
 
+MeanScreen::MeanScreen(const Strength& s)
+    : ft_(s.tensile_strength), c_(s.cohesion), k_(mohr_coulomb_k(s.friction)),
+      nu_(s.poissons_ratio), slack_(1e-12), plane_strain_(s.plane_strain) {}
+
 namespace {
 constexpr double kNever = std::numeric_limits<double>::infinity();
 CriticalFactor first_of(double tension, double shear) {

@@ -6,6 +6,8 @@
 #include "common/case/case_spec.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -58,6 +60,54 @@ FailureMode particle_stress_criterion(const Eigen::Ref<const Eigen::Vector3d>& p
 /// than the round-off of their evaluation (1e-12 of the stresses) cannot fail. Returns false
 /// only then (the energy conditions only ever add to the stress conditions).
 bool may_fail_at_a_mean(const Eigen::Ref<const Eigen::Vector3d>& principal, const Strength& s);
+
+/// may_fail_at_a_mean(principal_stresses(sxx, syy, sxy)) with the constants of Eq. 30-31 taken
+/// once: the per-particle screen of the fused failure step, inlined, the same arithmetic in the
+/// same order (so the same answer bit for bit).
+class MeanScreen {
+public:
+  explicit MeanScreen(const Strength& s);
+  bool may_fail(double sxx, double syy, double sxy) const {
+    const double mean = 0.5 * (sxx + syy), half = 0.5 * (sxx - syy);
+    const double radius = std::sqrt(half * half + sxy * sxy);
+    const double szz = plane_strain_ ? nu_ * (sxx + syy) : 0.0;
+    const double hi = mean + radius, lo = mean - radius;
+    const double s1 = std::max(hi, szz), s3 = std::min(lo, szz); // principal_stresses' values
+    const double slack = slack_ * (std::abs(s1) + std::abs(s3) + ft_ + c_) * (1 + k_ * k_);
+    const double tension = s1 - ft_;                         // Eq. 30: > 0 fails
+    const double shear = -s3 + s1 * k_ * k_ - 2.0 * c_ * k_; // Eq. 31: > 0 fails
+    return (tension > -slack) | (shear > -slack);            // no branch: the loops vectorize
+  }
+
+  /// A wider screen without a square root, for the triangles: true wherever may_fail would be
+  /// with three times the slack (the principal radius bounded by |half| + |sxy|, the slack's
+  /// stresses by |mean| + that + |szz|, and a fourth slack for the round-off of evaluating it
+  /// at the corners of a box of stresses: it is convex), so false proves that one false.
+  bool may_fail_wide(double sxx, double syy, double sxy) const {
+    return wide_excess(sxx, syy, sxy) > 0.0;
+  }
+  /// The larger of Eq. 30's and Eq. 31's values plus the wide slack: may_fail_wide is excess > 0
+  /// (a max over many of them vectorizes).
+  double wide_excess(double sxx, double syy, double sxy) const {
+    const double mean = 0.5 * (sxx + syy), half = 0.5 * (sxx - syy);
+    const double radius = std::abs(half) + std::abs(sxy); // >= the principal radius
+    const double szz = plane_strain_ ? nu_ * (sxx + syy) : 0.0;
+    const double s1 = std::max(mean + radius, szz), s3 = std::min(mean - radius, szz);
+    const double size = std::abs(mean) + radius + std::abs(szz); // >= |sigma_1|, |sigma_3|
+    const double slack = 4.0 * slack_ * (2.0 * size + ft_ + c_) * (1 + k_ * k_);
+    const double tension = s1 - ft_;
+    const double shear = -s3 + s1 * k_ * k_ - 2.0 * c_ * k_;
+    return std::max(tension, shear) + slack;
+  }
+
+  /// A bound on the round-off of wide_excess at stresses whose components sum to at most size
+  /// in magnitude (1e-13 of what enters it).
+  double round_off(double size) const { return 1e-13 * (4.0 * size + ft_ + c_) * (1 + k_ * k_); }
+
+private:
+  double ft_, c_, k_, nu_, slack_;
+  bool plane_strain_;
+};
 
 /// The load factor at which a pair meets its criterion, for a state that scales with the load
 /// (sequentially linear analysis: every quantity is the reference value times the factor), and

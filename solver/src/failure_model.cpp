@@ -50,7 +50,7 @@ FailureModel::FailureModel(const mesh::Mesh& mesh, const cases::Material& materi
                            FailureSettings settings)
     : elastic_(mesh, material, thickness, source, kernel, ForceSchedule::gather),
       settings_(settings), x0_(mesh.points),
-      triangles_(mesh.triangles), thickness_(thickness) {
+      triangles_(mesh.triangles), thickness_(thickness), screen_(settings.strength) {
   const int n_tri = static_cast<int>(triangles_.size());
   const int n_pts = mesh.n_points();
   springs0_.resize(n_tri);
@@ -118,12 +118,22 @@ FailureModel::FailureModel(const mesh::Mesh& mesh, const cases::Material& materi
   std::vector<int> next(particle_tri_begin_.begin(), particle_tri_begin_.end() - 1);
   for (int t = 0; t < n_tri; ++t)
     for (int p : triangles_[t]) particle_tri_[next[p]++] = t;
+  particle_edge_begin_.assign(n_pts + 1, 0);
+  for (const Edge& e : edges_) ++particle_edge_begin_[e.a + 1], ++particle_edge_begin_[e.b + 1];
+  for (int p = 0; p < n_pts; ++p) particle_edge_begin_[p + 1] += particle_edge_begin_[p];
+  particle_edge_.resize(particle_edge_begin_.back());
+  next.assign(particle_edge_begin_.begin(), particle_edge_begin_.end() - 1);
+  for (int e = 0; e < n_edges(); ++e)
+    particle_edge_[next[edges_[e].a]++] = e, particle_edge_[next[edges_[e].b]++] = e;
   emit_stress_ = settings_.criterion == Criterion::particle_stress &&
                  settings_.particle_stress != ParticleStressKind::eq28 &&
                  elastic_.kernel() == ForceKernel::cst && cst_exact_;
   ts_.assign(3 * static_cast<size_t>(n_tri), 0.0);
   s_.assign(3 * static_cast<size_t>(n_pts), 0.0);
   candidate_.assign(n_pts, 1);
+  mark_.assign(n_pts, 0);
+  tri_flag_.assign(n_tri, 0);
+  block_flagged_.assign((n_tri + SpringModel::kBlock - 1) / SpringModel::kBlock, 0);
   area_.resize(n_tri);
   for (int t = 0; t < n_tri; ++t) area_[t] = geometry_[7 * static_cast<size_t>(t) + 6];
 }
@@ -195,6 +205,40 @@ void FailureModel::triangle_forces(int t, const double* u, double fe[6]) const {
     fe[2 * cb] -= rx, fe[2 * cb + 1] -= ry;
     fe[2 * ca] += rx, fe[2 * ca + 1] += ry;
   }
+}
+
+void FailureModel::stresses_written(int t0, int t1, const double* ts) const {
+  const MeanScreen wide = screen_;  // a local: no store aliases it
+  // The box of the block's stresses: the wide excess is convex, so at most its largest value at
+  // the box's eight corners; below 0 there, no triangle of the block is near.
+  double lo_xx = INFINITY, lo_yy = INFINITY, lo_xy = INFINITY;
+  double hi_xx = -INFINITY, hi_yy = -INFINITY, hi_xy = -INFINITY;
+#pragma omp simd reduction(min : lo_xx, lo_yy, lo_xy) reduction(max : hi_xx, hi_yy, hi_xy)
+  for (int t = t0; t < t1; ++t) {
+    lo_xx = std::min(lo_xx, ts[3 * t]), hi_xx = std::max(hi_xx, ts[3 * t]);
+    lo_yy = std::min(lo_yy, ts[3 * t + 1]), hi_yy = std::max(hi_yy, ts[3 * t + 1]);
+    lo_xy = std::min(lo_xy, ts[3 * t + 2]), hi_xy = std::max(hi_xy, ts[3 * t + 2]);
+  }
+  double box = -INFINITY;
+  for (int corner = 0; corner < 8; ++corner)
+    box = std::max(box, wide.wide_excess(corner & 1 ? hi_xx : lo_xx, corner & 2 ? hi_yy : lo_yy,
+                                         corner & 4 ? hi_xy : lo_xy));
+  // Below minus the round-off of those eight evaluations (1e-13 of the stresses involved).
+  const double size = std::max(-lo_xx, hi_xx) + std::max(-lo_yy, hi_yy) + std::max(-lo_xy, hi_xy);
+  int n = 0;
+  if (!(box <= -wide.round_off(size))) {  // each triangle (a damaged one's stress comes later: failing_edges)
+    double excess[SpringModel::kBlock];
+#pragma omp simd
+    for (int t = t0; t < t1; ++t)
+      excess[t - t0] = wide.wide_excess(ts[3 * t], ts[3 * t + 1], ts[3 * t + 2]);
+    for (int t = t0; t < t1; ++t) {
+      tri_flag_[t] = excess[t - t0] > 0.0 && !is_damaged(t);
+      n += tri_flag_[t];
+    }
+  } else {
+    std::fill(tri_flag_.begin() + t0, tri_flag_.begin() + t1, 0);
+  }
+  block_flagged_[t0 / SpringModel::kBlock] = n;
 }
 
 void FailureModel::corner_forces_team(const double* u) const {
@@ -350,67 +394,162 @@ int FailureModel::update_failure(const double* u) {
   return static_cast<int>(failing.size());
 }
 
+// The mean stress of particle p (average_to_particles as a gather: the same sums in the same,
+// triangle, order) and the screen of it.
+bool FailureModel::particle_stress_screened(int p, const MeanScreen& screen, bool intact_only) const {
+  const double* ts = ts_.data();
+  const int b = particle_tri_begin_[p], b_end = particle_tri_begin_[p + 1];
+  bool has_intact = false;
+  if (intact_only)
+    for (int k = b; k < b_end; ++k) has_intact = has_intact || !is_damaged(particle_tri_[k]);
+  double sxx = 0.0, syy = 0.0, sxy = 0.0, w = 0.0;
+  for (int k = b; k < b_end; ++k) {
+    const int t = particle_tri_[k];
+    if (intact_only && has_intact && is_damaged(t)) continue; // intact-average
+    const double a = area_[t];
+    sxx += a * ts[3 * t], syy += a * ts[3 * t + 1], sxy += a * ts[3 * t + 2];
+    w += a;
+  }
+  if (w > 0.0) sxx /= w, syy /= w, sxy /= w;
+  double* s = &s_[3 * static_cast<size_t>(p)];
+  s[0] = sxx, s[1] = syy, s[2] = sxy;
+  return screen.may_fail(sxx, syy, sxy); // the screen (convexity)
+}
+
+// The particles whose stress the sparse screen needs: mark 1, a corner of a flagged triangle
+// (may be a candidate); mark 2, a neighbour of one (its stress enters an edge's Eq. 29 mean).
+void FailureModel::list_screened_particles() const {
+  for (int p : screened_) mark_[p] = 0;
+  screened_.clear();
+  const int n_tri = static_cast<int>(triangles_.size());
+  for (int t = 0; t < n_tri; ++t) {
+    if (!tri_flag_[t]) continue;
+    for (int p : triangles_[t])
+      if (mark_[p] != 1) {
+        if (mark_[p] == 0) screened_.push_back(p);
+        mark_[p] = 1;
+      }
+  }
+  const size_t n_corners = screened_.size();
+  for (size_t i = 0; i < n_corners; ++i) {
+    const int p = screened_[i];
+    for (int k = particle_edge_begin_[p]; k < particle_edge_begin_[p + 1]; ++k) {
+      const Edge& ed = edges_[particle_edge_[k]];
+      const int q = ed.a == p ? ed.b : ed.a;
+      if (mark_[q] == 0) mark_[q] = 2, screened_.push_back(q);
+    }
+  }
+}
+
 void FailureModel::failing_edges(const double* u,
                                  std::vector<std::pair<int, FailureMode>>& failing) const {
   const bool particle = settings_.criterion == Criterion::particle_stress;
   const ParticleStressKind kind = settings_.particle_stress;
   const int n_tri = static_cast<int>(triangles_.size()), n_pts = static_cast<int>(x0_.size());
   const int n_damaged = static_cast<int>(damaged_.size()), n_e = n_edges();
-  failing_by_thread_.resize(use_threads() ? omp_get_max_threads() : 1);
+  const int n_parts = use_threads() ? omp_get_max_threads() : 1;
+  failing_by_thread_.resize(n_parts);
+  candidates_by_thread_.resize(n_parts);
   double* ts = ts_.data();
-  double* s = s_.data();
-  // The particle measures screen the edges: only those with a particle near its criterion.
+  // The particle measures screen the edges: only those with a particle near its criterion are
+  // checked, found from the candidate particles; and only particles with a triangle near it can
+  // be candidates (Eq. 30-31 are convex in the stress: docs/failure.md, "The fused failure step").
   const bool screened = particle && kind != ParticleStressKind::element;
+  const bool intact_only = kind == ParticleStressKind::intact_average;
+  const MeanScreen& screen = screen_;
+  const double sparse_limit = settings_.sparse_screen_limit * n_tri;
   char* candidate = candidate_.data();
+  char* tri_flag = tri_flag_.data();
+  int n_flagged = 0;
+  failing.clear();
+  if (screened && emit_stress_ && n_damaged == 0) {  // the force pass screened every triangle
+    for (int n : block_flagged_) n_flagged += n;
+    if (n_flagged == 0) return;  // no particle can be a candidate: no thread team needed
+    n_flagged = 0;
+  }
 #pragma omp parallel if (use_threads())
   {
-    std::vector<std::pair<int, FailureMode>>& mine = failing_by_thread_[omp_get_thread_num()];
-    mine.clear();
-    if (particle && emit_stress_) {  // the intact triangles' stresses came with the forces
-#pragma omp for schedule(static)
+    const int me = omp_get_thread_num();
+    std::vector<std::pair<int, FailureMode>>& mine = failing_by_thread_[me];
+    std::vector<int>& my_candidates = candidates_by_thread_[me];
+    mine.clear(), my_candidates.clear();
+    if (particle && emit_stress_) {
+      // The intact triangles' stresses came with the forces, and their screen (stresses_written).
+#pragma omp for schedule(static) reduction(+ : n_flagged)
       for (int k = 0; k < n_damaged; ++k) {
         const int t = damaged_[k].triangle;
         triangle_stress(t, u, ts[3 * t], ts[3 * t + 1], ts[3 * t + 2]);
+        tri_flag[t] = screen.may_fail_wide(ts[3 * t], ts[3 * t + 1], ts[3 * t + 2]);
+        n_flagged += tri_flag[t];
+      }
+      if (screened) {
+#pragma omp for schedule(static) reduction(+ : n_flagged)
+        for (size_t b = 0; b < block_flagged_.size(); ++b) n_flagged += block_flagged_[b];
       }
     } else if (particle) {
 #pragma omp for schedule(static)
       for (int t = 0; t < n_tri; ++t) triangle_stress(t, u, ts[3 * t], ts[3 * t + 1], ts[3 * t + 2]);
-    }
-    if (particle && kind != ParticleStressKind::element) {
-      // average_to_particles as a gather: the same sums in the same (triangle) order.
-      const bool intact_only = kind == ParticleStressKind::intact_average;
-#pragma omp for schedule(static)
-      for (int p = 0; p < n_pts; ++p) {
-        const int b = particle_tri_begin_[p], b_end = particle_tri_begin_[p + 1];
-        bool has_intact = false;
-        if (intact_only)
-          for (int k = b; k < b_end; ++k) has_intact = has_intact || !is_damaged(particle_tri_[k]);
-        double sxx = 0.0, syy = 0.0, sxy = 0.0, w = 0.0;
-        for (int k = b; k < b_end; ++k) {
-          const int t = particle_tri_[k];
-          if (intact_only && has_intact && is_damaged(t)) continue;  // intact-average
-          const double a = area_[t];
-          sxx += a * ts[3 * t], syy += a * ts[3 * t + 1], sxy += a * ts[3 * t + 2];
-          w += a;
+      if (screened) {
+        const MeanScreen wide = screen; // a local: the flag stores alias no member of it
+#pragma omp for simd schedule(static) reduction(+ : n_flagged)
+        for (int t = 0; t < n_tri; ++t) {
+          const char f = wide.may_fail_wide(ts[3 * t], ts[3 * t + 1], ts[3 * t + 2]);
+          tri_flag[t] = f;
+          n_flagged += f;
         }
-        if (w > 0.0) sxx /= w, syy /= w, sxy /= w;
-        s[3 * p] = sxx, s[3 * p + 1] = syy, s[3 * p + 2] = sxy;
-        const Eigen::Vector3d pr = principal_stresses(sxx, syy, sxy, settings_.strength);
-        candidate[p] = may_fail_at_a_mean(pr, settings_.strength);  // the screen (convexity)
       }
     }
-    // Contiguous ranges in thread order (static): concatenated, the failing edges in edge order.
+    if (screened) {
+      // (every thread sees the reduced n_flagged after the loop's barrier)
+      if (n_flagged == 0) {
+        // no particle can be a candidate: nothing to check
+      } else if (n_flagged <= sparse_limit) {
+#pragma omp single
+        list_screened_particles();
+        const int n_listed = static_cast<int>(screened_.size());
+#pragma omp for schedule(static)
+        for (int i = 0; i < n_listed; ++i) {
+          const int p = screened_[i];
+          const bool may = particle_stress_screened(p, screen, intact_only);
+          candidate[p] = mark_[p] == 1 && may; // a neighbour only: no triangle near (convexity)
+          if (candidate[p]) my_candidates.push_back(p);
+        }
+      } else {
+#pragma omp for schedule(static)
+        for (int p = 0; p < n_pts; ++p) {
+          candidate[p] = particle_stress_screened(p, screen, intact_only);
+          if (candidate[p]) my_candidates.push_back(p);
+        }
+      }
+      // (the loops' barrier: every candidate flag and particle stress is written)
+      // Each unbroken edge of a candidate particle, checked once: from its first particle if
+      // that one is a candidate, else from its second.
+      for (int p : my_candidates)
+        for (int k = particle_edge_begin_[p]; k < particle_edge_begin_[p + 1]; ++k) {
+          const int e = particle_edge_[k];
+          if (broken_[e]) continue;
+          const Edge& ed = edges_[e];
+          if (p != (candidate[ed.a] ? ed.a : ed.b)) continue;
+          const FailureMode m = edge_check(e, u, s_, ts_);
+          if (m != FailureMode::none) mine.emplace_back(e, m);
+        }
+    } else {
 #pragma omp for schedule(static) nowait
-    for (int e = 0; e < n_e; ++e) {
-      if (broken_[e]) continue;
-      if (screened && !candidate[edges_[e].a] && !candidate[edges_[e].b]) continue;  // cannot fail
-      const FailureMode m = edge_check(e, u, s_, ts_);
-      if (m != FailureMode::none) mine.emplace_back(e, m);
+      for (int e = 0; e < n_e; ++e) {
+        if (broken_[e]) continue;
+        const FailureMode m = edge_check(e, u, s_, ts_);
+        if (m != FailureMode::none) mine.emplace_back(e, m);
+      }
     }
   }
-  failing.clear();
   for (const std::vector<std::pair<int, FailureMode>>& part : failing_by_thread_)
     failing.insert(failing.end(), part.begin(), part.end());
+  // In edge order, whatever the threads and the candidates' order (each edge appears once).
+  if (screened)
+    std::sort(failing.begin(), failing.end(),
+              [](const std::pair<int, FailureMode>& a, const std::pair<int, FailureMode>& b) {
+                return a.first < b.first;
+              });
 }
 
 int FailureModel::update_failure_after_forces(const double* u) {

@@ -84,6 +84,10 @@ struct FailureSettings {
   /// its update loop and the failure check reads the stresses of the last force pass. false: the
   /// unfused reference (a separate gather, the check recomputes every stress); the same bits.
   bool fused = true;
+  /// The fused check screens the particles of the triangles near their criterion only while
+  /// these are at most this fraction of all triangles, else every particle (the same bits;
+  /// 0: always every particle, the reference of the tests and benchmarks).
+  double sparse_screen_limit = 0.125;
 };
 
 class FailureModel : public ForceOperator, private SpringModel::TriangleHook {
@@ -178,11 +182,16 @@ private:
   /// SpringModel::TriangleHook: damaged triangle t (its remaining springs) and the broken pairs
   /// whose first triangle it is (each pair's Eq. 33 state is updated by one triangle only).
   void triangle_forces(int t, const double* u, double fe[6]) const override;
+  /// SpringModel::TriangleHook: the wide screen of the block's intact triangles, while their
+  /// stresses are in cache (the fused check's first stage).
+  void stresses_written(int t0, int t1, const double* stress) const override;
   /// The criterion of intact edge e at u (s, ts: the particle and triangle stresses it reads).
   FailureMode edge_check(int e, const double* u, const std::vector<double>& s,
                          const std::vector<double>& ts) const;
   /// update_failure_after_forces: the edges that fail at u, in edge order.
   void failing_edges(const double* u, std::vector<std::pair<int, FailureMode>>& failing) const;
+  bool particle_stress_screened(int p, const MeanScreen& screen, bool intact_only) const;
+  void list_screened_particles() const;
   /// Area-weighted particle means of the triangle stresses ts; intact_only leaves damaged
   /// triangles out where a particle has an intact one.
   void average_to_particles(const std::vector<double>& ts, bool intact_only,
@@ -235,11 +244,18 @@ private:
   // The fused step: triangles of each particle in increasing order (the summation order of
   // average_to_particles), the stresses of the last force pass and the check's scratch.
   std::vector<int> particle_tri_begin_, particle_tri_;
+  std::vector<int> particle_edge_begin_, particle_edge_; ///< edges of each particle, increasing
   bool emit_stress_ = false;            ///< the force pass writes the intact triangles' stresses
   mutable std::vector<double> ts_, s_;  ///< triangle and particle stresses (3 each)
   mutable std::vector<char> candidate_; ///< per particle: near its criterion (may_fail_at_a_mean)
   std::vector<double> area_;            ///< per triangle [m^2] (contiguous for the gather)
   mutable std::vector<std::vector<std::pair<int, FailureMode>>> failing_by_thread_;
+  mutable std::vector<std::vector<int>> candidates_by_thread_;
+  mutable std::vector<char> tri_flag_; ///< per triangle: near its criterion (the wide screen)
+  mutable std::vector<int> block_flagged_; ///< per block of the force pass: its flagged triangles
+  MeanScreen screen_;                      ///< Eq. 30-31's screen of settings_.strength
+  mutable std::vector<int> screened_; ///< the sparse screen's particles (list_screened_particles)
+  mutable std::vector<char> mark_;    ///< per particle: 0, or its mark in screened_
 };
 
 } // namespace psm::spring

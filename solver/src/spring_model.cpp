@@ -285,6 +285,7 @@ void SpringModel::corner_forces_team(const double* u, const TriangleHook& hook,
     const int t_end = std::min(kBlock * (b + 1), n_tri);
     if (block_inactive_[b] == 0) {  // the plain kernel: no branch per triangle
       run(kBlock * b, t_end);
+      if (with_stress) hook.stresses_written(kBlock * b, t_end, stress);
       continue;
     }
     for (int t = kBlock * b; t < t_end;) {
@@ -300,6 +301,7 @@ void SpringModel::corner_forces_team(const double* u, const TriangleHook& hook,
       run(t, run_end);
       t = run_end;
     }
+    if (with_stress) hook.stresses_written(kBlock * b, t_end, stress);
   }
 }
 

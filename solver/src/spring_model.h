@@ -126,6 +126,9 @@ public:
     /// The corner forces fe (fx, fy per corner) of deactivated triangle t at u. Called once per
     /// triangle and pass, from the thread that owns t's block.
     virtual void triangle_forces(int t, const double* u, double fe[6]) const = 0;
+    /// After block [t0, t1) of a pass that writes stresses: its active triangles' stresses
+    /// are in stress[3t..3t+2] (and still in cache). From the thread that owns the block.
+    virtual void stresses_written(int /*t0*/, int /*t1*/, const double* /*stress*/) const {}
   };
   /// The gather schedule's corner pass (team call like corner_forces_team) in which the
   /// deactivated triangles take their forces from hook, and, with the cst kernel and stress !=

@@ -148,3 +148,18 @@ TEST(PsmCli, PieceWithoutSupport) {
 }
 
 } // namespace
+
+namespace {
+// Requirement: `psm describe` shall list the valid names of every registry-backed key (the
+// calibrations and the force kernels), not a placeholder. (Regression: describe printed the
+// schema without the solver's registries, so solver.force_kernel read "a name of the solver's
+// calibration registry".)
+TEST(PsmCli, DescribeListsTheRegistriesNames) {
+  const Result r = psm("describe");
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const std::string row : {"| `solver.force_kernel` | name | `auto` | auto, element, springs, cst |",
+                                "| `model.calibration` | name | `exact` | exact, paper, paper-fit8, dem |"})
+    EXPECT_NE(r.output.find(row), std::string::npos) << row;
+  EXPECT_EQ(r.output.find("a name of the solver's"), std::string::npos);
+}
+}  // namespace

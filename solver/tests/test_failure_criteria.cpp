@@ -177,3 +177,121 @@ TEST(FailureCriteria, ScreenNeverDropsAFailingPair) {
 }
 }  // namespace
 }  // namespace psm::spring
+
+namespace psm::spring {
+namespace {
+std::uint64_t lcg_state = 2024;
+double uniform(double lo, double hi) {  // portable LCG
+  lcg_state = lcg_state * 6364136223846793005ull + 1442695040888963407ull;
+  return lo + (hi - lo) * static_cast<double>(lcg_state >> 11) / 9007199254740992.0;
+}
+
+Strength rock_strength(bool plane_strain, double friction_deg) {
+  Strength s;
+  s.tensile_strength = 1e6, s.cohesion = 3e6, s.friction = friction_deg * std::numbers::pi / 180.0;
+  s.youngs_modulus = 38e9, s.poissons_ratio = 0.23, s.plane_strain = plane_strain;
+  return s;
+}
+
+// Requirement: the inlined screen of the fused step (MeanScreen::may_fail) shall give the answer
+// of may_fail_at_a_mean(principal_stresses(...)) on every stress, in plane strain and stress,
+// for friction angles 0 to 50 degrees, including stresses right at the criteria (where the
+// slack decides).
+TEST(FailureCriteria, InlinedScreenEqualsTheReference) {
+  long n_true = 0, n = 0;
+  for (bool plane_strain : {true, false})
+    for (double phi : {0.0, 20.0, 30.0, 50.0}) {
+      const Strength s = rock_strength(plane_strain, phi);
+      const MeanScreen screen(s);
+      for (int i = 0; i < 50000; ++i) {
+        double a[3];
+        for (double& v : a) v = uniform(-1.5e7, 2e6);
+        if (i % 2) {  // onto Eq. 30's surface, where the slack decides
+          const double scale = s.tensile_strength / principal_stresses(a[0], a[1], a[2], s)[0];
+          if (scale > 0) for (double& v : a) v *= scale;
+        }
+        const bool ref = may_fail_at_a_mean(principal_stresses(a[0], a[1], a[2], s), s);
+        ASSERT_EQ(screen.may_fail(a[0], a[1], a[2]), ref) << a[0] << " " << a[1] << " " << a[2];
+        n_true += ref, ++n;
+      }
+    }
+  EXPECT_GT(n_true, n / 10);  // both answers occur
+  EXPECT_LT(n_true, n - n / 10);
+}
+
+// Requirement: the triangles' wide screen shall never miss a particle: for random particles of
+// 2 to 8 triangle stresses with random positive weights (spread over six decades, slivers
+// included) near the criteria, whenever no triangle passes may_fail_wide, the weighted mean
+// does not pass may_fail; the wide screen shall pass every stress may_fail passes; and it shall
+// still drop most triangles well inside the criteria.
+TEST(FailureCriteria, WideScreenNeverMissesAParticle) {
+  long n_quiet = 0, n_mean_true = 0;
+  for (bool plane_strain : {true, false})
+    for (double phi : {0.0, 30.0, 50.0}) {
+      const Strength s = rock_strength(plane_strain, phi);
+      const MeanScreen screen(s);
+      for (int i = 0; i < 40000; ++i) {
+        const int n_tri = 2 + i % 7;
+        const double level = uniform(0.5, 1.05);  // how close to the criteria
+        double sum[3] = {0, 0, 0}, w_sum = 0;
+        bool any_wide = false;
+        for (int t = 0; t < n_tri; ++t) {
+          double a[3];
+          for (double& v : a) v = uniform(-1.5e7, 2e6);
+          const double s1 = principal_stresses(a[0], a[1], a[2], s)[0];
+          if (s1 > 0) for (double& v : a) v *= level * s.tensile_strength / s1;
+          const double w = std::pow(10.0, uniform(-6, 0));
+          ASSERT_TRUE(!screen.may_fail(a[0], a[1], a[2]) || screen.may_fail_wide(a[0], a[1], a[2]));
+          any_wide = any_wide || screen.may_fail_wide(a[0], a[1], a[2]);
+          for (int k = 0; k < 3; ++k) sum[k] += w * a[k];
+          w_sum += w;
+        }
+        const bool mean_may = screen.may_fail(sum[0] / w_sum, sum[1] / w_sum, sum[2] / w_sum);
+        n_mean_true += mean_may;
+        if (!any_wide) {
+          ++n_quiet;
+          ASSERT_FALSE(mean_may) << i;
+        }
+      }
+    }
+  EXPECT_GT(n_quiet, 10000);
+  EXPECT_GT(n_mean_true, 10000);
+}
+// Requirement: the block test of the force pass (the wide excess at the eight corners of the
+// box of a block's stresses, below minus its round-off) shall never pass a box that holds a
+// stress the narrow screen passes: random boxes (tension to compression, narrow and wide),
+// random stresses inside each; and it shall pass most boxes well inside the criteria.
+TEST(FailureCriteria, BoxTestNeverPassesANearStress) {
+  long n_passed = 0, n_boxes = 0;
+  for (bool plane_strain : {true, false})
+    for (double phi : {0.0, 30.0, 50.0}) {
+      const Strength s = rock_strength(plane_strain, phi);
+      const MeanScreen screen(s);
+      for (int i = 0; i < 20000; ++i, ++n_boxes) {
+        double lo[3], hi[3];
+        const double width = std::pow(10.0, uniform(2, 6.5));  // [Pa]
+        for (int k = 0; k < 3; ++k) {
+          lo[k] = uniform(-1.2e7, 1.2e6);
+          hi[k] = lo[k] + (k == 2 ? 0.5 : 1.0) * width * uniform(0, 1);
+        }
+        double box = -INFINITY;
+        for (int c = 0; c < 8; ++c)
+          box = std::max(box, screen.wide_excess(c & 1 ? hi[0] : lo[0], c & 2 ? hi[1] : lo[1],
+                                                 c & 4 ? hi[2] : lo[2]));
+        const double size = std::max(-lo[0], hi[0]) + std::max(-lo[1], hi[1]) +
+                            std::max(-lo[2], hi[2]);
+        if (!(box <= -screen.round_off(size))) continue;
+        ++n_passed;
+        for (int j = 0; j < 20; ++j) {
+          const double a = uniform(lo[0], hi[0]), b = uniform(lo[1], hi[1]),
+                       c = uniform(lo[2], hi[2]);
+          ASSERT_FALSE(screen.may_fail_wide(a, b, c)) << i;
+          ASSERT_FALSE(screen.may_fail(a, b, c)) << i;
+        }
+      }
+    }
+  EXPECT_GT(n_passed, n_boxes / 5);
+  EXPECT_LT(n_passed, n_boxes - n_boxes / 5);
+}
+}  // namespace
+}  // namespace psm::spring

@@ -39,8 +39,10 @@ const mesh::Mesh& block() {
 }
 
 std::unique_ptr<FailureModel> make(const mesh::Mesh& m, Criterion c, bool fused,
-                                   ParticleStressKind kind = ParticleStressKind::cst_average) {
+                                   ParticleStressKind kind = ParticleStressKind::cst_average,
+                                   double sparse_screen_limit = FailureSettings{}.sparse_screen_limit) {
   FailureSettings fs;
+  fs.sparse_screen_limit = sparse_screen_limit;
   fs.criterion = c;
   fs.particle_stress = kind;
   fs.strength = make_strength(rock());
@@ -71,11 +73,12 @@ struct Run {
 };
 
 Run pull(Criterion criterion, bool fused, int threads, double vy, double duration,
-         ParticleStressKind kind = ParticleStressKind::cst_average) {
+         ParticleStressKind kind = ParticleStressKind::cst_average,
+         double sparse_screen_limit = FailureSettings{}.sparse_screen_limit) {
   const int saved = omp_get_max_threads();
   omp_set_num_threads(threads);
   const mesh::Mesh& m = block();
-  std::unique_ptr<FailureModel> model = make(m, criterion, fused, kind);
+  std::unique_ptr<FailureModel> model = make(m, criterion, fused, kind, sparse_screen_limit);
   const cases::Constraints c = pull_constraints(m, vy);
   QuasiStaticOptions opt;
   opt.duration = duration;
@@ -132,6 +135,21 @@ TEST(FailureStep, TwoThreadsEqualOneThreadBitForBit) {
   for (ParticleStressKind k : {ParticleStressKind::intact_average, ParticleStressKind::element})
     expect_same_run(pull(Criterion::particle_stress, true, 1, 0.1, 0.0001, k),
                     pull(Criterion::particle_stress, true, 2, 0.1, 0.0001, k));
+}
+
+// Requirement: the fused check shall give the same run bit for bit whether it screens the
+// particles of the triangles near their criterion only (sparse, always: limit 1), every particle
+// (limit 0), or switches between them (the default), on one and two threads, for cst-average
+// and intact-average. (The sparse screen leans on the convexity of Eq. 30-31:
+// FailureCriteria.WideScreenNeverMissesAParticle.)
+TEST(FailureStep, SparseScreenEqualsTheFullScreenBitForBit) {
+  const ParticleStressKind cst = ParticleStressKind::cst_average;
+  const struct Run full = pull(Criterion::particle_stress, true, 1, 0.1, 0.0001, cst, 0.0);
+  expect_same_run(full, pull(Criterion::particle_stress, true, 2, 0.1, 0.0001, cst, 1.0));
+  expect_same_run(full, pull(Criterion::particle_stress, true, 1, 0.1, 0.0001, cst));
+  const ParticleStressKind intact = ParticleStressKind::intact_average;
+  expect_same_run(pull(Criterion::particle_stress, true, 1, 0.1, 0.0001, intact, 0.0),
+                  pull(Criterion::particle_stress, true, 1, 0.1, 0.0001, intact, 1.0));
 }
 
 // Requirement: at a state with damaged triangles and closed broken pairs, the check after a
