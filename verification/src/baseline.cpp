@@ -2,6 +2,7 @@
 
 #include "common/io/atomic_file.h"
 #include "common/io/curve.h"
+#include "verification/src/solvers.h"
 
 #include <algorithm>
 #include <cmath>
@@ -112,8 +113,10 @@ std::vector<BaselineFile> load_baseline(const std::string& dir) {
     BaselineFile b;
     b.path = f;
     b.spec.solver = n["solver"].Scalar();
-    if (std::find(kSolvers.begin(), kSolvers.end(), b.spec.solver) == kSolvers.end())
-      bad(f, "solver", "'" + b.spec.solver + "' is not a solver (valid: psm, psm_fem)");
+    if (!solver_registry().find(b.spec.solver))
+      bad(f, "solver",
+          "'" + b.spec.solver + "' is not a solver of " + solver_registry().file +
+              " (valid: " + solver_registry().names() + ")");
     b.spec.case_name = n["case"].Scalar();
     if (n["set"]) {
       if (!n["set"].IsMap()) bad(f, "set", "must be a map of key: value");

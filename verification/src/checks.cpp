@@ -1,5 +1,7 @@
 #include "verification/src/checks.h"
 
+#include "verification/src/solvers.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -110,8 +112,10 @@ RunSpec run_of(const YAML::Node& n, const std::string& file, const std::string& 
   if (!n["case"]) fail(file, check, where + "case", "missing");
   r.case_name = text(n["case"], file, check, where + "case");
   r.solver = n["solver"] ? text(n["solver"], file, check, where + "solver") : "psm";
-  if (std::find(kSolvers.begin(), kSolvers.end(), r.solver) == kSolvers.end())
-    fail(file, check, where + "solver", "'" + r.solver + "' is not a solver (valid: psm, psm_fem)");
+  if (!solver_registry().find(r.solver))
+    fail(file, check, where + "solver",
+         "'" + r.solver + "' is not a solver of " + solver_registry().file +
+             " (valid: " + solver_registry().names() + ")");
   r.overrides = overrides_of(n["set"], file, check, where + "set");
   return r;
 }

@@ -12,12 +12,9 @@
 
 namespace psm::verify {
 
-/// The solvers the harness knows.
-inline const std::vector<std::string> kSolvers = {"psm", "psm_fem"};
-
 /// One run of a solver on a case with overrides; its folder name is derived from these.
 struct RunSpec {
-  std::string solver; ///< psm | psm_fem
+  std::string solver; ///< a name of the solver registry (verification/solvers.yaml)
   std::string case_name;
   std::vector<std::pair<std::string, std::string>> overrides; ///< key, value (in order)
   std::string id() const; ///< solver__case__k-v... made file-name safe
@@ -58,7 +55,7 @@ struct Check {
   std::string axis;                ///< the for_each key
   std::vector<double> axis_values; ///< its values where they are numbers (rate checks)
   double timeout_seconds = 600.0;
-  /// Solvers its runs and references use (to skip the check where one is not built).
+  /// Solvers its runs and references use (to skip the check where one is not available).
   std::vector<std::string> solvers() const;
 };
 

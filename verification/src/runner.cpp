@@ -1,6 +1,8 @@
 #include "verification/src/runner.h"
 
 #include "common/io/atomic_file.h"
+#include "verification/src/solvers.h"
+#include "verification/src/summary_schema.h"
 
 #include <algorithm>
 #include <atomic>
@@ -50,15 +52,18 @@ std::string file_contents(const fs::path& p) {
 /// What a run is: the solver executable (path, size, modification time), the contents of the
 /// case file and of the meshes it may read, every override. Two runs with the same key give the
 /// same results.
-std::string run_key(const RunSpec& spec, const std::string& exe, const RunnerOptions& opt) {
+std::string run_key(const RunSpec& spec, const std::vector<std::string>& programs,
+                    const RunnerOptions& opt) {
   std::ostringstream key;
   key << "solver " << spec.solver << "\n";
-  struct stat st {};
-  if (::stat(exe.c_str(), &st) == 0)
-    key << "executable " << exe << " size " << st.st_size << " mtime " << st.st_mtim.tv_sec << "."
-        << st.st_mtim.tv_nsec << "\n";
-  else
-    key << "executable " << exe << " missing\n";
+  for (const std::string& exe : programs) { // the executable, then the programs it requires
+    struct stat st {};
+    if (::stat(exe.c_str(), &st) == 0)
+      key << "executable " << exe << " size " << st.st_size << " mtime " << st.st_mtim.tv_sec
+          << "." << st.st_mtim.tv_nsec << "\n";
+    else
+      key << "executable " << exe << " missing\n";
+  }
   const fs::path case_file = fs::path(opt.cases_dir) / (spec.case_name + ".yaml");
   std::uint64_t h = fnv1a(file_contents(case_file));
   std::vector<fs::path> meshes;
@@ -111,6 +116,24 @@ bool load_finished(RunOutcome& r) {
   } catch (const std::exception&) {
     return false; // unreadable: run it again
   }
+}
+
+/// "" when summary.json validates against the schema; else the violations on one line.
+std::string schema_violations(const std::string& schema_file, const std::string& summary_path) {
+  static std::mutex mutex;
+  static std::map<std::string, SummarySchema> schemas; // loaded once per file
+  SummarySchema schema;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (!schemas.count(schema_file)) schemas.emplace(schema_file, load_summary_schema(schema_file));
+    schema = schemas.at(schema_file);
+  }
+  const std::vector<std::string> v = validate_summary(schema, read_typed_summary(summary_path));
+  if (v.empty()) return "";
+  std::string text = "summary.json does not validate against " + schema_file + ": ";
+  for (size_t i = 0; i < v.size(); ++i)
+    text += (i ? "; " : "") + v[i];
+  return text;
 }
 
 /// An exclusive lock on a run of the store, held while it is checked and run.
@@ -170,9 +193,20 @@ RunOutcome run_one(const RunSpec& spec, const RunSpec& effective, double timeout
     r.summary = {{"status", "interrupted"}, {"error", "interrupted while waiting for the run"}};
     return r;
   }
-  const std::string exe =
-      (effective.solver == "psm_fem" ? opt.fem_bin_dir : opt.bin_dir) + "/" + effective.solver;
-  const std::string key = run_key(effective, exe, opt);
+  const SolverEntry* solver = solver_registry().find(effective.solver);
+  if (!solver) { // checks and baselines are validated against the registry when loaded
+    r.summary = {{"status", "failed"}, {"error", "'" + effective.solver + "' is not a solver of " +
+                                                     solver_registry().file}};
+    return r;
+  }
+  std::vector<std::string> args =
+      expand_command(*solver, {opt.build_dir, opt.cases_dir + "/" + effective.case_name + ".yaml",
+                               r.dir, 1, effective.overrides}); // runs go in parallel: 1 thread
+  const std::string exe = args[0];
+  std::vector<std::string> programs = {exe};
+  for (const std::string& p : solver->requires_programs)
+    programs.push_back(find_program(p, opt.build_dir));
+  const std::string key = run_key(effective, programs, opt);
   const std::string key_path = r.dir + "/run.key";
   if (opt.reuse && fs::exists(key_path) && file_contents(key_path) == key && load_finished(r)) {
     r.reused = true;
@@ -182,11 +216,6 @@ RunOutcome run_one(const RunSpec& spec, const RunSpec& effective, double timeout
     fs::remove(r.dir + stale);
   io::write_file_atomic(key_path, key);
   const std::string summary_path = r.dir + "/summary.json";
-  std::vector<std::string> args = {exe, "run", opt.cases_dir + "/" + effective.case_name + ".yaml",
-                                   "--out", r.dir};
-  if (effective.solver == "psm") args.insert(args.end(), {"--threads", "1"}); // runs go in parallel
-  for (const auto& [k, v] : effective.overrides)
-    args.insert(args.end(), {"--set", k + "=" + v});
   const std::string log = r.dir + "/log.txt";
   const auto t0 = std::chrono::steady_clock::now();
   const pid_t pid = spawn(exe, args, log);
@@ -233,6 +262,10 @@ RunOutcome run_one(const RunSpec& spec, const RunSpec& effective, double timeout
   } else {
     try {
       r.summary = read_summary(summary_path);
+      if (!opt.schema_file.empty()) {
+        const std::string invalid = schema_violations(opt.schema_file, summary_path);
+        if (!invalid.empty()) r.summary = {{"status", "failed"}, {"error", invalid}};
+      }
     } catch (const std::exception& e) {
       r.summary = {{"status", "failed"}, {"error", e.what()}};
     }

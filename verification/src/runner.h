@@ -1,5 +1,5 @@
 #pragma once
-// Runs solver processes (psm, psm_fem) for run specs, in parallel over runs, each in its own
+// Runs solver processes (the registry's, verification/solvers.yaml) for run specs, in parallel over runs, each in its own
 // folder of a run store with its log; a run that fails, crashes or times out is recorded and the
 // others go on. A run's folder holds `run.key` (what the run is: solver executable, case file
 // contents, every override) and `outcome.yaml` (status, error, seconds), so a later invocation
@@ -14,8 +14,8 @@
 namespace psm::verify {
 
 struct RunnerOptions {
-  std::string bin_dir;     ///< where psm is (build/solver)
-  std::string fem_bin_dir; ///< where psm_fem is (build/reference_fem)
+  std::string build_dir;   ///< the build folder: {build} of the registry's command lines
+  std::string schema_file; ///< summary.json must validate against it ("" : not validated)
   std::string cases_dir;   ///< cases/
   std::string runs_dir;    ///< the run store: one folder per run below it
   int jobs = 2;
