@@ -51,6 +51,8 @@ include(GoogleTest)
 
 add_subdirectory(common)
 add_subdirectory(solver)
+# Outside solvers through adapters of the project (docs/solver-contract.md): LAMMPS.
+add_subdirectory(adapters/lammps)
 add_subdirectory(verification)
 # The FEM reference: the only part that links deal.II (the Debian package, 9.4). Required unless
 # PSM_BUILD_FEM=OFF (scripts/setup.sh installs it), so that its tests never vanish silently.

@@ -40,6 +40,8 @@ add_executable(psm_solver_tests
   tests/test_acceptance.cpp
   tests/test_failure_criteria.cpp
   tests/test_failure_model.cpp
+  tests/test_failure_step.cpp
+  tests/test_force_window.cpp
   tests/test_event_driven.cpp)
 target_link_libraries(psm_solver_tests PRIVATE psm_solver GTest::gtest_main)
 target_compile_definitions(psm_solver_tests PRIVATE PSM_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
@@ -55,17 +57,7 @@ gtest_discover_tests(psm_cli_tests PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60
 
 if(PSM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
-  add_executable(psm_bench bench/bench_forces.cpp)
+  add_executable(psm_bench bench/bench_forces.cpp bench/bench_failure.cpp)
   target_link_libraries(psm_bench PRIVATE psm_solver benchmark::benchmark)
 endif()
 
-# Build identity in every summary: the commit, refreshed at build time, and the flags.
-add_custom_target(psm_build_info
-  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/psm_build_info.h
-          -P ${PROJECT_SOURCE_DIR}/cmake/build_info.cmake
-  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/psm_build_info.h)
-add_dependencies(psm_solver psm_build_info)
-target_include_directories(psm_solver PRIVATE ${CMAKE_BINARY_DIR}/generated)
-string(TOUPPER "${CMAKE_BUILD_TYPE}" _psm_bt)
-set_source_files_properties(src/run_case.cpp PROPERTIES COMPILE_DEFINITIONS
-  "PSM_CXX_FLAGS=\"${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_psm_bt}}\"")

@@ -8,7 +8,7 @@ namespace psm::spring {
 const std::vector<CalibrationInfo>& calibration_registry() {
   static const std::vector<CalibrationInfo> registry = {
       {Calibration::exact, "exact",
-       "per-pair closed form (spring-model.md): the nine springs equal the CST on every triangle"},
+       "per-pair closed form (docs/spring-model.md): the nine springs equal the CST on every triangle"},
       {Calibration::paper, "paper",
        "Eq. 15 (equilateral) / Eq. 16 (arbitrary) as printed, typos fixed; approximate and "
        "indefinite on right and obtuse triangles"},
@@ -18,6 +18,9 @@ const std::vector<CalibrationInfo>& calibration_registry() {
       {Calibration::dem, "dem",
        "conventional particle DEM: normal and tangential springs per edge only (Griffiths and "
        "Mustoe lattice formula, dual-area scaled), no Poisson's or pure-shear springs"},
+      {Calibration::dem_normal, "dem-normal",
+       "dem's normal springs alone (ks = 0): a central-force network, the one the LAMMPS "
+       "adapter's harmonic bonds hold (docs/solver-contract.md)"},
   };
   return registry;
 }
@@ -54,6 +57,7 @@ TriangleSprings calibrate(Calibration c, const Corners& x, const Elasticity& d, 
   case Calibration::paper: return calibrate_paper(x, d, t);
   case Calibration::paper_fit8: return calibrate_paper_fit8(x, d, t);
   case Calibration::dem: return calibrate_dem(x, d, t);
+  case Calibration::dem_normal: return calibrate_dem_normal(x, d, t);
   }
   return calibrate_exact(x, d, t);
 }
@@ -64,10 +68,10 @@ TriangleSprings calibrate_exact(const Corners& x, const Elasticity& d, double t)
   for (int i = 0; i < 3; ++i) {
     SpringPair p = pair_geometry(x, i);
     const double others = cot[(i + 1) % 3] + cot[(i + 2) % 3];
-    p.kn = 0.5 * t * d.d11 * cot[i];             // spring-model.md: exact calibration
-    p.ks = 0.5 * t * d.d33 * cot[i];             // spring-model.md: exact calibration
-    p.kp = 0.25 * t * d.d12 * cot[i] * others;   // spring-model.md: exact calibration
-    p.ksh = 0.25 * t * d.d33 * cot[i] * others;  // spring-model.md: exact calibration
+    p.kn = 0.5 * t * d.d11 * cot[i];             // docs/spring-model.md: exact calibration
+    p.ks = 0.5 * t * d.d33 * cot[i];             // docs/spring-model.md: exact calibration
+    p.kp = 0.25 * t * d.d12 * cot[i] * others;   // docs/spring-model.md: exact calibration
+    p.ksh = 0.25 * t * d.d33 * cot[i] * others;  // docs/spring-model.md: exact calibration
     ts.pair[i] = p;
   }
   return ts;
@@ -117,6 +121,12 @@ TriangleSprings calibrate_dem(const Corners& x, const Elasticity& d, double t) {
     p.ks = ks_unit * ratio;  // Griffiths-Mustoe tangential spring, dual-area scaled
     ts.pair[i] = p;          // kp = ksh = 0: no unconventional springs
   }
+  return ts;
+}
+
+TriangleSprings calibrate_dem_normal(const Corners& x, const Elasticity& d, double t) {
+  TriangleSprings ts = calibrate_dem(x, d, t);
+  for (SpringPair& p : ts.pair) p.ks = 0.0;  // docs/spring-model.md: dem-normal, central forces only
   return ts;
 }
 

@@ -6,27 +6,18 @@
 
 #include <omp.h>
 
+#include "common/case/exact.h"
 #include "common/io/atomic_file.h"
+#include "common/io/build_info.h"
 #include "common/mesh/io.h"
 #include "solver/src/explicit_solver.h"
 #include "solver/src/measures.h"
 #include "solver/src/static_solver.h"
 
-#include "psm_build_info.h"  // PSM_GIT_COMMIT, generated at build time
-#ifndef PSM_CXX_FLAGS
-#define PSM_CXX_FLAGS ""
-#endif
 
 namespace psm::spring {
 
 cases::Registries solver_registries() { return {calibration_names(), force_kernel_names()}; }
-
-std::string build_identity() {
-  std::ostringstream s;
-  s << "commit " << PSM_GIT_COMMIT << ", " << "g++ " << __VERSION__ << ", flags '"
-    << PSM_CXX_FLAGS << "'";
-  return s.str();
-}
 
 namespace {
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -96,19 +87,28 @@ void CaseRun::assemble_system() {
 }
 
 void CaseRun::solve() {
+  solve_seconds_ = 0.0;
   if (failure_) {
+    const auto t0 = std::chrono::steady_clock::now();
     if (spec_.solver.method == "event-driven") solve_event_driven();
     else solve_quasi_static();
+    solve_seconds_ = seconds_since(t0);
     return;
   }
   // Model only what the scene needs: an elastic scene is solved statically unless the case asks
-  // for the explicit solver.
+  // for the explicit solver, whose oracle is then the static solve (timed apart: oracle_seconds).
   const bool use_explicit = spec_.solver.method == "explicit";
-  const StaticResult st = solve_static(*model_, constraints_, f_ext_);
-  summary_.set("factorization", st.factorization);
-  summary_.set("static_relative_residual", st.relative_residual);
-  summary_.set("static_assemble_seconds", st.assemble_seconds);
-  summary_.set("static_solve_seconds", st.solve_seconds);
+  double oracle_seconds = 0.0;
+  const auto solve_static_timed = [&](bool oracle) {
+    const auto t0 = std::chrono::steady_clock::now();
+    StaticResult r = solve_static(*model_, constraints_, f_ext_);
+    (oracle ? oracle_seconds : solve_seconds_) += seconds_since(t0);
+    summary_.set("factorization", r.factorization);
+    summary_.set("static_relative_residual", r.relative_residual);
+    summary_.set("static_assemble_seconds", r.assemble_seconds);
+    summary_.set("static_solve_seconds", r.solve_seconds);
+    return r;
+  };
   if (use_explicit) {
     const cases::ExplicitSettings& es = spec_.solver.explicit_settings;
     ExplicitOptions opt;
@@ -120,11 +120,14 @@ void CaseRun::solve() {
     opt.tolerance = es.tolerance;
     opt.check_interval = es.check_interval;
     ExplicitResult ex;
+    const auto t0 = std::chrono::steady_clock::now();
     try {
       ex = run_explicit(*model_, constraints_, f_ext_, opt);
     } catch (const StabilityError& e) {
       throw StabilityError(spec_.file + ": " + e.what());
     }
+    solve_seconds_ += seconds_since(t0);
+    const StaticResult st = solve_static_timed(true);
 
     u_ = ex.u;
     summary_.set("method", std::string("explicit"));
@@ -148,19 +151,21 @@ void CaseRun::solve() {
       throw std::runtime_error(msg.str());
     }
   } else {
-    u_ = st.u;
+    u_ = solve_static_timed(false).u;
     summary_.set("method", std::string("static"));
   }
   if (spec_.outputs.apparent_moduli) {
-    const ApparentModuli a = apparent_moduli(spec_, mesh_, u_);  // cases.md §2
+    const ApparentModuli a = apparent_moduli(spec_, mesh_, u_);  // Eq. 34 (docs/cases.md)
     for (const auto& [key, value] : cases::apparent_moduli_quantities(spec_, a))
       summary_.set(key, value);
   }
   for (const auto& [key, value] : cases::probe_quantities(spec_, mesh_, u_)) summary_.set(key, value);
   if (spec_.outputs.cst_comparison) {
+    const auto t0 = std::chrono::steady_clock::now();
     const SpringModel cst(mesh_, cases::region_materials(spec_), spec_.geometry.thickness,
                           StiffnessSource{true});
     u_cst_ = solve_static(cst, constraints_, f_ext_).u;
+    oracle_seconds += seconds_since(t0);
     const FieldDifference dx = component_difference(u_, u_cst_, 0);
     double max_ux = 0.0;
     for (size_t i = 0; i < u_cst_.size(); i += 2) max_ux = std::max(max_ux, std::abs(u_cst_[i]));
@@ -168,10 +173,16 @@ void CaseRun::solve() {
     summary_.set("ux_max_diff_rel", dx.max_relative);
     summary_.set("ux_rms_diff_rel", dx.rms_relative);
   }
+  if (use_explicit || spec_.outputs.cst_comparison) summary_.set("oracle_seconds", oracle_seconds);
+  if (spec_.exact.given()) {  // the error norms against the closed form (common/norms)
+    const auto t0 = std::chrono::steady_clock::now();
+    for (const auto& [key, value] : cases::norm_quantities(spec_, mesh_, u_)) summary_.set(key, value);
+    summary_.set("norms_seconds", seconds_since(t0));
+  }
 }
 
 void CaseRun::output_results() {
-  summary_.set("build", build_identity());
+  summary_.set("build", io::build_identity());
   summary_.set("threads", static_cast<long>(omp_get_max_threads()));
   if (out_dir_.empty()) return;
   std::filesystem::create_directories(out_dir_);
@@ -199,19 +210,25 @@ void CaseRun::output_results() {
     }
     mesh::write_vtu(out_dir_ + "/mesh.vtu", mesh_, point_fields, {});
   }
+  write_summary();
+}
+
+void CaseRun::write_summary() {
+  summary_.set("wall_seconds", seconds_since(started_));  // the whole run, its files included
   io::write_file_atomic(out_dir_ + "/summary.json", summary_.to_json());
 }
 
 void CaseRun::run() {
-  const auto t0 = std::chrono::steady_clock::now();
+  started_ = std::chrono::steady_clock::now();
   if (spec_.solver.threads > 0) omp_set_num_threads(spec_.solver.threads);
   setup_system();
-  summary_.set("setup_seconds", seconds_since(t0));
+  summary_.set("setup_seconds", seconds_since(started_));
   const auto t1 = std::chrono::steady_clock::now();
   assemble_system();
+  summary_.set("assemble_seconds", seconds_since(t1));
   solve();
-  summary_.set("solve_seconds", seconds_since(t1));
-  summary_.set("wall_seconds", seconds_since(t0));
+  summary_.set("solve_seconds", solve_seconds_);  // the solve itself, not its oracles
+  summary_.set("wall_seconds", seconds_since(started_));
   summary_.set("status", std::string("ok"));
   output_results();
 }

@@ -1,6 +1,7 @@
 #pragma once
 // One run of a case with the particle-spring solver, in stages with plain names (as in the
 // deal.II tutorials): setup_system, assemble_system, solve, output_results, run.
+#include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
@@ -28,7 +29,7 @@ public:
 
   void setup_system();     ///< mesh, its quality, constraints (rigid-mode check), loads
   void assemble_system();  ///< nine springs per triangle, lumped masses
-  void solve();            ///< static or explicit, and the oracles the outputs ask for
+  void solve();            ///< static or explicit, the oracles the outputs ask for, the norms
   void output_results();   ///< params.yaml, summary.json, field.csv, mesh.vtu
   void run();              ///< all four, timed
 
@@ -38,6 +39,7 @@ public:
   const SpringModel& model() const { return failure_ ? failure_->elastic() : *model_; }
   /// The failure model of a displacement-controlled or failure scene (null otherwise).
   const FailureModel* failure_model() const { return failure_.get(); }
+  const cases::Constraints& constraints() const { return constraints_; }
   const QuasiStaticResult& quasi_static() const { return qs_; }
   /// The event-driven result (solver.method: event-driven).
   const EventDrivenResult& event_driven() const { return ev_; }
@@ -58,9 +60,13 @@ private:
   /// The curve side's dofs (outputs.curve, else the moving dofs) and the side's length [m].
   std::vector<int> curve_dofs(double& side_length) const;
   void solve_quasi_static();
+  double wave_round_trip() const;              ///< 2 L / c_p along the curve's direction [s]
   void solve_event_driven();
   void set_failure_summary(const std::vector<CurvePoint>& curve, double side_length);
   void output_failure_results();
+  void write_summary();  ///< summary.json, wall_seconds set to the whole run so far
+  std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
+  double solve_seconds_ = 0.0;  ///< the solve itself (static, explicit or a failure driver)
   std::vector<double> u_;
   std::vector<double> u_cst_;  ///< CST oracle on the same mesh (cst_comparison)
   Summary summary_;
@@ -72,8 +78,5 @@ private:
 std::vector<Summary> run_sweep(const std::string& case_file,
                                const std::vector<cases::Override>& overrides,
                                const std::string& out_dir, bool verbose);
-
-/// Build identity for summaries: git commit, compiler, flags.
-std::string build_identity();
 
 }  // namespace psm::spring

@@ -59,7 +59,7 @@ inline void gather_corner_forces(const ForceOperator::CornerForces& c, int i, do
 enum class ForceKernel {
   automatic,  ///< cst where the calibration equals the CST (exact), element otherwise
   element,    ///< the triangle's 6x6 stiffness assembled once from its nine springs
-  springs,    ///< the nine springs evaluated one by one (spring-model.md gradient)
+  springs,    ///< the nine springs evaluated one by one (docs/spring-model.md gradient)
   cst         ///< exact calibration only: its stiffness in factored form t A B^T D B
 };
 struct ForceKernelInfo {
@@ -91,7 +91,7 @@ enum class ForceSchedule {
               ///< corners: two balanced passes, two barriers, 48 B a triangle more traffic
 };
 /// Where the buffer of the gather schedule stops fitting in cache and the colour schedule's
-/// smaller traffic wins over its extra barriers (measured with psm_bench, solver/README.md).
+/// smaller traffic wins over its extra barriers (measured with psm_bench: README.md, Benchmarks).
 inline constexpr int kGatherMaxTriangles = 200000;
 
 class SpringModel : public ForceOperator {
@@ -117,6 +117,23 @@ public:
   }
   void corner_forces_team(const double* u) const override;
   const std::vector<double>& lumped_mass() const override { return mass_; }
+
+  /// What replaces the kernel on the triangles taken out of the fast path (deactivate_triangle):
+  /// the failure model's damaged triangles and the broken pairs they carry.
+  class TriangleHook {
+  public:
+    virtual ~TriangleHook() = default;
+    /// The corner forces fe (fx, fy per corner) of deactivated triangle t at u. Called once per
+    /// triangle and pass, from the thread that owns t's block.
+    virtual void triangle_forces(int t, const double* u, double fe[6]) const = 0;
+  };
+  /// The gather schedule's corner pass (team call like corner_forces_team) in which the
+  /// deactivated triangles take their forces from hook, and, with the cst kernel and stress !=
+  /// nullptr, every active triangle writes its stress D B u (sxx, syy, sxy of region 0's D: the
+  /// kernel's own intermediate, bitwise) to stress[3t..3t+2]. Blocks of 256 triangles without a
+  /// deactivated one run the plain kernel.
+  void corner_forces_team(const double* u, const TriangleHook& hook, double* stress) const;
+  static constexpr int kBlock = 256;  ///< triangles per work item of the corner pass
 
   ForceKernel kernel() const { return kernel_; }  ///< never automatic
   const TriangleSprings& springs(int t) const { return springs_[t]; }
@@ -146,6 +163,9 @@ private:
   template <class Sink> void forces_element(int t_begin, int t_end, const double* u, Sink sink) const;
   template <class Sink> void forces_springs(int t_begin, int t_end, const double* u, Sink sink) const;
   template <class Sink> void forces_cst(int t_begin, int t_end, const double* u, Sink sink) const;
+  /// The cst kernel; kStress: it also writes each triangle's stress D B u (3 per triangle).
+  template <class Sink, bool kStress>
+  void forces_cst_stress(int t_begin, int t_end, const double* u, Sink sink, double* stress) const;
 
   int n_nodes_ = 0;
   ForceKernel kernel_;
@@ -170,6 +190,8 @@ private:
   std::vector<int> node_corner_begin_;
   std::vector<int> corner_slot_;
   mutable std::vector<double> corner_force_;  ///< scratch of the force pass (not reentrant)
+  std::vector<char> inactive_;        ///< per triangle: taken out by deactivate_triangle
+  std::vector<int> block_inactive_;   ///< per block of kBlock triangles: how many are inactive
 };
 
 }  // namespace psm::spring

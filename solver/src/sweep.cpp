@@ -7,6 +7,7 @@
 
 #include "common/case/cli.h"
 #include "common/io/atomic_file.h"
+#include "common/io/build_info.h"
 #include "common/io/run_folder.h"
 #include "solver/src/run_case.h"
 
@@ -20,7 +21,8 @@ const std::vector<std::string> kColumns = {
     "min_angle_deg", "obtuse_fraction", "n_indefinite_triangles", "factorization", "E2",
     "E2_error", "nu2", "nu2_error", "ux_max_diff_rel", "ux_rms_diff_rel", "criterion",
     "peak_force", "peak_stress", "displacement_at_peak", "elastic_stiffness", "broken_springs",
-    "explicit_steps", "explicit_vs_static", "wall_seconds", "status"};
+    "explicit_steps", "explicit_vs_static", "l2_error", "l2_error_relative", "energy_error",
+    "energy_error_relative", "point_stress_error", "solve_seconds", "wall_seconds", "status"};
 
 std::string cell(const Summary& s, const std::string& key) {
   const Summary::Value* v = s.find(key);
@@ -86,7 +88,7 @@ std::vector<Summary> run_sweep(const std::string& case_file,
   io::AtomicFile md(out_dir + "/table.md");
   md.stream() << "# " << base.name << " (particle-spring solver)\n\n"
               << base.description << "\n\nExpected: " << base.expected << "\n\n"
-              << "Produced by `psm sweep " << case_file << "`; " << build_identity()
+              << "Produced by `psm sweep " << case_file << "`; " << io::build_identity()
               << ". Material: E = " << std::setprecision(6) << base.material.youngs_modulus
               << " Pa, nu = " << base.material.poissons_ratio << ", "
               << cases::to_string(base.material.plane_state) << ".\n\n|";

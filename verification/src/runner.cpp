@@ -76,6 +76,8 @@ std::string run_key(const RunSpec& spec, const std::vector<std::string>& program
   key << "case " << spec.case_name << " contents " << std::hex << h << std::dec << "\n";
   for (const auto& [k, v] : spec.overrides)
     key << "set " << k << "=" << v << "\n";
+  key << "ranks " << std::max(1, spec.ranks) << "\n";
+  if (spec.ranks > 1) key << "launcher " << opt.mpiexec << "\n";
   return key.str();
 }
 
@@ -118,22 +120,21 @@ bool load_finished(RunOutcome& r) {
   }
 }
 
-/// "" when summary.json validates against the schema; else the violations on one line.
-std::string schema_violations(const std::string& schema_file, const std::string& summary_path) {
-  static std::mutex mutex;
-  static std::map<std::string, SummarySchema> schemas; // loaded once per file
-  SummarySchema schema;
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    if (!schemas.count(schema_file)) schemas.emplace(schema_file, load_summary_schema(schema_file));
-    schema = schemas.at(schema_file);
+/// A run whose summary.json does not validate against the schema (docs/solver-contract.md)
+/// becomes a failed run whose error names each offending key.
+void validate(RunOutcome& r, const RunnerOptions& opt) {
+  if (!opt.schema || r.summary.count("status") == 0 || r.summary.at("status") != "ok") return;
+  std::vector<std::string> v;
+  try {
+    v = validate_summary(*opt.schema, read_typed_summary(r.dir + "/summary.json"));
+  } catch (const std::exception& e) {
+    v = {e.what()};
   }
-  const std::vector<std::string> v = validate_summary(schema, read_typed_summary(summary_path));
-  if (v.empty()) return "";
-  std::string text = "summary.json does not validate against " + schema_file + ": ";
+  if (v.empty()) return;
+  std::string text = "summary.json does not validate against " + opt.schema->file + ": ";
   for (size_t i = 0; i < v.size(); ++i)
     text += (i ? "; " : "") + v[i];
-  return text;
+  r.summary = {{"status", "failed"}, {"error", text}};
 }
 
 /// An exclusive lock on a run of the store, held while it is checked and run.
@@ -156,13 +157,22 @@ private:
   bool locked_ = false;
 };
 
-/// Starts exe in its own process group, stdout and stderr to log; the child is killed when the
-/// thread that started it dies (so when the harness dies, even by SIGKILL). -1 on failure.
-pid_t spawn(const std::string& exe, std::vector<std::string>& args, const std::string& log) {
+/// Starts exe in its own process group, stdout and stderr to log, with the harness's environment
+/// plus `env` (NAME=value, each only where the environment does not set NAME); the child is
+/// killed when the thread that started it dies (so when the harness dies, even by SIGKILL). -1
+/// on failure.
+pid_t spawn(const std::string& exe, std::vector<std::string>& args, const std::string& log,
+            std::vector<std::string> env = {}) {
   std::vector<char*> argv;
   for (std::string& a : args)
     argv.push_back(a.data());
   argv.push_back(nullptr);
+  std::vector<char*> envp;
+  for (char** e = environ; *e != nullptr; ++e)
+    envp.push_back(*e);
+  for (std::string& e : env)
+    if (std::getenv(e.substr(0, e.find('=')).c_str()) == nullptr) envp.push_back(e.data());
+  envp.push_back(nullptr);
   const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid == 0) { // child: async-signal-safe calls only until exec
@@ -173,7 +183,7 @@ pid_t spawn(const std::string& exe, std::vector<std::string>& args, const std::s
     if (fd < 0) ::_exit(127);
     ::dup2(fd, 1);
     ::dup2(fd, 2);
-    ::execv(exe.c_str(), argv.data());
+    ::execve(exe.c_str(), argv.data(), envp.data());
     ::_exit(127);
   }
   if (pid > 0) ::setpgid(pid, pid); // also from here: no race with the first kill
@@ -210,17 +220,35 @@ RunOutcome run_one(const RunSpec& spec, const RunSpec& effective, double timeout
   const std::string key_path = r.dir + "/run.key";
   if (opt.reuse && fs::exists(key_path) && file_contents(key_path) == key && load_finished(r)) {
     r.reused = true;
+    validate(r, opt); // the schema may be newer than the run
     return r;
   }
   for (const char* stale : {"/summary.json", "/outcome.yaml"})
     fs::remove(r.dir + stale);
   io::write_file_atomic(key_path, key);
   const std::string summary_path = r.dir + "/summary.json";
+  std::string launcher = exe;
+  std::vector<std::string> env;
+  if (effective.ranks > 1) { // as root, and more ranks than cores: both allowed
+    launcher = opt.mpiexec;
+    args.insert(args.begin(), {launcher, "--allow-run-as-root", "--oversubscribe", "-np",
+                               std::to_string(effective.ranks)});
+    // Open MPI's ob1 messaging on one machine: no probing of network transports at each start
+    env.push_back("OMPI_MCA_pml=ob1");
+  }
   const std::string log = r.dir + "/log.txt";
   const auto t0 = std::chrono::steady_clock::now();
-  const pid_t pid = spawn(exe, args, log);
+  if (effective.ranks > 1 && (opt.mpiexec.empty() || ::access(opt.mpiexec.c_str(), X_OK) != 0)) {
+    r.summary = {{"status", "failed"},
+                 {"error", "no MPI launcher for a run on " + std::to_string(effective.ranks) +
+                               " ranks ('" + opt.mpiexec +
+                               "' is not an executable; scripts/setup.sh installs openmpi-bin)"}};
+    write_outcome(r);
+    return r;
+  }
+  const pid_t pid = spawn(launcher, args, log, env);
   if (pid < 0) {
-    r.summary = {{"status", "failed"}, {"error", "cannot start " + exe}};
+    r.summary = {{"status", "failed"}, {"error", "cannot start " + launcher}};
     write_outcome(r);
     return r;
   }
@@ -232,7 +260,9 @@ RunOutcome run_one(const RunSpec& spec, const RunSpec& effective, double timeout
   while (::waitpid(pid, &status, WNOHANG) != pid) {
     if (ended.empty() && (g_signal || elapsed() > timeout)) {
       ended = g_signal ? "interrupted" : "timeout";
-      ::kill(-pid, g_signal ? SIGTERM : SIGKILL); // the whole group
+      // The whole group; mpirun first by SIGTERM: its ranks are in groups of their own, and it
+      // ends them on SIGTERM (measured < 1 s); SIGKILL 2 s later if anything is left.
+      ::kill(-pid, g_signal || effective.ranks > 1 ? SIGTERM : SIGKILL);
       const auto t_kill = std::chrono::steady_clock::now();
       while (::waitpid(pid, &status, WNOHANG) != pid) {
         if (std::chrono::steady_clock::now() - t_kill > std::chrono::seconds(2))
@@ -262,10 +292,7 @@ RunOutcome run_one(const RunSpec& spec, const RunSpec& effective, double timeout
   } else {
     try {
       r.summary = read_summary(summary_path);
-      if (!opt.schema_file.empty()) {
-        const std::string invalid = schema_violations(opt.schema_file, summary_path);
-        if (!invalid.empty()) r.summary = {{"status", "failed"}, {"error", invalid}};
-      }
+      validate(r, opt);
     } catch (const std::exception& e) {
       r.summary = {{"status", "failed"}, {"error", e.what()}};
     }
@@ -293,8 +320,11 @@ std::vector<RunOutcome> run_all(const std::vector<RunSpec>& specs,
                                 const std::vector<double>& timeouts, const RunnerOptions& opt) {
   if (opt.jobs < 1) throw std::invalid_argument("run_all: jobs must be >= 1");
   std::vector<RunSpec> effective = specs;
-  for (RunSpec& e : effective)
+  for (RunSpec& e : effective) {
     e.overrides.insert(e.overrides.end(), opt.extra_overrides.begin(), opt.extra_overrides.end());
+    if (solver_registry().at(e.solver).mpi && e.ranks == 0) e.ranks = opt.ranks; // --ranks
+    if (e.ranks == 1) e.ranks = 0; // one process either way: one run
+  }
   // Unique runs, in first-seen order; a duplicate takes the longest timeout asked for.
   std::vector<size_t> unique;
   std::map<std::string, size_t> slot; // effective id -> index into unique

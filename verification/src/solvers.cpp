@@ -2,6 +2,7 @@
 
 #include "common/case/case_spec.h"
 #include "verification/src/checks.h"
+#include "verification/src/yaml_file.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -85,6 +86,12 @@ const SolverEntry* SolverRegistry::find(const std::string& name) const {
   return nullptr;
 }
 
+const SolverEntry& SolverRegistry::at(const std::string& name) const {
+  if (const SolverEntry* s = find(name)) return *s;
+  throw std::invalid_argument("'" + name + "' is not a solver of " + file + " (valid: " + names() +
+                              ")");
+}
+
 std::string SolverRegistry::names() const {
   std::vector<std::string> n;
   for (const SolverEntry& s : solvers)
@@ -93,20 +100,9 @@ std::string SolverRegistry::names() const {
 }
 
 SolverRegistry load_solver_registry(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw std::runtime_error(path + ": cannot be read (no such file, or not a file)");
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(path + ": " + e.what());
-  }
-  if (!root.IsMap() || !root["solvers"] || !root["solvers"].IsSequence())
-    throw std::runtime_error(path + ": needs a list 'solvers'");
   SolverRegistry r;
   r.file = path;
-  for (const auto& n : root["solvers"]) {
-    if (!n.IsMap()) throw std::runtime_error(path + ": every item of 'solvers' must be a map");
+  for (const auto& n : load_list(path, "solvers")) {
     SolverEntry s;
     s.name = n["name"] && n["name"].IsScalar() ? n["name"].Scalar() : "";
     if (s.name.empty()) bad(path, "?", "name", "missing");
@@ -116,11 +112,17 @@ SolverRegistry load_solver_registry(const std::string& path) {
       keys.push_back(kv.first.Scalar());
     std::string message;
     if (const std::string k = unknown_key(
-            keys, {"name", "description", "command", "requires", "features", "label"}, &message);
+            keys, {"name", "description", "command", "requires", "features", "label", "mpi"},
+            &message);
         !k.empty())
       bad(path, s.name, k, message);
     if (n["description"]) s.description = n["description"].Scalar();
     if (n["label"]) s.label = n["label"].Scalar();
+    if (n["mpi"]) {
+      const std::string m = n["mpi"].IsScalar() ? n["mpi"].Scalar() : "a list or map";
+      if (m != "true" && m != "false") bad(path, s.name, "mpi", "'" + m + "' (valid: true, false)");
+      s.mpi = m == "true";
+    }
     s.command = texts(n["command"], path, s.name, "command");
     if (s.command.empty()) bad(path, s.name, "command", "missing (a list: executable, arguments)");
     for (size_t i = 0; i < s.command.size(); ++i)

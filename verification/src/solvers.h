@@ -1,5 +1,5 @@
 #pragma once
-// The solver registry (verification/solvers.yaml, docs/solvers.md): the programs the harness can
+// The solver registry (verification/solvers.yaml, docs/solver-contract.md): the programs the harness can
 // run, each with its command line as a template, the programs it needs beyond its own (missing:
 // the solver is not available, its checks are skipped) and the case features it supports (a case
 // with a feature it lacks is "not applicable" for it). Nothing in the harness names a solver.
@@ -25,6 +25,7 @@ struct SolverEntry {
   std::vector<std::string> requires_programs; ///< a path (with '/') or a name looked up on PATH
   std::vector<std::string> features; ///< of kCaseFeatures
   std::string label;                 ///< an extra CTest label for its checks ("" none)
+  bool mpi = false; ///< runs on MPI ranks (`ranks:` of a check, psm_verify --ranks)
 };
 
 struct SolverRegistry {
@@ -32,6 +33,9 @@ struct SolverRegistry {
   std::vector<SolverEntry> solvers;
   const SolverEntry* find(const std::string& name) const; ///< nullptr if none
   std::string names() const;                              ///< "psm, psm_fem, ..."
+  /// The entry of `name`; throws std::invalid_argument "'name' is not a solver of FILE (valid:
+  /// ...)" when there is none.
+  const SolverEntry& at(const std::string& name) const;
 };
 
 /// Parses a registry file. Throws std::runtime_error naming the file, the solver and the key for

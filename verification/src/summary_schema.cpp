@@ -1,6 +1,7 @@
 #include "verification/src/summary_schema.h"
 
 #include "verification/src/checks.h"
+#include "verification/src/yaml_file.h"
 
 #include <algorithm>
 #include <cmath>
@@ -113,12 +114,7 @@ void check_value(const std::string& key, const JsonScalar& v, const ValueSchema&
 } // namespace
 
 std::map<std::string, JsonScalar> read_typed_summary(const std::string& path) {
-  YAML::Node n;
-  try {
-    n = YAML::LoadFile(path); // JSON is YAML; a quoted scalar has the tag "!"
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(path + ": " + e.what());
-  }
+  const YAML::Node n = load_file(path); // JSON is YAML; a quoted scalar has the tag "!"
   if (!n.IsMap()) throw std::runtime_error(path + ": not a flat JSON object");
   std::map<std::string, JsonScalar> out;
   for (const auto& kv : n) {
@@ -145,14 +141,7 @@ std::map<std::string, JsonScalar> read_typed_summary(const std::string& path) {
 }
 
 SummarySchema load_summary_schema(const std::string& path) {
-  YAML::Node n;
-  try {
-    n = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw std::runtime_error(path + ": cannot be read (no such file, or not a file)");
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(path + ": " + e.what());
-  }
+  const YAML::Node n = load_file(path);
   if (!n.IsMap()) bad(path, "(top)", "a schema is an object");
   only_keys(n, {"$schema", "$id", "type", "required", "properties", "additionalProperties"}, path,
             "");

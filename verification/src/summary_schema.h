@@ -1,5 +1,5 @@
 #pragma once
-// The summary contract (docs/summary.schema.json, docs/solvers.md): a JSON Schema, draft 2020-12
+// The summary contract (docs/summary.schema.json, docs/solver-contract.md): a JSON Schema, draft 2020-12
 // in form, of the flat object every solver writes as summary.json, and a validator for the part
 // of JSON Schema that the file uses: `type` (one name or a list), `required`, `properties`,
 // `additionalProperties` (a schema), `enum`, `minimum`, and the annotations `title`,
