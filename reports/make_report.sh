@@ -121,6 +121,7 @@ calibration and solver (all distributions and spacings; commit $commit;
 state the exact calibration is exact at any h, so its error is round-off at every cost; the
 paper calibration buys nothing with refinement on the grid.
 MD
+  bash "$root/reports/lammps_section.sh" "$results" "$report" "$commit"  # docs/solver-contract.md
   if [[ "${PSM_REPORT_ELASTIC_ONLY:-0}" != 1 ]]; then
     bash "$root/reports/failure_section.sh" "$results" "$report" "$commit"
     bash "$root/reports/quasi_static_section.sh" "$results" "$report" "$commit"

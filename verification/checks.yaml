@@ -944,7 +944,7 @@ checks:
       near: reference
       rel_tol: 1.0e-4
       reference: {case: five-distributions, solver: psm, set: {model.calibration: dem-normal}}
-    source: "docs/solver-contract.md: the same springs; LAMMPS is geometrically nonlinear (r - r0 against psm's (u_b - u_a).e), a difference proportional to the strain |v_t|/H = 2.5e-5; measured 3.5e-6 to 1.9e-5, 10x at 10x the load; the minimiser (ftol 1e-7 of the load) adds ~1e-7"
+    source: "docs/solver-contract.md: the same springs; LAMMPS is geometrically nonlinear (r - r0 against psm's (u_b - u_a).e), a difference proportional to the strain |v_t|/H = 2.5e-5; measured 3.4e-6 to 1.9e-5, 10x at 10x the load; the minimiser (ftol 1e-6 of the load) adds ~5e-7"
 
   - id: lammps.five-distributions.nu2
     requirement: LAMMPS shall give psm's dem-normal nu2 within 1e-4 (relative) on every distribution
@@ -958,7 +958,7 @@ checks:
       near: reference
       rel_tol: 1.0e-4
       reference: {case: five-distributions, solver: psm, set: {model.calibration: dem-normal}}
-    source: "as for E2: measured 1.1e-6 to 1.7e-5, proportional to the load"
+    source: "as for E2: measured 2.0e-6 to 1.7e-5, proportional to the load"
 
   - id: lammps.five-distributions.network-error
     requirement: the central-force network LAMMPS holds shall miss the exact E2 by 2 to 30 % on every distribution (the error of a normal-spring network that the exact calibration does not make)

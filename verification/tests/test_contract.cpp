@@ -3,6 +3,7 @@
 // summary that does not validate is a failed run naming the key, a solver lacking a case's
 // feature is "not applicable", an unknown placeholder is an input error (exit 2).
 #include "verification/src/solvers.h"
+#include "verification/src/studies.h"
 #include "verification/src/summary_schema.h"
 
 #include <cstdlib>
@@ -267,6 +268,25 @@ TEST(PsmVerify, KeysEachCheckNeeds) {
             std::string::npos) << out;
   EXPECT_NE(out.find("| lammps.five-distributions.E2 | psm (reference) | E2 | optional |"),
             std::string::npos) << out;
+}
+
+// The report's LAMMPS study (reports/lammps_section.sh) names cases that exist and solvers of
+// the registry, and puts LAMMPS beside psm's dem-normal on every distribution and spacing.
+TEST(PsmVerify, TheLammpsStudyOfTheReport) {
+  const std::vector<Study> studies = load_studies(PSM_SOURCE_DIR "/reports/studies_lammps.yaml");
+  ASSERT_EQ(studies.size(), 1u);
+  size_t n_lammps = 0, n_dem_normal = 0;
+  for (const RunSpec& r : studies[0].runs) {
+    EXPECT_TRUE(fs::exists(PSM_SOURCE_DIR "/cases/" + r.case_name + ".yaml")) << r.id();
+    EXPECT_NE(solver_registry().find(r.solver), nullptr) << r.id();
+    const bool dem_normal = std::find(r.overrides.begin(), r.overrides.end(),
+                                      std::pair<std::string, std::string>(
+                                          "model.calibration", "dem-normal")) != r.overrides.end();
+    n_lammps += r.solver == "lammps";
+    n_dem_normal += r.solver == "psm" && dem_normal;
+  }
+  EXPECT_EQ(n_lammps, 10u);
+  EXPECT_EQ(n_dem_normal, n_lammps);
 }
 
 } // namespace

@@ -125,7 +125,7 @@ MinimizeSettings default_settings(const Network& net) {
   for (double f : net.force)
     f2 += f * f;
   MinimizeSettings s;
-  s.force_tolerance = 1e-7 * std::sqrt(f2); // docs/solver-contract.md: the minimiser tolerance
+  s.force_tolerance = 1e-6 * std::sqrt(f2); // docs/solver-contract.md: the minimiser tolerance
   s.max_iterations = 200000;
   s.max_evaluations = 400000;
   return s;

@@ -46,7 +46,7 @@ struct MinimizeSettings {
   double force_tolerance = 0.0; ///< ftol of `minimize` [N]: the 2-norm of the force vector
   long max_iterations = 0, max_evaluations = 0;
 };
-/// The force tolerance the adapter uses: 1e-7 of the load's 2-norm (docs/solver-contract.md).
+/// The force tolerance the adapter uses: 1e-6 of the load's 2-norm (docs/solver-contract.md).
 MinimizeSettings default_settings(const Network& net);
 
 /// The LAMMPS input script: reads `data_path`, minimises (cg, the forcezero line search, etol 0) and

@@ -147,8 +147,8 @@ TEST(LammpsNetwork, TwoTrianglesByHand) {
   EXPECT_NE(in.find("dimension 2\n"), std::string::npos);
   EXPECT_NE(in.find("atom_style bond\n"), std::string::npos);
   EXPECT_NE(in.find("bond_style harmonic\n"), std::string::npos);
-  // ftol = 1e-7 of the load's 2-norm: 1e-7 * sqrt(2) * 2.5e5
-  EXPECT_NEAR(lammps::default_settings(net).force_tolerance, 1e-7 * std::sqrt(2.0) * 2.5e5, 1e-12);
+  // ftol = 1e-6 of the load's 2-norm: 1e-6 * sqrt(2) * 2.5e5
+  EXPECT_NEAR(lammps::default_settings(net).force_tolerance, 1e-6 * std::sqrt(2.0) * 2.5e5, 1e-12);
 }
 
 // Inclusions: each triangle adds the springs of its own material.
