@@ -128,6 +128,31 @@ TEST(Triangle, RigidModesCostNoEnergy) {
     EXPECT_LT((kp * rigid_mode(right, mode)).norm(), 1e-12 * kp.norm());
 }
 
+// Requirement: dem-normal shall be dem's normal springs with ks = 0 (and no Kp, Ks): a central
+// network, rigid modes free of energy; dem's tangential springs shall make rotation cost energy.
+TEST(Triangle, DemNormalIsDemWithoutTangentialSprings) {
+  Rng rng{5};
+  const Elasticity d = make_elasticity(38e9, 0.23, PlaneState::plane_strain);
+  for (int k = 0; k < 200; ++k) {
+    const Corners x = random_triangle(rng);
+    const TriangleSprings dem = calibrate_dem(x, d, 0.7), normal = calibrate_dem_normal(x, d, 0.7);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_EQ(normal.pair[i].kn, dem.pair[i].kn);
+      EXPECT_GT(dem.pair[i].ks, 0.0); // nu2 = 0.2987 < 1/3
+      EXPECT_EQ(normal.pair[i].ks, 0.0);
+      EXPECT_EQ(normal.pair[i].kp, 0.0);
+      EXPECT_EQ(normal.pair[i].ksh, 0.0);
+    }
+    const Matrix6 kn = stiffness(normal), kd = stiffness(dem);
+    for (int mode = 0; mode < 3; ++mode)
+      EXPECT_LT((kn * rigid_mode(x, mode)).norm(), 1e-12 * kn.norm() * rigid_mode(x, mode).norm());
+    const Vector6 r = rigid_mode(x, 2);
+    EXPECT_GT(r.dot(kd * r), 1e-4 * kd.norm() * r.squaredNorm());
+  }
+  EXPECT_EQ(calibrate(Calibration::dem_normal, equilateral(1.0, 0.3, false), d, 1.0).pair[1].kn,
+            calibrate_dem(equilateral(1.0, 0.3, false), d, 1.0).pair[1].kn);
+}
+
 // Requirement: the internal forces shall equal a central finite difference of the energy.
 TEST(Triangle, ForcesAreTheEnergyGradient) {
   Rng rng{11};
