@@ -1,5 +1,7 @@
 #include "verification/src/checks.h"
 
+#include "verification/src/solvers.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -121,8 +123,10 @@ RunSpec run_of(const YAML::Node& n, const std::string& file, const std::string& 
   if (!n["case"]) fail(file, check, where + "case", "missing");
   r.case_name = text(n["case"], file, check, where + "case");
   r.solver = n["solver"] ? text(n["solver"], file, check, where + "solver") : "psm";
-  if (std::find(kSolvers.begin(), kSolvers.end(), r.solver) == kSolvers.end())
-    fail(file, check, where + "solver", "'" + r.solver + "' is not a solver (valid: psm, psm_fem)");
+  if (!solver_registry().find(r.solver))
+    fail(file, check, where + "solver",
+         "'" + r.solver + "' is not a solver of " + solver_registry().file +
+             " (valid: " + solver_registry().names() + ")");
   r.overrides = overrides_of(n["set"], file, check, where + "set");
   if (n["ranks"]) {
     const std::string v = text(n["ranks"], file, check, where + "ranks");
@@ -131,9 +135,10 @@ RunSpec run_of(const YAML::Node& n, const std::string& file, const std::string& 
     } catch (const std::invalid_argument& e) {
       fail(file, check, where + "ranks", e.what());
     }
-    if (r.solver != "psm_fem")
+    if (!solver_registry().at(r.solver).mpi)
       fail(file, check, where + "ranks",
-           "only psm_fem runs on MPI ranks (solver is " + r.solver + ")");
+           "only a solver with mpi: true in " + solver_registry().file + " runs on MPI ranks (" +
+               r.solver + " has not)");
   }
   return r;
 }

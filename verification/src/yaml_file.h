@@ -1,5 +1,5 @@
 #pragma once
-// Reading the harness's YAML files (checks, studies): the top-level list, with messages that name
+// Reading the harness's YAML files (checks, studies, the solver registry, the summary schema): the top-level list, with messages that name
 // the file.
 #include <stdexcept>
 #include <string>
@@ -8,17 +8,22 @@
 
 namespace psm::verify {
 
-/// The top-level list `list` of the YAML file `path`, every item a map. Throws
-/// std::runtime_error naming the file: unreadable, not YAML, no such list, an item not a map.
-inline YAML::Node load_list(const std::string& path, const std::string& list) {
-  YAML::Node root;
+/// The YAML (or JSON) file `path`. Throws std::runtime_error naming the file: unreadable, not
+/// YAML.
+inline YAML::Node load_file(const std::string& path) {
   try {
-    root = YAML::LoadFile(path);
+    return YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
     throw std::runtime_error(path + ": cannot be read (no such file, or not a file)");
   } catch (const YAML::Exception& e) {
     throw std::runtime_error(path + ": " + e.what());
   }
+}
+
+/// The top-level list `list` of the YAML file `path`, every item a map. Throws
+/// std::runtime_error naming the file: unreadable, not YAML, no such list, an item not a map.
+inline YAML::Node load_list(const std::string& path, const std::string& list) {
+  const YAML::Node root = load_file(path);
   if (!root.IsMap() || !root[list] || !root[list].IsSequence())
     throw std::runtime_error(path + ": needs a list '" + list + "'");
   for (const auto& n : root[list])
