@@ -3,11 +3,13 @@
 # As root it runs apt-get; otherwise it prints the one apt-get line to run.
 #   scripts/setup.sh            build, test and report dependencies (deal.II 9.4 included: the
 #                               FEM reference in reference_fem/ is part of the build and tests;
-#                               openmpi-bin: mpirun, for psm_fem on several ranks and its tests)
+#                               openmpi-bin: mpirun, for psm_fem on several ranks and its tests;
+#                               lammps: /usr/bin/lmp, the outside solver of adapters/lammps and
+#                               its checks, label lammps, skipped without it)
 set -euo pipefail
 packages=(build-essential cmake ccache libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev
           libyaml-cpp-dev libmuparser-dev libmetis-dev libsuitesparse-dev libgtest-dev libbenchmark-dev
-          gnuplot-nox libdeal.ii-dev openmpi-bin)
+          gnuplot-nox libdeal.ii-dev openmpi-bin lammps)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,6 +1,8 @@
-// psm_verify: the harness. Runs the declared checks (verification/checks.yaml) on both solvers,
-// judges them, keeps regression baselines (docs/harness.md).
+// psm_verify: the harness. Runs the declared checks (verification/checks.yaml) on the solvers of
+// the registry (verification/solvers.yaml), judges them, keeps regression baselines
+// (docs/harness.md, docs/solver-contract.md).
 //   psm_verify list [--label quick|full] [--select TEXT[,TEXT...]]
+//   psm_verify keys [--select TEXT[,TEXT...]]   (the summary keys each check needs, a table)
 //   psm_verify run [--label L] [--select TEXT[,TEXT...]] [--set k=v]... [--ranks N]
 //   psm_verify check ID                                       (one check; what CTest calls)
 //   psm_verify baseline save NAME [--label L] [--select TEXT]
@@ -10,22 +12,28 @@
 //   psm_verify study FILE [--select ID,...] [--label report|full]   (one tidy CSV per study)
 // Options: --out DIR (checks.md, checks.csv; default results/verify), --runs DIR (the run store,
 // default OUT/runs), --reuse (take finished runs of the store whose key matches), --jobs N (1 to
-// 64 runs at a time, default 2), --checks FILE, --baselines DIR, --tolerances FILE,
-// --without-fem (as if psm_fem were not built), --ranks N (1 to 64: every psm_fem run whose check
-// states no `ranks:` runs on N MPI ranks, through mpirun when N > 1).
+// 64 runs at a time, default 2), --checks FILE, --baselines DIR, --tolerances FILE, --solvers FILE
+// (the registry), --schema FILE (the summary's JSON Schema, default docs/summary.schema.json),
+// --without-fem (as if psm_fem were not built), --ranks N (1 to 64: every run of an `mpi: true`
+// solver whose check states no `ranks:` runs on N MPI ranks, through mpirun when N > 1).
 // Exit status: 0 all passed / no regression, 1 a check failed / a regression, 2 bad usage or
-// input, 77 skipped (the check or baseline needs psm_fem, which is not built), 128 + signal when
-// interrupted by SIGINT or SIGTERM (the runs in progress are ended and recorded).
+// input, 77 skipped (the check or baseline needs a solver that is not available: psm_fem not
+// built, a program of its `requires:` not found) or not applicable (a solver of the check lacks a
+// feature of its case), 128 + signal when interrupted by SIGINT or SIGTERM (the runs in progress
+// are ended and recorded).
 #include "common/io/atomic_file.h"
 #include "verification/src/baseline.h"
 #include "verification/src/checks.h"
 #include "verification/src/runner.h"
+#include "verification/src/solvers.h"
 #include "verification/src/studies.h"
+#include "verification/src/summary_schema.h"
 
 #include <algorithm>
 #include <csignal>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -52,12 +60,20 @@ struct Args {
   std::string checks = PSM_SOURCE_DIR "/verification/checks.yaml";
   std::string baselines = PSM_SOURCE_DIR "/verification/baselines";
   std::string tolerances = PSM_SOURCE_DIR "/verification/tolerances.yaml";
+  std::string solvers = PSM_SOURCE_DIR "/verification/solvers.yaml";
+  std::string schema = PSM_SOURCE_DIR "/docs/summary.schema.json";
   int jobs = 2;
   int ranks = 0; ///< --ranks (0: not given)
   bool reuse = false;
   bool fem = PSM_HAVE_FEM;
   std::vector<std::pair<std::string, std::string>> set;
-  bool available(const std::string& solver) const { return solver != "psm_fem" || fem; }
+  /// "" when the solver can run here; else why not (not built, a required program missing).
+  std::string unavailable(const std::string& solver) const {
+    if (solver == "psm_fem" && !fem) return "psm_fem is not built (PSM_BUILD_FEM=OFF)";
+    const std::string why = unavailable_reason(solver_registry().at(solver), PSM_BUILD_DIR);
+    return why.empty() ? "" : solver + " is not available: " + why;
+  }
+  bool available(const std::string& solver) const { return unavailable(solver).empty(); }
 };
 
 int jobs_of(const std::string& text) {
@@ -89,11 +105,13 @@ Args parse(int argc, char** argv) {
                                     "(studies)");
     } else if (s == "--select")
       a.select = value();
-    else if (s == "--solver") {
+    else if (s == "--solver")
       a.solver = value();
-      if (std::find(kSolvers.begin(), kSolvers.end(), a.solver) == kSolvers.end())
-        throw std::invalid_argument("--solver " + a.solver + ": valid solvers are psm, psm_fem");
-    } else if (s == "--out")
+    else if (s == "--solvers")
+      a.solvers = value();
+    else if (s == "--schema")
+      a.schema = value();
+    else if (s == "--out")
       a.out = value();
     else if (s == "--runs")
       a.runs = value();
@@ -132,6 +150,16 @@ Args parse(int argc, char** argv) {
   }
   if (a.positional.empty()) throw std::invalid_argument("no command");
   if (a.runs.empty()) a.runs = a.out + "/runs";
+  require_file("--solvers", a.solvers);
+  require_file("--schema", a.schema);
+  use_solver_registry(a.solvers); // before any checks, studies or baselines are read
+  if (!a.solver.empty()) {
+    try {
+      solver_registry().at(a.solver);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("--solver " + std::string(e.what()));
+    }
+  }
   const std::string& cmd = a.positional[0];
   if (cmd != "baseline" && cmd != "study") require_file("--checks", a.checks);
   if (cmd == "study" && a.positional.size() == 2) require_file("study", a.positional[1]);
@@ -141,8 +169,8 @@ Args parse(int argc, char** argv) {
 
 RunnerOptions runner_options(const Args& a) {
   RunnerOptions o;
-  o.bin_dir = PSM_BIN_DIR;
-  o.fem_bin_dir = PSM_FEM_BIN_DIR;
+  o.build_dir = PSM_BUILD_DIR;
+  o.schema = load_summary_schema(a.schema);
   o.cases_dir = PSM_SOURCE_DIR "/cases";
   o.runs_dir = a.runs;
   o.jobs = a.jobs;
@@ -181,20 +209,84 @@ std::vector<Check> selected(const Args& a) {
   return out;
 }
 
+/// Why a solver of `solvers` cannot run here ("" : all can).
 std::string missing_solver(const Args& a, const std::vector<std::string>& solvers) {
   for (const std::string& s : solvers)
-    if (!a.available(s)) return s;
+    if (std::string why = a.unavailable(s); !why.empty()) return why;
   return "";
 }
 
-/// What a check needs that is not there: a solver not built, or mpirun for a run on ranks.
+/// What a check needs that is not there: a solver not available, or mpirun for a run on ranks.
 std::string missing_for(const Args& a, const Check& c) {
-  if (std::string s = missing_solver(a, c.solvers()); !s.empty()) return s;
+  if (std::string s = missing_solver(a, c.solvers()); !s.empty())
+    return s + ": not run, not judged";
   if (std::string(PSM_MPIEXEC).empty())
     for (const std::vector<RunSpec>* list : {&c.runs, &c.references})
       for (const RunSpec& r : *list)
-        if (r.ranks > 1) return "mpirun";
+        if (r.ranks > 1)
+          return "mpirun was not found at build time (scripts/setup.sh): its runs on MPI ranks "
+                 "not run, not judged";
   return "";
+}
+
+/// A run whose solver lacks a feature its case asks for (solvers.yaml `features`): why ("" none).
+/// A case that does not load is left to the run, which fails with the loader's message.
+std::string not_applicable(const Args& a, const Check& c) {
+  static std::map<std::string, std::vector<std::string>> cache; // case + overrides -> features
+  for (const std::vector<RunSpec>* list : {&c.runs, &c.references})
+    for (const RunSpec& r : *list) {
+      std::vector<std::pair<std::string, std::string>> set = r.overrides;
+      set.insert(set.end(), a.set.begin(), a.set.end());
+      std::string key = r.case_name;
+      for (const auto& [k, v] : set)
+        key += "\n" + k + "=" + v;
+      if (!cache.count(key)) {
+        try {
+          cache[key] = case_features(PSM_SOURCE_DIR "/cases/" + r.case_name + ".yaml", set);
+        } catch (const std::exception&) {
+          cache[key] = {};
+        }
+      }
+      const std::string lacks = missing_features(solver_registry().at(r.solver), cache[key]);
+      if (!lacks.empty())
+        return "not applicable: " + r.solver + " does not support " + lacks + " (run " + r.id() +
+               "; " + solver_registry().file + ")";
+    }
+  return "";
+}
+
+/// psm_verify keys: per check, the solvers and the summary keys its judgement reads (status
+/// always; the quantity of its runs; the reference quantity of its references; error for
+/// fails_with), and whether docs/summary.schema.json declares each (else: the solver's own key).
+std::string keys_table(const std::vector<Check>& checks, const SummarySchema& schema) {
+  std::ostringstream out;
+  out << "| check | solver | key | declared in " << fs::path(schema.file).filename().string()
+      << " |\n|---|---|---|---|\n";
+  const auto row = [&](const Check& c, const std::string& solver, const std::string& key) {
+    const bool declared = schema.properties.count(key) > 0;
+    const bool required =
+        std::find(schema.required.begin(), schema.required.end(), key) != schema.required.end();
+    out << "| " << c.id << " | " << solver << " | " << key << " | "
+        << (required ? "required" : declared ? "optional" : "no: the solver's own") << " |\n";
+  };
+  for (const Check& c : checks) {
+    std::vector<std::string> run_solvers, ref_solvers;
+    for (const RunSpec& r : c.runs)
+      if (std::find(run_solvers.begin(), run_solvers.end(), r.solver) == run_solvers.end())
+        run_solvers.push_back(r.solver);
+    for (const RunSpec& r : c.references)
+      if (std::find(ref_solvers.begin(), ref_solvers.end(), r.solver) == ref_solvers.end())
+        ref_solvers.push_back(r.solver);
+    for (const std::string& s : run_solvers) {
+      row(c, s, "status");
+      row(c, s, c.expect.kind == Expectation::Kind::fails_with ? "error" : c.quantity);
+    }
+    for (const std::string& s : ref_solvers) {
+      row(c, s + " (reference)", "status");
+      row(c, s + " (reference)", c.expect.reference_quantity);
+    }
+  }
+  return out.str();
 }
 
 /// Runs the checks' runs (and references), judges, prints a table; returns the numbers failed
@@ -202,8 +294,11 @@ std::string missing_for(const Args& a, const Check& c) {
 std::pair<int, int> run_checks(const std::vector<Check>& checks, const Args& a) {
   std::vector<RunSpec> specs;
   std::vector<double> timeouts;
+  std::vector<std::string> skip_reason, na_reason;
   for (const Check& c : checks) {
-    if (!missing_for(a, c).empty()) continue;
+    skip_reason.push_back(missing_for(a, c));
+    na_reason.push_back(skip_reason.back().empty() ? not_applicable(a, c) : "");
+    if (!skip_reason.back().empty() || !na_reason.back().empty()) continue;
     for (const RunSpec& r : c.runs)
       specs.push_back(r), timeouts.push_back(c.timeout_seconds);
     for (const RunSpec& r : c.references)
@@ -212,19 +307,23 @@ std::pair<int, int> run_checks(const std::vector<Check>& checks, const Args& a) 
   const std::vector<RunOutcome> outcomes = run_all(specs, timeouts, runner_options(a));
   exit_if_interrupted();
   size_t k = 0;
-  int n_failed = 0, n_skipped = 0;
+  int n_failed = 0, n_skipped = 0, n_na = 0;
   std::ostringstream table, csv;
   table << "| check | label | requirement | measured (per run) | result |\n|---|---|---|---|---|\n";
   csv << "check,label,result,detail\n";
-  for (const Check& c : checks) {
+  for (size_t ci = 0; ci < checks.size(); ++ci) {
+    const Check& c = checks[ci];
     std::string result, detail;
-    if (const std::string s = missing_for(a, c); !s.empty()) {
+    if (!skip_reason[ci].empty()) {
       ++n_skipped;
       result = "skipped";
-      detail = s == "mpirun" ? "mpirun was not found at build time (scripts/setup.sh): its runs "
-                               "on MPI ranks not run, not judged"
-                             : s + " is not built (PSM_BUILD_FEM=OFF): not run, not judged";
+      detail = skip_reason[ci];
       std::cout << "SKIP " << c.id << ": " << detail << "\n";
+    } else if (!na_reason[ci].empty()) {
+      ++n_na;
+      result = "n/a";
+      detail = na_reason[ci];
+      std::cout << "N/A  " << c.id << ": " << detail << "\n";
     } else {
       std::vector<Summary> runs, refs;
       for (size_t i = 0; i < c.runs.size(); ++i)
@@ -255,9 +354,9 @@ std::pair<int, int> run_checks(const std::vector<Check>& checks, const Args& a) 
   fs::create_directories(a.out);
   psm::io::write_file_atomic(a.out + "/checks.md", table.str());
   psm::io::write_file_atomic(a.out + "/checks.csv", csv.str());
-  std::cout << checks.size() - n_failed - n_skipped << " passed, " << n_failed << " failed, "
-            << n_skipped << " skipped\n";
-  return {n_failed, n_skipped};
+  std::cout << checks.size() - n_failed - n_skipped - n_na << " passed, " << n_failed
+            << " failed, " << n_skipped << " skipped, " << n_na << " not applicable\n";
+  return {n_failed, n_skipped + n_na};
 }
 
 int baseline_save(const Args& a, const std::string& dir) {
@@ -272,8 +371,8 @@ int baseline_save(const Args& a, const std::string& dir) {
   for (const Check& c : selected(a)) {
     if (c.expect.kind == Expectation::Kind::fails_with) continue; // meant to fail: no values
     if (const std::string s = missing_solver(a, c.solvers()); !s.empty())
-      throw std::invalid_argument("check " + c.id + " needs " + s +
-                                  ", which is not built: a baseline without it is incomplete");
+      throw std::invalid_argument("check " + c.id + ": " + s +
+                                  ": a baseline without it is incomplete");
     for (const RunSpec& r : c.runs)
       specs.push_back(r), timeouts.push_back(c.timeout_seconds);
   }
@@ -299,8 +398,8 @@ int baseline_compare(const Args& a, const std::string& dir, bool update) {
   int n_skipped = 0;
   for (BaselineFile& b : load_baseline(dir)) {
     if (!a.solver.empty() && b.spec.solver != a.solver) continue;
-    if (!a.available(b.spec.solver)) {
-      std::cout << "SKIP " << b.path << ": " << b.spec.solver << " is not built\n";
+    if (const std::string why = a.unavailable(b.spec.solver); !why.empty()) {
+      std::cout << "SKIP " << b.path << ": " << why << "\n";
       ++n_skipped;
       continue;
     }
@@ -317,7 +416,7 @@ int baseline_compare(const Args& a, const std::string& dir, bool update) {
   const std::vector<Difference> d = compare_baseline(files, runs, tol);
   std::cout << format_differences(d, true);
   if (n_skipped > 0)
-    std::cout << n_skipped << " baseline runs not compared (their solver is not built)\n";
+    std::cout << n_skipped << " baseline runs not compared (their solver is not available)\n";
   if (update) {
     if (n_skipped > 0 || !a.solver.empty())
       throw std::invalid_argument("baseline update rewrites every run of " + dir +
@@ -341,10 +440,15 @@ int baseline_compare(const Args& a, const std::string& dir, bool update) {
 std::string ctest_file(const Args& a) {
   std::ostringstream out;
   for (const Check& c : load_checks(a.checks)) {
+    std::string labels = "check;" + c.label;
+    for (const std::string& s : c.solvers()) // a solver's own label (lammps): ctest -L lammps
+      if (const std::string& l = solver_registry().at(s).label;
+          !l.empty() && labels.find(";" + l) == std::string::npos)
+        labels += ";" + l;
     out << "add_test(check." << c.id << " \"" << PSM_VERIFY_EXE << "\" check " << c.id
         << " --checks \"" << a.checks << "\" --out \"" << a.out << "\" --runs \"" << a.runs
         << "\" --reuse)\n"
-        << "set_tests_properties(check." << c.id << " PROPERTIES LABELS \"check;" << c.label
+        << "set_tests_properties(check." << c.id << " PROPERTIES LABELS \"" << labels
         << "\" SKIP_RETURN_CODE " << kExitSkipped << " FIXTURES_REQUIRED psm_runs TIMEOUT "
         << static_cast<int>(c.timeout_seconds * (c.runs.size() + c.references.size()) + 60)
         << ")\n";
@@ -364,8 +468,8 @@ int run_studies(const Args& a) {
   std::vector<double> timeouts;
   for (const Study& s : studies)
     for (const RunSpec& r : s.runs) {
-      if (!a.available(r.solver))
-        throw std::invalid_argument("study " + s.id + " needs " + r.solver + ", which is not built");
+      if (const std::string why = a.unavailable(r.solver); !why.empty())
+        throw std::invalid_argument("study " + s.id + ": " + why);
       specs.push_back(r), timeouts.push_back(s.timeout_seconds);
     }
   const std::vector<RunOutcome> outcomes = run_all(specs, timeouts, runner_options(a));
@@ -394,6 +498,10 @@ int main_impl(const Args& a) {
   if (cmd == "list") {
     for (const Check& c : selected(a))
       std::cout << c.id << "  [" << c.label << "]  " << c.requirement << "\n";
+    return 0;
+  }
+  if (cmd == "keys") {
+    std::cout << keys_table(selected(a), load_summary_schema(a.schema));
     return 0;
   }
   if (cmd == "run") return run_checks(selected(a), a).first ? 1 : 0;

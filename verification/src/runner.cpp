@@ -1,6 +1,8 @@
 #include "verification/src/runner.h"
 
 #include "common/io/atomic_file.h"
+#include "verification/src/solvers.h"
+#include "verification/src/summary_schema.h"
 
 #include <algorithm>
 #include <atomic>
@@ -50,15 +52,18 @@ std::string file_contents(const fs::path& p) {
 /// What a run is: the solver executable (path, size, modification time), the contents of the
 /// case file and of the meshes it may read, every override. Two runs with the same key give the
 /// same results.
-std::string run_key(const RunSpec& spec, const std::string& exe, const RunnerOptions& opt) {
+std::string run_key(const RunSpec& spec, const std::vector<std::string>& programs,
+                    const RunnerOptions& opt) {
   std::ostringstream key;
   key << "solver " << spec.solver << "\n";
-  struct stat st {};
-  if (::stat(exe.c_str(), &st) == 0)
-    key << "executable " << exe << " size " << st.st_size << " mtime " << st.st_mtim.tv_sec << "."
-        << st.st_mtim.tv_nsec << "\n";
-  else
-    key << "executable " << exe << " missing\n";
+  for (const std::string& exe : programs) { // the executable, then the programs it requires
+    struct stat st {};
+    if (::stat(exe.c_str(), &st) == 0)
+      key << "executable " << exe << " size " << st.st_size << " mtime " << st.st_mtim.tv_sec
+          << "." << st.st_mtim.tv_nsec << "\n";
+    else
+      key << "executable " << exe << " missing\n";
+  }
   const fs::path case_file = fs::path(opt.cases_dir) / (spec.case_name + ".yaml");
   std::uint64_t h = fnv1a(file_contents(case_file));
   std::vector<fs::path> meshes;
@@ -113,6 +118,23 @@ bool load_finished(RunOutcome& r) {
   } catch (const std::exception&) {
     return false; // unreadable: run it again
   }
+}
+
+/// A run whose summary.json does not validate against the schema (docs/solver-contract.md)
+/// becomes a failed run whose error names each offending key.
+void validate(RunOutcome& r, const RunnerOptions& opt) {
+  if (!opt.schema || r.summary.count("status") == 0 || r.summary.at("status") != "ok") return;
+  std::vector<std::string> v;
+  try {
+    v = validate_summary(*opt.schema, read_typed_summary(r.dir + "/summary.json"));
+  } catch (const std::exception& e) {
+    v = {e.what()};
+  }
+  if (v.empty()) return;
+  std::string text = "summary.json does not validate against " + opt.schema->file + ": ";
+  for (size_t i = 0; i < v.size(); ++i)
+    text += (i ? "; " : "") + v[i];
+  r.summary = {{"status", "failed"}, {"error", text}};
 }
 
 /// An exclusive lock on a run of the store, held while it is checked and run.
@@ -181,23 +203,30 @@ RunOutcome run_one(const RunSpec& spec, const RunSpec& effective, double timeout
     r.summary = {{"status", "interrupted"}, {"error", "interrupted while waiting for the run"}};
     return r;
   }
-  const std::string exe =
-      (effective.solver == "psm_fem" ? opt.fem_bin_dir : opt.bin_dir) + "/" + effective.solver;
-  const std::string key = run_key(effective, exe, opt);
+  const SolverEntry* solver = solver_registry().find(effective.solver);
+  if (!solver) { // checks and baselines are validated against the registry when loaded
+    r.summary = {{"status", "failed"}, {"error", "'" + effective.solver + "' is not a solver of " +
+                                                     solver_registry().file}};
+    return r;
+  }
+  std::vector<std::string> args =
+      expand_command(*solver, {opt.build_dir, opt.cases_dir + "/" + effective.case_name + ".yaml",
+                               r.dir, 1, effective.overrides}); // runs go in parallel: 1 thread
+  const std::string exe = args[0];
+  std::vector<std::string> programs = {exe};
+  for (const std::string& p : solver->requires_programs)
+    programs.push_back(find_program(p, opt.build_dir));
+  const std::string key = run_key(effective, programs, opt);
   const std::string key_path = r.dir + "/run.key";
   if (opt.reuse && fs::exists(key_path) && file_contents(key_path) == key && load_finished(r)) {
     r.reused = true;
+    validate(r, opt); // the schema may be newer than the run
     return r;
   }
   for (const char* stale : {"/summary.json", "/outcome.yaml"})
     fs::remove(r.dir + stale);
   io::write_file_atomic(key_path, key);
   const std::string summary_path = r.dir + "/summary.json";
-  std::vector<std::string> args = {exe, "run", opt.cases_dir + "/" + effective.case_name + ".yaml",
-                                   "--out", r.dir};
-  if (effective.solver == "psm") args.insert(args.end(), {"--threads", "1"}); // runs go in parallel
-  for (const auto& [k, v] : effective.overrides)
-    args.insert(args.end(), {"--set", k + "=" + v});
   std::string launcher = exe;
   std::vector<std::string> env;
   if (effective.ranks > 1) { // as root, and more ranks than cores: both allowed
@@ -263,6 +292,7 @@ RunOutcome run_one(const RunSpec& spec, const RunSpec& effective, double timeout
   } else {
     try {
       r.summary = read_summary(summary_path);
+      validate(r, opt);
     } catch (const std::exception& e) {
       r.summary = {{"status", "failed"}, {"error", e.what()}};
     }
@@ -292,7 +322,7 @@ std::vector<RunOutcome> run_all(const std::vector<RunSpec>& specs,
   std::vector<RunSpec> effective = specs;
   for (RunSpec& e : effective) {
     e.overrides.insert(e.overrides.end(), opt.extra_overrides.begin(), opt.extra_overrides.end());
-    if (e.solver == "psm_fem" && e.ranks == 0) e.ranks = opt.ranks; // --ranks
+    if (solver_registry().at(e.solver).mpi && e.ranks == 0) e.ranks = opt.ranks; // --ranks
     if (e.ranks == 1) e.ranks = 0; // one process either way: one run
   }
   // Unique runs, in first-seen order; a duplicate takes the longest timeout asked for.
