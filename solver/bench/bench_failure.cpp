@@ -1,8 +1,12 @@
 // Throughput of the failure step as the explicit driver runs it (quasi_static.cpp): one step
-// (forces fused with the update, the intact triangles' stresses written on the way) and the
-// failure check of every intact edge (particle-stress criterion, cst-average), in
-// triangle-updates per second, on the hex lattice of bench_forces.cpp.
-//   psm_bench --benchmark_filter=FailureStep   (args: triangles, threads, damaged percent)
+// (forces fused with the update, the intact triangles' stresses written and screened on the
+// way) and the failure check (particle-stress criterion, cst-average), in triangle-updates per
+// second, on the hex lattice of bench_forces.cpp. Far from the criteria (the elastic part of a
+// run) the check ends at the force pass's screen; the fourth argument 1 forces the check of
+// every particle and every edge near it (FailureSettings::sparse_screen_limit = 0 and the
+// strengths 1 Pa with fracture energies out of reach, so every particle is a candidate and
+// every edge is checked, but nothing breaks): the cost near the peak.
+//   psm_bench --benchmark_filter=FailureStep   (args: triangles, threads, damaged percent, near: 1)
 // Damaged: the first edge of every k-th triangle broken (k = 200 / percent: an interior
 // edge damages two triangles), so damaged triangles are scattered over every block of the pass:
 // the worst case for the per-block branch. Strengths are out of reach: nothing breaks while timed.
@@ -23,8 +27,11 @@ void BM_FailureStep(benchmark::State& state) {
   const mesh::Mesh& m = bench::lattice(state.range(0), mesh::Renumbering::hilbert);
   omp_set_num_threads(static_cast<int>(state.range(1)));
   cases::Material material;
-  material.tensile_strength = material.cohesion = 1e15;
+  const bool near = state.range(3) != 0;
+  material.tensile_strength = material.cohesion = near ? 1.0 : 1e15;
+  if (near) material.tensile_fracture_energy = material.shear_fracture_energy = 1e30;
   spring::FailureSettings fs;
+  if (near) fs.sparse_screen_limit = 0.0;
   fs.strength = spring::make_strength(material);
   spring::FailureModel model(m, material, 1.0,
                              spring::StiffnessSource{false, spring::Calibration::exact},
@@ -51,7 +58,7 @@ void BM_FailureStep(benchmark::State& state) {
       static_cast<double>(m.n_triangles()), benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_FailureStep)
-    ->ArgsProduct({{10000, 100000}, {1, 2}, {0, 5}})
+    ->ArgsProduct({{10000, 100000}, {1, 2}, {0, 5}, {0, 1}})
     ->Unit(benchmark::kMicrosecond)
     ->UseRealTime();
 

@@ -76,8 +76,10 @@ TEST(PsmCli, MemoryAndSweepLimits) {
               {"particles.spacing = 3.0e-05", "GB of memory", "solver.memory_limit"});
   TempDir dir("cli_sweep");
   std::string values = "[";
-  for (int i = 0; i < 1000; ++i)
-    values += (i ? "," : "") + std::to_string(i);
+  for (int i = 0; i < 1000; ++i) {
+    if (i) values += ",";
+    values += std::to_string(i);
+  }
   values += "]";
   const std::string c =
       dir.write("many.yaml",
@@ -157,8 +159,8 @@ namespace {
 TEST(PsmCli, DescribeListsTheRegistriesNames) {
   const Result r = psm("describe");
   ASSERT_EQ(r.code, 0) << r.output;
-  for (const std::string row : {"| `solver.force_kernel` | name | `auto` | auto, element, springs, cst |",
-                                "| `model.calibration` | name | `exact` | exact, paper, paper-fit8, dem |"})
+  for (const char* row : {"| `solver.force_kernel` | name | `auto` | auto, element, springs, cst |",
+                                "| `model.calibration` | name | `exact` | exact, paper, paper-fit8, dem"})
     EXPECT_NE(r.output.find(row), std::string::npos) << row;
   EXPECT_EQ(r.output.find("a name of the solver's"), std::string::npos);
 }
