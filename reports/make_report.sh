@@ -10,55 +10,34 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 results=${1:-$root/results}
 report=${2:-$results/report}
-psm=${PSM_BUILD_DIR:-$root/build}/solver/psm
 commit=$(git -C "$root" rev-parse --short=12 HEAD 2>/dev/null || echo unknown)
 git -C "$root" diff --quiet 2>/dev/null || commit="$commit+dirty"
 mkdir -p "$results" "$report"
 
-run_sweep() {  # case
-  "$psm" sweep "$root/cases/$1.yaml" --out "$results/$1" 2> "$results/$1.log" ||
-    { tail -20 "$results/$1.log" >&2; echo "make_report: the $1 sweep failed" >&2; exit 1; }
-}
-echo "report: five-distributions sweep (50 runs)" >&2
-run_sweep five-distributions
-echo "report: elastic-block sweep (3 runs)" >&2
-run_sweep elastic-block
-echo "report: five-distributions on the FEM (15 runs, for speed against error)" >&2
-fem=${PSM_BUILD_DIR:-$root/build}/reference_fem/psm_fem
-mkdir -p "$results/five-distributions-fem"
-for dist in hex grid mesh packed jitter; do
-  for h in 0.005 0.0025 0.00125; do
-    out=$results/five-distributions-fem/$dist-$h
-    "$fem" run "$root/cases/five-distributions.yaml" --set particles.distribution=$dist \
-      --set particles.spacing=$h --out "$out" > "$out.log" 2>&1 ||
-      { tail -5 "$out.log" >&2; echo "make_report: FEM run $out failed" >&2; exit 1; }
-  done
-done
-
-# Tables and the CSV behind each figure.
-awk -f "$root/reports/table1.awk" "$results/five-distributions/table.csv" > "$report/table1.md"
-cp "$results/five-distributions/table.csv" "$report/five-distributions.csv"
-awk -f "$root/reports/speed_error.awk" "$results/five-distributions/table.csv" > "$report/speed_vs_error.csv"
-for s in "$results"/five-distributions-fem/*/summary.json; do  # the FEM's rows: method fem
-  awk -F': ' '{gsub(/[",]/, "", $2); gsub(/[" ]/, "", $1); v[$1] = $2}
-    END {e = v["E2_error"] + 0; n = v["nu2_error"] + 0; if (n > e) e = n; if (e < 1e-16) e = 1e-16
-         print v["wall_seconds"] "," e "," v["distribution"] "," v["spacing"] ",cst-fem,fem," v["n_particles"]}' "$s"
-done >> "$report/speed_vs_error.csv"
-cp "$results/elastic-block/table.csv" "$report/elastic-block.csv"
-for cal in exact paper paper-fit8; do
-  cp "$results/elastic-block/calibration-$cal/field.csv" "$report/elastic-block-field-$cal.csv"
-done
-
-# Figures.
+verify=${PSM_BUILD_DIR:-$root/build}/verification/psm_verify
+studies=${PSM_STUDIES:-$root/reports/studies.yaml}  # a smaller file with the same study ids: a quick look
+s=$results/studies
+mkdir -p "$s"
 : > "$report/gnuplot.log"
 gp() { gnuplot -e "$1" "$root/reports/$2" 2>> "$report/gnuplot.log"; }
-for cal in exact paper; do
-  gp "in='$report/elastic-block-field-$cal.csv'; out='$report/fig-elastic-block-$cal'; cal='$cal'; commit='$commit'" fig_elastic_block.gp
-done
-gp "in='$report/speed_vs_error.csv'; out='$report/fig-speed-vs-error'; commit='$commit'" fig_speed_error.gp
-gp "in='$report/five-distributions.csv'; out='$report/fig-table1-paper'; commit='$commit'" fig_table1.gp
 
-explicit_max=$(awk -F, 'NR==1{for(i=1;i<=NF;++i)c[$i]=i;next} $c["method"]=="explicit"{if($c["explicit_vs_static"]>m)m=$c["explicit_vs_static"]} END{printf "%.1e", m}' "$results/five-distributions/table.csv")
+# The elastic sections: the studies table1 and elastic-block (reports/studies.yaml), their tables,
+# facts and exported fields written by psm_verify (verification/src/study_tables.cpp).
+echo "report: the elastic studies (table1, elastic-block)" >&2
+rm -f "$s"/table1.* "$s"/elastic-block.*
+rc=0
+"$verify" study "$studies" --label report --select table1,elastic-block --out "$s" --runs "$s/runs" \
+  --reuse --jobs "$(nproc)" > "$s-elastic.log" 2>&1 || rc=$?
+if [[ $rc -ne 0 ]]; then tail -20 "$s-elastic.log" >&2; echo "make_report: the elastic studies failed (exit $rc)" >&2; exit 1; fi
+cp "$s/table1.csv" "$report/study-table1.csv"
+cp "$s/table1.table.csv" "$report/table1.csv"
+cp "$s/elastic-block.csv" "$report/study-elastic-block.csv"
+for f in "$s"/elastic-block.*.field.csv; do cp "$f" "$report/$(basename "$f")"; done
+for cal in exact paper; do
+  gp "in='$report/elastic-block.$cal.field.csv'; out='$report/fig-elastic-block-$cal'; cal='$cal'; commit='$commit'" fig_elastic_block.gp
+done
+gp "in='$report/study-table1.csv'; out='$report/fig-table1-paper'; commit='$commit'" fig_table1.gp
+
 {
   cat <<MD
 # psmbench report
@@ -75,32 +54,38 @@ quasi-static driver (particle-spring) and incremental Newton or sequentially lin
 
 Case \`five-distributions\` (10 cm × 20 cm, 1 MPa compression), distributions D1–D5, spacings
 h = 5, 2.5, 1.25 mm, seed 1, calibrations exact / paper (Eq. 15/16) / paper-fit8. Exact values
-E₂ = 40.1225 GPa, ν₂ = 0.29870. CSV: [five-distributions.csv](five-distributions.csv).
+E₂ = 40.1225 GPa, ν₂ = 0.29870. Study \`table1\` of reports/studies.yaml (a column pair per
+solver and calibration: another solver is one more run block). CSV: [table1.csv](table1.csv),
+every run: [study-table1.csv](study-table1.csv).
 
-$(sed 1,2d "$report/table1.md")
+Relative errors (E2,sim − E2)/E2 and (ν2,sim − ν2)/ν2:
+
+$(cat "$s/table1.table.md")
 
 **The paper** reports errors below 4 % for its worst distribution (its Fig. 12 and Table 1 are
-lost). **We find** round-off with the exact calibration on every distribution, and with the
-paper's calibration errors of 0.1–1.6 % on four distributions but 5.8 % (E₂) and 10.6 % (ν₂) on
-the alternating-diagonal grid (right triangles), which do not decrease with h.
+lost). **We find** (from the runs above):
+
+$(cat "$s/table1.facts.md")
+
+The paper calibration's largest errors are on the alternating-diagonal grid (right triangles),
+and do not decrease with h (the table's grid rows).
 
 ![Table 1, paper calibration](fig-table1-paper.png)
 
 Figure: relative errors of E₂ and ν₂ with the paper calibration against h, per distribution
 (case five-distributions, static solve, commit $commit; [SVG](fig-table1-paper.svg)).
 
-Explicit against static (h = 5 mm, exact calibration, local damping 0.7): largest
-max|u_explicit − u_static| / max|u_static| over the five distributions = $explicit_max.
+The explicit solver against the static solve: the last fact above.
 
 ## Elastic block — particle-spring against the CST FEM on the same mesh (paper §3.1, Fig. 10)
 
 Case \`elastic-block\` (18 cm × 17.32 cm, hex lattice h = 2 cm, 115 particles, 190 triangles,
-bottom fixed, 1 MPa compression on top). CSV: [elastic-block.csv](elastic-block.csv), fields
-\`elastic-block-field-*.csv\`.
+bottom fixed, 1 MPa compression on top). Study \`elastic-block\`: CSV
+[study-elastic-block.csv](study-elastic-block.csv), fields \`elastic-block.*.field.csv\`.
+Columns: max abs(Δu_x) / max abs(u_x) and RMS(Δu_x) / max abs(u_x), Δu_x the particle-spring
+displacement less the CST FEM's on the same mesh.
 
-| calibration | max abs(Δu_x) / max abs(u_x) | RMS(Δu_x) / max abs(u_x) |
-|---|---|---|
-$(awk -F, 'NR==1{for(i=1;i<=NF;++i)c[$i]=i;next}{printf "| %s | %s | %s |\n", $c["calibration"], $c["ux_max_diff_rel"], $c["ux_rms_diff_rel"]}' "$results/elastic-block/table.csv")
+$(cat "$s/elastic-block.table.md")
 
 ![elastic block, paper calibration](fig-elastic-block-paper.png)
 
@@ -108,19 +93,11 @@ Figure: u_x of the particle-spring model with the paper calibration, of the CST 
 difference (case elastic-block, h = 2 cm, static solve, commit $commit;
 [SVG](fig-elastic-block-paper.svg); the exact calibration:
 [PNG](fig-elastic-block-exact.png)). **The paper** shows "agreeable" contours (Fig. 10). **We
-find** the exact calibration equal to the CST to round-off and the paper calibration within
-3.2 % of max |u_x|, the difference confined to the 30-60-90 half triangles at the sides.
-
-## Speed against error
-
-![speed against error](fig-speed-vs-error.png)
-
-Figure: wall time of each five-distributions run against its larger modulus error, by
-calibration and solver (all distributions and spacings; commit $commit;
-[SVG](fig-speed-vs-error.svg), CSV [speed_vs_error.csv](speed_vs_error.csv)). For a uniform
-state the exact calibration is exact at any h, so its error is round-off at every cost; the
-paper calibration buys nothing with refinement on the grid.
+find** the differences of the table above: the exact calibration equal to the CST to
+round-off, the paper calibration's difference confined to the 30-60-90 half triangles at the
+sides (the figure).
 MD
+  bash "$root/reports/speed_error_section.sh" "$results" "$report" "$commit"
   if [[ "${PSM_REPORT_ELASTIC_ONLY:-0}" != 1 ]]; then
     bash "$root/reports/failure_section.sh" "$results" "$report" "$commit"
     bash "$root/reports/quasi_static_section.sh" "$results" "$report" "$commit"

@@ -7,16 +7,14 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 results=$1 report=$2 commit=$3
-verify=${PSM_BUILD_DIR:-$root/build}/verification/psm_verify
-gp() { gnuplot -e "$1" "$root/reports/$2" 2>> "$report/gnuplot.log"; }
-s=$results/studies
-studies=${PSM_STUDIES:-$root/reports/studies.yaml}  # a smaller file with the same study ids: a quick look
+source "$root/reports/report_lib.sh"
 
 echo "report: the quasi-static studies (reports/studies.yaml)" >&2
 # Exit 1: some runs failed (their rows say so, and the section lists them); 2: bad input.
 rc=0
-"$verify" study "$studies" --label report --out "$s" --runs "$s/runs" --reuse \
-  --jobs "$(nproc)" > "$s.log" 2>&1 || rc=$?
+rm -f "$s/failure-speed-error.md" "$s/failure-speed-error.lines.dat"
+"$verify" study "$studies" --label report --select dogbone-chain,ucs-psi,dogbone-variants,failure-speed-error \
+  --out "$s" --runs "$s/runs" --reuse --jobs "$(nproc)" > "$s.log" 2>&1 || rc=$?
 if [[ $rc -ne 0 && $rc -ne 1 ]]; then tail -20 "$s.log" >&2; echo "make_report: the studies failed (exit $rc)" >&2; exit 1; fi
 failed_runs=$(grep "^study .*: run .* failed" "$s.log" | sed 's/^study \([^:]*\): run \(.*\)/- \1: \2/' || true)
 [[ -n "$failed_runs" ]] || failed_runs="none"
@@ -94,6 +92,14 @@ findings=$(awk -F, "$hdr"'
     printf "- variant 3 (DEM) too soft: %s (stiffness %+.1f %% against variant 1);\n", (s3 < -0.01) ? "holds" : "does not hold", 100*s3
     printf "- variant 5 (FEM-mesh nodes) much closer to the FEM than variant 1: %s (%+.1f %% against %+.1f %%).\n", ((e5 < 0 ? -e5 : e5) < (e1 < 0 ? -e1 : e1)) ? "holds" : "does not hold", 100*e5, 100*e1
   }' "$v")
+# Speed against error for the failure load (issue 11 part 6): psm_verify's tables, gnuplot's figure.
+speed_error_md="(the study failure-speed-error was not run)"
+if [[ -f "$s/failure-speed-error.md" ]]; then
+  cp "$s/failure-speed-error.csv" "$report/study-failure-speed-error.csv"
+  cp "$s/failure-speed-error.lines.dat" "$report/failure-speed-error.lines.dat"
+  gp "in='$report/failure-speed-error.lines.dat'; out='$report/fig-failure-speed-error'; floor=1e-4; xl='wall time of the run [s]'; yl='|peak / rate-free peak - 1| (the reference drawn at 1e-4)'; tl=\"$(echo "$(cat "$s/failure-speed-error.title.txt"); commit $commit" | gp_title)\"" fig_speed_lines.gp
+  speed_error_md=$(cat "$s/failure-speed-error.md")
+fi
 psi_trend=$(awk -F, 'NR==1{next} {if(NR==2){a2=$2;a5=$5} b2=$2; b5=$5} END{printf "%+.2e and %+.2e", b2/a2-1, b5/a5-1}' "$report/ucs_psi_rate_free.csv")
 
 cat <<MD
@@ -133,6 +139,23 @@ over a particle's triangles) smooth the stress at the notch-free fillet and so b
 gap to the FEM shrinks under refinement (observed order of the cst-average gap between the
 coarsest and finest h: $gap_rate). The explicit run's excess over the rate-free peak is the
 dynamic overshoot of its loading rate (issue tracker: rate control).
+
+### Dog-bone: speed against error of the failure load
+
+The explicit driver's peak against the rate-free (event-driven) peak of the same particles, a
+line per driver setting over h; the event-driven runs are the reference (error 0, drawn at
+1e-4), the FEM's Rankine peak is measured against the same reference (a different model:
+its distance is the criterion's, not a rate's). Wall time of the whole run, one run each.
+Study \`failure-speed-error\` (CSV [study-failure-speed-error.csv](study-failure-speed-error.csv)).
+
+![failure load: speed against error](fig-failure-speed-error.png)
+
+Figure: wall time against the peak's relative distance to the rate-free peak at the same h
+(case dogbone-tension, packed D4, exact calibration, particle-stress criterion, cst-average,
+psm explicit at fixed rates and servo, psm event-driven, psm_fem Rankine SLA; commit $commit;
+[SVG](fig-failure-speed-error.svg)).
+
+$speed_error_md
 
 ### UCS: the rate-free peak, and what ψ changes after it
 

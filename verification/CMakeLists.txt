@@ -1,6 +1,6 @@
 # The verification harness: declared checks over both solvers, regression baselines.
 # It runs the solver executables (psm, psm_fem) as processes; it links neither solver library.
-add_library(psm_verify_lib src/checks.cpp src/runner.cpp src/baseline.cpp src/studies.cpp)
+add_library(psm_verify_lib src/checks.cpp src/runner.cpp src/baseline.cpp src/studies.cpp src/study_lines.cpp src/study_tables.cpp)
 target_include_directories(psm_verify_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(psm_verify_lib PUBLIC psm_io PRIVATE yaml-cpp)
 
@@ -49,7 +49,8 @@ foreach(_baseline elastic failure)
   endforeach()
 endforeach()
 
-add_executable(psm_verify_tests tests/test_checks.cpp tests/test_integrity.cpp tests/test_studies.cpp)
+add_executable(psm_verify_tests tests/test_checks.cpp tests/test_integrity.cpp tests/test_studies.cpp
+  tests/test_study_lines.cpp tests/test_study_tables.cpp)
 # The tests alone also link the case loader: the report's studies must name valid cases.
 target_link_libraries(psm_verify_tests PRIVATE psm_verify_lib psm_case GTest::gtest_main)
 target_compile_definitions(psm_verify_tests PRIVATE

@@ -806,6 +806,29 @@ checks:
     expect: {rate: [0.83, 1.14]}
     source: "measured relative energy errors 0.01364, 0.00685, 0.003472 (orders 0.99, 0.98)"
 
+  - id: norms.paper-fit8.grid.energy-rate
+    requirement: on the manufactured square (grid) the paper-fit8 calibration's energy error shall fall at order 1 (within 0.1) over four halvings of h, as the exact calibration's
+    label: quick
+    case: manufactured-square
+    set: {sweeps: "[]", model.calibration: paper-fit8, particles.distribution: grid}
+    for_each: {particles.spacing: ["0.1", "0.05", "0.025", "0.0125"]}
+    quantity: energy_error
+    expect: {rate: [0.9, 1.1]}
+    source: "the grid's triangles are isosceles right triangles, where the fit is the CST (docs/verification.md); measured energy errors 2.28688, 1.14434, 0.572159, 0.286048 (relative 0.0683 ... 0.00854), orders 0.999, 1.000, 1.000"
+
+  - id: norms.paper-fit8.grid.equals-exact
+    requirement: on the manufactured square (grid) the paper-fit8 calibration's energy error shall be the exact calibration's within 1e-8 at every spacing
+    label: quick
+    case: manufactured-square
+    set: {sweeps: "[]", model.calibration: paper-fit8, particles.distribution: grid}
+    for_each: {particles.spacing: ["0.1", "0.05", "0.025", "0.0125"]}
+    quantity: energy_error
+    expect:
+      near: reference
+      rel_tol: 1.0e-8
+      reference: {case: manufactured-square, solver: psm, set: {sweeps: "[]", model.calibration: exact, particles.distribution: grid}}
+    source: "paper-fit8 fits the paper's eight coefficients to the CST; on isosceles triangles the fit is exact (docs/spring-model.md); measured equal to 1e-14 relative at all four spacings"
+
   - id: norms.paper-fit8.mesh.energy-floor
     requirement: on the manufactured square (mesh) the paper-fit8 calibration's relative energy error shall stay on a floor between 0.0174 and 0.022 from h = 12.5 to 6.25 mm, where the exact calibration's error halves
     label: full

@@ -1,10 +1,12 @@
 // psm_fem: the deal.II FEM reference's command line.
 //   psm_fem run CASE.yaml [--set key=value]... [--out DIR]
+//   psm_fem sweep CASE.yaml [--set key=value]... [--out DIR]   (as psm sweep; one process)
 //   mpirun -np N psm_fem run CASE.yaml ...   (elasticity on N ranks)
 // Exit status (as psm): 0 success, 1 a run failed (Newton after all cutbacks, solver), 2 bad
 // input or usage; under mpirun every rank exits with the same status and only rank 0 prints.
 #include "common/case/case_spec.h"
 #include "common/case/cli.h"
+#include "common/case/sweep.h"
 #include "common/mesh/mesh.h"
 #include "reference_fem/src/fem_mpi.h"
 #include "reference_fem/src/fem_problem.h"
@@ -31,12 +33,39 @@ using Args = cases::CommandLine;
 
 Args parse(int argc, char** argv) {
   Args a = cases::parse_command_line(argc, argv, false);
-  if (a.command != "run") throw std::invalid_argument("unknown command '" + a.command + "'");
+  if (a.command != "run" && a.command != "sweep")
+    throw std::invalid_argument("unknown command '" + a.command + "'");
+  if (a.command == "sweep" && fem::mpi::launched())
+    throw std::invalid_argument("sweep runs in one process: start it without mpirun");
   if (a.case_file.empty()) throw std::invalid_argument("missing CASE.yaml");
   return a;
 }
 
+/// Every variant of the case's sweeps (common/case/sweep.h), a FemProblem each.
+int sweep(const Args& a) {
+  const cases::Registries none{}; // the FEM does not check the particle solver's names
+  const auto one = [&](const std::vector<cases::Override>& all, const std::string& dir,
+                       const std::string& variant_id, fem::Summary& partial) {
+    const cases::CaseSpec spec = cases::load_case(a.case_file, all, none);
+    std::optional<fem::FemProblem> problem;
+    try {
+      cases::run_into_folder(
+          dir, spec.name,
+          [&](const std::string& d) { problem.emplace(spec, d, variant_id), problem->run(); },
+          [&] { return problem ? problem->summary() : fem::Summary(); });
+    } catch (...) {
+      if (problem) partial = problem->summary();
+      throw;
+    }
+    return problem->summary();
+  };
+  return cases::report_sweep(cases::run_sweep(a.case_file, a.overrides, none, a.out, true,
+                                              "deal.II FEM", "psm_fem sweep", one),
+                             a.out);
+}
+
 int run(const Args& a) {
+  if (a.command == "sweep") return sweep(a);
   // The FEM does not use the particle solver's calibrations or force kernels: not checked.
   const cases::CaseSpec spec = cases::load_case(a.case_file, a.overrides, cases::Registries{});
   std::optional<fem::FemProblem> problem;

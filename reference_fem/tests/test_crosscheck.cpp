@@ -3,10 +3,14 @@
 // Both executables are run as a user would run them; their field.csv files are compared.
 #include "reference_fem/tests/process_helpers.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <gtest/gtest.h>
+#include <fstream>
 #include <iostream>
+#include <sstream>
+#include <vector>
 
 namespace {
 
@@ -104,6 +108,54 @@ TEST(PsmFemCli, SceneErrorsExit2) {
   // --out that is a file
   std::ofstream(dir / "a-file") << "x";
   EXPECT_EQ(exit_code("run " + five + " --out " + (dir / "a-file").string()), 2);
+}
+
+} // namespace
+
+namespace {
+
+/// The value of `column` in each data row of a sweep's table.csv (plain CSV, no quoting).
+std::vector<std::string> table_column(const std::string& path, const std::string& column) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> header, out;
+  for (std::stringstream h(line); std::getline(h, line, ',');) header.push_back(line);
+  const auto at = std::find(header.begin(), header.end(), column) - header.begin();
+  for (std::string row; std::getline(in, row);) {
+    std::vector<std::string> cells;
+    for (std::stringstream r(row); std::getline(r, line, ',');) cells.push_back(line);
+    out.push_back(at < static_cast<long>(cells.size()) ? cells[at] : "");
+  }
+  return out;
+}
+
+// `psm_fem sweep` shall run every variant of a case's sweeps into the folders `psm sweep` uses,
+// with the same table, and (P1 = the exact calibration) the same energy errors; a bad override
+// shall exit 2 before any run
+TEST(CrossCheck, FemSweepIsPsmSweep) {
+  const std::string dir = std::string(PSM_WORK_DIR) + "/sweep";
+  std::filesystem::remove_all(dir);
+  const std::string args = "sweep " + std::string(PSM_CASES_DIR) +
+                           "/manufactured-disc.yaml --set model.calibration=exact";
+  ASSERT_EQ(run(PSM_BINARY, args + " --out " + dir + "/psm"), 0);
+  ASSERT_EQ(run(PSM_FEM_BINARY, args + " --out " + dir + "/fem"), 0);
+  const std::vector<std::string> variants = table_column(dir + "/fem/table.csv", "variant");
+  EXPECT_EQ(variants, table_column(dir + "/psm/table.csv", "variant"));
+  ASSERT_EQ(variants.size(), 4u); // the case's four spacings
+  for (const char* folder : {"spacing-0.02", "spacing-0.01", "spacing-0.005", "spacing-0.0025"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir + "/fem/" + folder + "/summary.json")) << folder;
+    EXPECT_TRUE(std::filesystem::exists(dir + "/psm/" + folder + "/summary.json")) << folder;
+  }
+  const std::vector<std::string> a = table_column(dir + "/psm/table.csv", "energy_error");
+  const std::vector<std::string> b = table_column(dir + "/fem/table.csv", "energy_error");
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i)
+    EXPECT_NEAR(std::stod(a[i]), std::stod(b[i]), 2e-5 * std::stod(b[i])) << variants[i];
+  EXPECT_NE(psm::fem::testing::read_text(dir + "/fem/table.md").find("(deal.II FEM)"),
+            std::string::npos);
+  EXPECT_EQ(run(PSM_FEM_BINARY, args + " --set particles.spacing=-1 --out " + dir + "/bad"), 2);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/bad/table.csv"));
 }
 
 } // namespace

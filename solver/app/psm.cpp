@@ -14,6 +14,7 @@
 
 #include "common/case/cli.h"
 #include "common/case/scene.h"
+#include "common/case/sweep.h"
 #include "common/mesh/distributions.h"
 #include "common/mesh/io.h"
 #include "solver/src/calibration.h"
@@ -69,13 +70,7 @@ int run(const Args& a) {
     return 0;
   }
   if (a.command == "sweep") {
-    const std::vector<spring::Summary> all = spring::run_sweep(a.case_file, a.overrides, a.out, true);
-    int n_failed = 0;
-    for (const spring::Summary& s : all)
-      if (const auto* v = s.find("status"); v && spring::Summary::format(*v) != "ok") ++n_failed;
-    std::cout << all.size() - n_failed << " of " << all.size() << " variants ok"
-              << (a.out.empty() ? "" : "; table in " + a.out + "/table.md") << "\n";
-    return n_failed ? 1 : 0;
+    return cases::report_sweep(spring::run_sweep(a.case_file, a.overrides, a.out, true), a.out);
   }
   if (a.command == "mesh") {
     const cases::CaseSpec spec = cases::load_case(a.case_file, a.overrides, spring::solver_registries());

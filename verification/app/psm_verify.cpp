@@ -7,7 +7,10 @@
 //   psm_verify baseline compare NAME [--solver S] [--set k=v]... [--ranks N]
 //   psm_verify baseline update NAME        (compare, then store what the same runs give now)
 //   psm_verify ctest-file FILE                                (CTest: one test per check)
-//   psm_verify study FILE [--select ID,...] [--label report|full]   (one tidy CSV per study)
+//   psm_verify study FILE [--select ID,...] [--label report|full]   (one tidy CSV per study;
+//                                  with `lines`: ID.lines.dat, ID.md, ID.title.txt as well;
+//                                  `table`: ID.table.{csv,md}; `facts`: ID.facts.md;
+//                                  `export`: ID.LINE.FILE)
 // Options: --out DIR (checks.md, checks.csv; default results/verify), --runs DIR (the run store,
 // default OUT/runs), --reuse (take finished runs of the store whose key matches), --jobs N (1 to
 // 64 runs at a time, default 2), --checks FILE, --baselines DIR, --tolerances FILE,
@@ -21,6 +24,8 @@
 #include "verification/src/checks.h"
 #include "verification/src/runner.h"
 #include "verification/src/studies.h"
+#include "verification/src/study_lines.h"
+#include "verification/src/study_tables.h"
 
 #include <algorithm>
 #include <csignal>
@@ -385,6 +390,22 @@ int run_studies(const Args& a) {
       }
     psm::io::write_file_atomic(a.out + "/" + s.id + ".csv", study_csv(s, mine));
     std::cout << a.out << "/" << s.id << ".csv: " << s.runs.size() << " runs\n";
+    if (s.table) { // study_tables.h
+      psm::io::write_file_atomic(a.out + "/" + s.id + ".table.csv", table_csv(s, mine));
+      psm::io::write_file_atomic(a.out + "/" + s.id + ".table.md", table_markdown(s, mine));
+    }
+    if (!s.facts.empty())
+      psm::io::write_file_atomic(a.out + "/" + s.id + ".facts.md", facts_markdown(s, mine));
+    for (const auto& [from, to] : export_files(s, mine, a.out))
+      fs::copy_file(from, to, fs::copy_options::overwrite_existing);
+    if (s.lines) { // the figure's data and the prose's tables (study_lines.h)
+      const std::vector<Line> lines = study_lines(s, mine);
+      psm::io::write_file_atomic(a.out + "/" + s.id + ".lines.dat", lines_dat(lines));
+      psm::io::write_file_atomic(a.out + "/" + s.id + ".md", lines_markdown(s, lines));
+      psm::io::write_file_atomic(a.out + "/" + s.id + ".title.txt", s.title + "\n");
+      std::cout << a.out << "/" << s.id << ".lines.dat, .md, .title.txt: " << lines.size()
+                << " lines\n";
+    }
   }
   return n_failed > 0 ? 1 : 0;
 }

@@ -16,6 +16,7 @@ std::string RunSpec::id() const {
   for (const auto& [k, v] : overrides)
     s += "__" + k + "-" + v;
   if (ranks > 1) s += "__ranks-" + std::to_string(ranks); // a serial run keeps its id
+  if (repetition > 0) s += "__rep-" + std::to_string(repetition);
   for (char& c : s)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_')) c = '_';
   return s;

@@ -26,7 +26,11 @@ struct RunSpec {
   /// MPI ranks of a psm_fem run: 0 not stated (one process, or psm_verify --ranks), 1 one
   /// process without mpirun, N > 1 `mpirun -np N` (docs/harness.md).
   int ranks = 0;
-  std::string id() const; ///< solver__case__k-v...[__ranks-N for N > 1] made file-name safe
+  /// A repetition of the same run, to time it again (studies' `repeat`): 0 is the run itself, N > 0
+  /// its own folder `__rep-N` (the same results, another timing).
+  int repetition = 0;
+  /// solver__case__k-v...[__ranks-N for N > 1][__rep-N for N > 0] made file-name safe
+  std::string id() const;
 };
 
 /// `text` as a rank count: a whole number from 1 to kMaxRanks; throws std::invalid_argument

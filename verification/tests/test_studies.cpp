@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "verification/tests/study_test_files.h"
+
 #include "common/case/case_spec.h"
 #include "verification/src/studies.h"
 
@@ -14,20 +16,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string write_temp(const std::string& text) {
-  const fs::path p = fs::temp_directory_path() / "psm_verify_test_studies.yaml";
-  std::ofstream(p) << text;
-  return p.string();
-}
-
-std::string load_error(const std::string& text) {
-  try {
-    load_studies(write_temp(text));
-  } catch (const std::runtime_error& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::load_error;
+using testing::write_temp;
 
 const char* kStudy = R"(studies:
   - id: chain
