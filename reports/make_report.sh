@@ -98,6 +98,7 @@ round-off, the paper calibration's difference confined to the 30-60-90 half tria
 sides (the figure).
 MD
   bash "$root/reports/speed_error_section.sh" "$results" "$report" "$commit"
+  bash "$root/reports/lammps_section.sh" "$results" "$report" "$commit"  # docs/solver-contract.md
   if [[ "${PSM_REPORT_ELASTIC_ONLY:-0}" != 1 ]]; then
     bash "$root/reports/failure_section.sh" "$results" "$report" "$commit"
     bash "$root/reports/quasi_static_section.sh" "$results" "$report" "$commit"

@@ -1,19 +1,20 @@
-# The verification harness: declared checks over both solvers, regression baselines.
-# It runs the solver executables (psm, psm_fem) as processes; it links neither solver library.
-add_library(psm_verify_lib src/checks.cpp src/runner.cpp src/baseline.cpp src/studies.cpp src/study_lines.cpp src/study_tables.cpp)
+# The verification harness: declared checks over the registry's solvers (solvers.yaml), regression
+# baselines. It runs the solver executables as processes (docs/solver-contract.md); it links no
+# solver library, only the case loader (the features a case asks of a solver).
+add_library(psm_verify_lib src/checks.cpp src/runner.cpp src/baseline.cpp src/studies.cpp
+            src/study_lines.cpp src/study_tables.cpp src/solvers.cpp src/summary_schema.cpp)
 target_include_directories(psm_verify_lib PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(psm_verify_lib PUBLIC psm_io PRIVATE yaml-cpp)
+target_link_libraries(psm_verify_lib PUBLIC psm_io PRIVATE psm_case yaml-cpp)
+target_compile_definitions(psm_verify_lib PRIVATE PSM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(psm_verify app/psm_verify.cpp)
 target_link_libraries(psm_verify PRIVATE psm_verify_lib)
-set(PSM_FEM_BIN_DIR "${CMAKE_BINARY_DIR}/reference_fem")
 target_compile_definitions(psm_verify PRIVATE
   PSM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  PSM_BIN_DIR="${CMAKE_BINARY_DIR}/solver"
-  PSM_FEM_BIN_DIR="${PSM_FEM_BIN_DIR}"
+  PSM_BUILD_DIR="${CMAKE_BINARY_DIR}"
   PSM_HAVE_FEM=$<BOOL:${PSM_BUILD_FEM}>
   PSM_VERIFY_EXE="$<TARGET_FILE:psm_verify>")
-add_dependencies(psm_verify psm)
+add_dependencies(psm_verify psm psm_lammps) # the registry's solvers the checks run
 # The MPI launcher of psm_fem runs on several ranks (`ranks:` in a check, psm_verify --ranks);
 # without it such checks are skipped (scripts/setup.sh installs openmpi-bin).
 find_program(PSM_MPIEXEC NAMES mpirun mpiexec)
@@ -30,6 +31,7 @@ set(_checks_tests ${CMAKE_CURRENT_BINARY_DIR}/checks_tests.cmake)
 add_custom_command(OUTPUT ${_checks_tests}
   COMMAND psm_verify ctest-file ${_checks_tests} --out ${CMAKE_BINARY_DIR}/verify --runs ${_runs}
   DEPENDS psm_verify ${CMAKE_CURRENT_SOURCE_DIR}/checks.yaml
+          ${CMAKE_CURRENT_SOURCE_DIR}/solvers.yaml
   COMMENT "Declaring the acceptance checks to CTest")
 add_custom_target(psm_checks ALL DEPENDS ${_checks_tests})
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${_checks_tests})
@@ -50,7 +52,7 @@ foreach(_baseline elastic failure)
 endforeach()
 
 add_executable(psm_verify_tests tests/test_checks.cpp tests/test_integrity.cpp tests/test_studies.cpp
-  tests/test_study_lines.cpp tests/test_study_tables.cpp)
+               tests/test_contract.cpp tests/test_study_lines.cpp tests/test_study_tables.cpp)
 # The tests alone also link the case loader: the report's studies must name valid cases.
 target_link_libraries(psm_verify_tests PRIVATE psm_verify_lib psm_case GTest::gtest_main)
 target_compile_definitions(psm_verify_tests PRIVATE

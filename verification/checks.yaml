@@ -951,3 +951,45 @@ checks:
     quantity: energy_error
     expect: {rate: [0.9, 1.1]}
     source: "the exact calibration is the CST; the field is smooth beyond the circle, so the chord polygon's problem has it as its solution; measured relative errors 0.187, 0.0961, 0.0489, 0.0245, orders 0.96, 0.97, 1.00"
+
+  # LAMMPS through its adapter (adapters/lammps, docs/solver-contract.md): the same network and
+  # springs as psm's dem-normal calibration; CTest label lammps (verification/solvers.yaml),
+  # skipped where lmp is not installed.
+  - id: lammps.five-distributions.E2
+    requirement: LAMMPS (harmonic bonds, energy minimisation) shall give psm's dem-normal E2 within 1e-4 (relative) on every distribution
+    label: quick
+    case: five-distributions
+    solver: lammps
+    set: {model.calibration: dem-normal}
+    for_each: {particles.distribution: [hex, grid, mesh, packed, jitter]}
+    quantity: E2
+    expect:
+      near: reference
+      rel_tol: 1.0e-4
+      reference: {case: five-distributions, solver: psm, set: {model.calibration: dem-normal}}
+    source: "docs/solver-contract.md: the same springs; LAMMPS is geometrically nonlinear (r - r0 against psm's (u_b - u_a).e), a difference proportional to the strain |v_t|/H = 2.5e-5; measured 3.4e-6 to 1.9e-5, 10x at 10x the load; the minimiser (ftol 1e-6 of the load) adds ~5e-7"
+
+  - id: lammps.five-distributions.nu2
+    requirement: LAMMPS shall give psm's dem-normal nu2 within 1e-4 (relative) on every distribution
+    label: quick
+    case: five-distributions
+    solver: lammps
+    set: {model.calibration: dem-normal}
+    for_each: {particles.distribution: [hex, grid, mesh, packed, jitter]}
+    quantity: nu2
+    expect:
+      near: reference
+      rel_tol: 1.0e-4
+      reference: {case: five-distributions, solver: psm, set: {model.calibration: dem-normal}}
+    source: "as for E2: measured 2.0e-6 to 1.7e-5, proportional to the load"
+
+  - id: lammps.five-distributions.network-error
+    requirement: the central-force network LAMMPS holds shall miss the exact E2 by 2 to 30 % on every distribution (the error of a normal-spring network that the exact calibration does not make)
+    label: quick
+    case: five-distributions
+    solver: lammps
+    set: {model.calibration: dem-normal}
+    for_each: {particles.distribution: [hex, grid, mesh, packed, jitter]}
+    quantity: E2_error
+    expect: {between: [0.02, 0.30]}
+    source: "docs/solver-contract.md: a regular central-force lattice has nu = 1/3 and E = 2 E2 / (3 (1 - nu2)) = 38.1 GPa against 40.12; measured 2.6 % (hex) to 25.2 % (grid)"

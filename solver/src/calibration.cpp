@@ -18,6 +18,9 @@ const std::vector<CalibrationInfo>& calibration_registry() {
       {Calibration::dem, "dem",
        "conventional particle DEM: normal and tangential springs per edge only (Griffiths and "
        "Mustoe lattice formula, dual-area scaled), no Poisson's or pure-shear springs"},
+      {Calibration::dem_normal, "dem-normal",
+       "dem's normal springs alone (ks = 0): a central-force network, the one the LAMMPS "
+       "adapter's harmonic bonds hold (docs/solver-contract.md)"},
   };
   return registry;
 }
@@ -54,6 +57,7 @@ TriangleSprings calibrate(Calibration c, const Corners& x, const Elasticity& d, 
   case Calibration::paper: return calibrate_paper(x, d, t);
   case Calibration::paper_fit8: return calibrate_paper_fit8(x, d, t);
   case Calibration::dem: return calibrate_dem(x, d, t);
+  case Calibration::dem_normal: return calibrate_dem_normal(x, d, t);
   }
   return calibrate_exact(x, d, t);
 }
@@ -117,6 +121,12 @@ TriangleSprings calibrate_dem(const Corners& x, const Elasticity& d, double t) {
     p.ks = ks_unit * ratio;  // Griffiths-Mustoe tangential spring, dual-area scaled
     ts.pair[i] = p;          // kp = ksh = 0: no unconventional springs
   }
+  return ts;
+}
+
+TriangleSprings calibrate_dem_normal(const Corners& x, const Elasticity& d, double t) {
+  TriangleSprings ts = calibrate_dem(x, d, t);
+  for (SpringPair& p : ts.pair) p.ks = 0.0;  // docs/spring-model.md: dem-normal, central forces only
   return ts;
 }
 

@@ -16,7 +16,8 @@ enum class Calibration {
   exact,      ///< per-pair closed form: equals the CST for every triangle (default)
   paper,      ///< Eq. 15/16 as printed, typos fixed: approximate off the equilateral triangle
   paper_fit8, ///< the paper's 8 coefficients, best fit: rotation, bulk, coupling exact
-  dem         ///< conventional particle DEM: normal and tangential edge springs only
+  dem,        ///< conventional particle DEM: normal and tangential edge springs only
+  dem_normal  ///< dem's normal springs alone: a central-force network (LAMMPS harmonic bonds)
 };
 
 struct CalibrationInfo {
@@ -43,6 +44,9 @@ TriangleSprings calibrate_paper_fit8(const Corners& x, const Elasticity& d, doub
 /// with l_i the distance from the edge midpoint to the triangle's centroid (sum over the two
 /// triangles of a regular lattice edge: l / d = 1/sqrt(3)). ks is clamped at 0 for nu2 > 1/3.
 TriangleSprings calibrate_dem(const Corners& x, const Elasticity& d, double thickness);
+/// dem with ks = 0: the normal springs kn_i alone, a central-force network, which is what a
+/// bonded-network code can hold (bond_style harmonic: adapters/lammps, docs/solver-contract.md).
+TriangleSprings calibrate_dem_normal(const Corners& x, const Elasticity& d, double thickness);
 /// Distance from the midpoint of edge i to the centroid: the triangle's share of the barycentric
 /// dual edge (the contact length of the edge's particle pair).
 double dual_share(const Corners& x, int i);

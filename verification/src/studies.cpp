@@ -1,5 +1,7 @@
 #include "verification/src/studies.h"
 
+#include "verification/src/solvers.h"
+
 #include <algorithm>
 #include <sstream>
 #include <stdexcept>
@@ -52,8 +54,10 @@ std::vector<RunSpec> runs_of(const YAML::Node& n, const std::string& file, const
   RunSpec base;
   base.case_name = scalar(n["case"], file, id, where + ".case");
   base.solver = n["solver"] ? scalar(n["solver"], file, id, where + ".solver") : "psm";
-  if (std::find(kSolvers.begin(), kSolvers.end(), base.solver) == kSolvers.end())
-    fail(file, id, where + ".solver", "'" + base.solver + "' is not a solver (valid: psm, psm_fem)");
+  if (!solver_registry().find(base.solver))
+    fail(file, id, where + ".solver",
+         "'" + base.solver + "' is not a solver of " + solver_registry().file +
+             " (valid: " + solver_registry().names() + ")");
   if (n["set"]) {
     if (!n["set"].IsMap()) fail(file, id, where + ".set", "must be a map of key: value");
     for (const auto& kv : n["set"])

@@ -135,7 +135,8 @@ TEST(Checks, RanksAreValidatedAndPartOfTheRunId) {
                 .find("check 'a': ranks: expected text, got a list"),
             std::string::npos);
   EXPECT_NE(load_error(std::regex_replace(fem, std::regex("solver: psm_fem"), "solver: psm"))
-                .find("check 'a': ranks: only psm_fem runs on MPI ranks (solver is psm)"),
+                .find("check 'a': ranks: only a solver with mpi: true in " PSM_SOURCE_DIR
+                      "/verification/solvers.yaml runs on MPI ranks (psm has not)"),
             std::string::npos);
   // a reference run states its own ranks; the check's ranks are not the reference's
   const std::string ref = std::regex_replace(
