@@ -5,15 +5,18 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <unistd.h>
 
 #include "verification/src/studies.h"
 
 namespace psm::verify::testing {
 
-/// Writes `text` to the temporary file `name` and returns its path.
+/// Writes `text` to the temporary file `name` (made unique to this process: CTest runs the
+/// tests of one file as parallel processes) and returns its path.
 inline std::string write_temp(const std::string& text,
                               const std::string& name = "psm_verify_test_studies.yaml") {
-  const std::filesystem::path p = std::filesystem::temp_directory_path() / name;
+  const std::filesystem::path p =
+      std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "_" + name);
   std::ofstream(p) << text;
   return p.string();
 }

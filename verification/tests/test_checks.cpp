@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <sys/wait.h>
 
 #include "verification/src/baseline.h"
@@ -19,7 +20,9 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string write_temp(const std::string& name, const std::string& text) {
-  const fs::path p = fs::temp_directory_path() / ("psm_verify_test_" + name);
+  // Unique to this process: CTest runs the tests of this file as parallel processes.
+  const fs::path p =
+      fs::temp_directory_path() / ("psm_verify_test_" + std::to_string(::getpid()) + "_" + name);
   std::ofstream(p) << text;
   return p.string();
 }
