@@ -16,7 +16,7 @@ endif()
 
 option(PSM_NATIVE "Compile for the build machine's CPU (-march=native); off keeps results portable" OFF)
 option(PSM_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
-option(PSM_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(PSM_BUILD_BENCHMARKS "Build the Google Benchmark targets (psm_bench; not needed by the tests)" OFF)
 option(PSM_BUILD_FEM "Build the deal.II FEM reference (reference_fem/)" ON)
 option(PSM_FUZZ "Build the libFuzzer targets (needs clang; implies ASan + UBSan)" OFF)
 
