@@ -3,6 +3,7 @@
 // fem_elastic_high.cpp); the summary's set-up keys. The distributed set-up is in
 // fem_distributed.cpp.
 #include "reference_fem/src/fem_mpi.h"
+#include "common/case/scene_summary.h"
 #include "reference_fem/src/fem_problem_impl.h"
 
 #include <algorithm>
@@ -194,18 +195,8 @@ void FemProblem::Impl::describe_setup(long n_dofs) {
   summary.set("case", spec.name);
   summary.set("variant", variant_id);
   summary.set("solver_code", std::string("fem-dealii"));
-  summary.set("distribution", given_scene ? std::string("given")
-                              : spec.geometry.kind == cases::Geometry::Kind::gmsh
-                                  ? std::string("gmsh")
-                                  : spec.particles.distribution);
-  for (const auto& [key, value] : cases::scene_quantities(spec, mesh)) summary.set(key, value);
-  summary.set("seed", static_cast<long>(spec.particles.seed));
-  summary.set("plane_state", cases::to_string(spec.material.plane_state));
-  summary.set("n_particles", static_cast<long>(q.n_points));
-  summary.set("n_triangles", static_cast<long>(q.n_triangles));
-  summary.set("min_angle_deg", q.min_angle_deg);
-  summary.set("max_angle_deg", q.max_angle_deg);
-  summary.set("obtuse_fraction", q.obtuse_fraction);
+  cases::set_scene_summary(summary, spec, mesh, q,
+                           given_scene ? std::string("given") : cases::distribution_name(spec));
   summary.set("n_dofs", n_dofs);
   const std::string k = std::to_string(spec.fem.degree), nq = std::to_string(spec.fem.degree + 1);
   summary.set("element", fe_high ? "FE_SimplexP<2>(" + k + ")^2, QGaussSimplex<2>(" + nq + ")"

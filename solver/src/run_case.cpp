@@ -1,4 +1,5 @@
 #include "solver/src/run_case.h"
+#include "common/case/scene_summary.h"
 
 #include <chrono>
 #include <filesystem>
@@ -39,17 +40,7 @@ void CaseRun::setup_system() {
   summary_.set("case", spec_.name);
   summary_.set("variant", variant_id_);
   summary_.set("solver_code", std::string("particle-spring"));
-  summary_.set("distribution", spec_.geometry.kind == cases::Geometry::Kind::gmsh
-                                   ? std::string("gmsh")
-                                   : spec_.particles.distribution);
-  for (const auto& [key, value] : cases::scene_quantities(spec_, mesh_)) summary_.set(key, value);
-  summary_.set("seed", static_cast<long>(spec_.particles.seed));
-  summary_.set("plane_state", cases::to_string(spec_.material.plane_state));
-  summary_.set("n_particles", static_cast<long>(q.n_points));
-  summary_.set("n_triangles", static_cast<long>(q.n_triangles));
-  summary_.set("min_angle_deg", q.min_angle_deg);
-  summary_.set("max_angle_deg", q.max_angle_deg);
-  summary_.set("obtuse_fraction", q.obtuse_fraction);
+  cases::set_scene_summary(summary_, spec_, mesh_, q, cases::distribution_name(spec_));
 }
 
 void CaseRun::assemble_system() {

@@ -1,4 +1,5 @@
 #include "adapters/lammps/src/run_lammps.h"
+#include "common/case/scene_summary.h"
 
 #include "adapters/lammps/src/network.h"
 #include "common/case/exact.h"
@@ -85,18 +86,7 @@ void run_case(const cases::CaseSpec& spec, const std::string& dir, bool write_on
   summary.set("case", spec.name);
   summary.set("variant", std::string("base"));
   summary.set("solver_code", std::string("lammps"));
-  summary.set("distribution", spec.geometry.kind == cases::Geometry::Kind::gmsh
-                                  ? std::string("gmsh")
-                                  : spec.particles.distribution);
-  for (const auto& [key, value] : cases::scene_quantities(spec, mesh))
-    summary.set(key, value);
-  summary.set("seed", static_cast<long>(spec.particles.seed));
-  summary.set("plane_state", cases::to_string(spec.material.plane_state));
-  summary.set("n_particles", static_cast<long>(q.n_points));
-  summary.set("n_triangles", static_cast<long>(q.n_triangles));
-  summary.set("min_angle_deg", q.min_angle_deg);
-  summary.set("max_angle_deg", q.max_angle_deg);
-  summary.set("obtuse_fraction", q.obtuse_fraction);
+  cases::set_scene_summary(summary, spec, mesh, q, cases::distribution_name(spec));
   summary.set("calibration", spec.model.calibration);
   const Network net = build_network(spec, mesh);
   summary.set("n_bonds", static_cast<long>(net.bonds.size()));
