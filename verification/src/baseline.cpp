@@ -3,6 +3,7 @@
 #include "common/io/atomic_file.h"
 #include "common/io/curve.h"
 #include "verification/src/solvers.h"
+#include "verification/src/yaml_file.h"
 
 #include <algorithm>
 #include <cmath>
@@ -33,16 +34,6 @@ namespace {
   throw std::runtime_error(file + ": " + key + ": " + what);
 }
 
-YAML::Node load_yaml(const std::string& path) {
-  try {
-    return YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw std::runtime_error(path + ": cannot be read (no such file, or not a file)");
-  } catch (const YAML::Exception& e) {
-    throw std::runtime_error(path + ": " + e.what());
-  }
-}
-
 double number_of(const YAML::Node& n, const std::string& file, const std::string& key) {
   const std::optional<double> v = n.IsScalar() ? parse_number(n.Scalar()) : std::nullopt;
   if (!v)
@@ -67,7 +58,7 @@ void only_keys(const YAML::Node& n, const std::vector<std::string>& valid, const
 
 Tolerances load_tolerances(const std::string& path) {
   Tolerances t;
-  const YAML::Node n = load_yaml(path);
+  const YAML::Node n = load_file(path);
   only_keys(n, {"default", "rules", "ignore", "curve_rel_l2"}, path, "");
   const auto tol = [&](const YAML::Node& x, const std::string& where) {
     only_keys(x, {"match", "rel", "abs"}, path, where + ".");
@@ -106,7 +97,7 @@ std::vector<BaselineFile> load_baseline(const std::string& dir) {
   if (yamls.empty()) throw std::runtime_error(dir + ": no baseline files");
   std::vector<BaselineFile> files;
   for (const std::string& f : yamls) {
-    const YAML::Node n = load_yaml(f);
+    const YAML::Node n = load_file(f);
     only_keys(n, {"solver", "case", "set", "ranks", "status", "build", "quantities"}, f, "");
     for (const char* key : {"solver", "case", "status", "quantities"})
       if (!n[key]) bad(f, key, "missing");

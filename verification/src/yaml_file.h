@@ -1,6 +1,6 @@
 #pragma once
-// Reading the harness's YAML files (checks, studies, the solver registry, the summary schema): the top-level list, with messages that name
-// the file.
+// Reading the harness's YAML files (checks, studies, baselines, the solver registry, the summary
+// schema), with messages that name the file.
 #include <stdexcept>
 #include <string>
 
