@@ -38,7 +38,7 @@ target_link_libraries(psm_norms PUBLIC psm_mesh Eigen3::Eigen)
 add_library(psm_case case/case_spec.cpp case/cli.cpp case/schema.cpp case/schema_check.cpp case/schema_scene.cpp
                      case/scene_select.cpp case/scene_loads.cpp case/scene_memory.cpp
                      case/scene.cpp case/case_expressions.cpp case/scene_norms.cpp
-                     case/scene_load_samples.cpp case/results.cpp case/sweep.cpp
+                     case/scene_load_samples.cpp case/results.cpp case/results_vtu.cpp case/sweep.cpp
                      case/scene_summary.cpp)
 target_include_directories(psm_case PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(psm_case PUBLIC psm_mesh psm_expr psm_norms PRIVATE yaml-cpp Eigen3::Eigen)

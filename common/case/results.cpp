@@ -1,4 +1,5 @@
 #include "common/case/results.h"
+#include "common/case/results_vtu.h"
 
 #include "common/case/scene.h"
 #include "common/io/atomic_file.h"
@@ -188,8 +189,7 @@ void write_field_csv(const std::string& path, const mesh::Mesh& mesh, const std:
   for (const Column& c : extra) os << ',' << c.name;
   os << ",node_tag," << kStressColumns << '\n';
   for (int i = 0; i < mesh.n_points(); ++i) {
-    const long long tag =
-        static_cast<std::size_t>(i) < mesh.node_tag.size() ? mesh.node_tag[i] : i;
+    const long long tag = node_tag(mesh, i);
     os << i << ',' << mesh.points[i].x << ',' << mesh.points[i].y << ',' << u[2 * i] << ','
        << u[2 * i + 1];
     for (const Column& c : extra) os << ',' << c.values[i];

@@ -7,6 +7,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -548,6 +549,7 @@ void write_vtu(const std::string& path, const Mesh& mesh, const std::vector<Fiel
   const std::size_t n_points = mesh.points.size(), n_cells = mesh.triangles.size();
   psm::io::AtomicFile file(path);
   std::ostream& out = file.stream();
+  out.precision(std::numeric_limits<double>::max_digits10); // round trip: node tags, coordinates
   out << "<?xml version=\"1.0\"?>\n"
          "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
          "header_type=\"UInt64\">\n"

@@ -2,12 +2,13 @@
 // parallel::fullydistributed::Triangulation (rank 0 builds the serial triangulation and
 // partitions it with METIS; each rank receives its cells and a layer of ghost cells), Trilinos
 // vectors and matrices, CG with ML AMG (or Amesos KLU for fem.linear_solver direct), the
-// displacements and internal forces gathered to rank 0 in particle order, mesh.vtu written
-// through MPI I/O. Every stage runs through mpi::collectively: a failure on one rank is a failure
+// displacements, internal forces and each triangle's rank gathered to rank 0 in particle and
+// triangle order (rank 0 writes the files, as a serial run). Every stage runs through mpi::collectively: a failure on one rank is a failure
 // on all. Cell k of the serial run is the cell of coarse id k here (triangle k of the mesh).
 #include "reference_fem/src/fem_mpi.h"
 #include "reference_fem/src/fem_problem_impl.h"
 
+#include <algorithm>
 #include <cmath>
 #include <deal.II/distributed/fully_distributed_tria.h>
 #include <deal.II/dofs/dof_tools.h>
@@ -23,10 +24,7 @@
 #include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
-#include <deal.II/numerics/data_out.h>
-#include <filesystem>
 #include <limits>
-#include <unistd.h>
 
 namespace psm::fem {
 
@@ -44,7 +42,6 @@ struct Distributed {
   TrilinosVector solution, system_rhs, ghosted_solution;
   std::vector<CellData> cells;            ///< the locally owned cells
   std::vector<std::size_t> cell_triangle; ///< of each: its triangle of the mesh
-  std::vector<unsigned int> cell_active;  ///< of each: its active_cell_index (VTU)
   std::vector<Vec4> cell_stress;          ///< of each [Pa]
   std::vector<long> node_of_relevant;     ///< per locally relevant dof: 2 particle + component
 };
@@ -131,7 +128,6 @@ void FemProblem::Impl::setup_distributed() {
       std::copy(local.begin(), local.end(), c.dofs.begin());
       d.cells.push_back(c);
       d.cell_triangle.push_back(k);
-      d.cell_active.push_back(cell->active_cell_index());
     }
     // The prescribed displacements at the end of the loading, on the locally relevant dofs.
     std::vector<double> value(2 * mesh.points.size(), std::numeric_limits<double>::quiet_NaN());
@@ -230,7 +226,17 @@ void FemProblem::Impl::run_elastic_distributed() {
                   {static_cast<double>(d.node_of_relevant[d.relevant.index_within_set(dof)]),
                    d.solution(dof), f_int(dof)});
     const std::vector<double> all = gather_to_rank_0(mine, d.comm);
-    if (dealii::Utilities::MPI::this_mpi_process(d.comm) != 0) return;
+    const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(d.comm);
+    std::vector<double> owned_cells; // triangle, rank
+    for (const std::size_t t : d.cell_triangle)
+      owned_cells.insert(owned_cells.end(), {static_cast<double>(t), static_cast<double>(rank)});
+    const std::vector<double> cell_owner = gather_to_rank_0(owned_cells, d.comm);
+    if (rank != 0) return;
+    cell_rank.assign(mesh.triangles.size(), -1.0);
+    for (std::size_t j = 0; j < cell_owner.size(); j += 2)
+      cell_rank.at(static_cast<std::size_t>(cell_owner[j])) = cell_owner[j + 1];
+    if (std::count(cell_rank.begin(), cell_rank.end(), -1.0) != 0)
+      throw std::logic_error("the gathered cells are not the mesh's triangles");
     const std::size_t n = 2 * mesh.points.size();
     if (all.size() != 3 * n) throw std::logic_error("the gathered dofs are not the mesh's");
     u_node.assign(n, 0.0);
@@ -244,33 +250,6 @@ void FemProblem::Impl::run_elastic_distributed() {
   mpi::collectively([&] { // rank 0: residual, curve, peak, apparent moduli
     if (dealii::Utilities::MPI::this_mpi_process(d.comm) == 0) finish_elastic(f_int_node);
   });
-}
-
-// ---- output_results: one mesh.vtu through MPI I/O (one piece per rank) ------------------------
-
-void FemProblem::Impl::write_vtu_distributed() {
-  Distributed& d = *dist;
-  dealii::DataOut<2> data_out;
-  data_out.attach_dof_handler(d.dof_handler);
-  add_displacement(data_out, d.ghosted_solution);
-  const unsigned int rank = dealii::Utilities::MPI::this_mpi_process(d.comm);
-  dealii::Vector<double> failed(d.triangulation.n_active_cells()), syy(failed.size()),
-      owner(failed.size());
-  for (std::size_t i = 0; i < d.cells.size(); ++i) {
-    syy[d.cell_active[i]] = d.cell_stress[i][1];
-    owner[d.cell_active[i]] = rank;
-  }
-  data_out.add_data_vector(failed, "failed", dealii::DataOut<2>::type_cell_data);
-  data_out.add_data_vector(syy, "stress_yy", dealii::DataOut<2>::type_cell_data);
-  data_out.add_data_vector(owner, "rank", dealii::DataOut<2>::type_cell_data);
-  data_out.build_patches(mapping);
-  // Written beside the target and renamed when complete (as io::AtomicFile).
-  long pid = ::getpid();
-  MPI_Bcast(&pid, 1, MPI_LONG, 0, d.comm);
-  const std::string path = out_dir + "/mesh.vtu";
-  const std::string tmp = std::string(path).append(".tmp.").append(std::to_string(pid));
-  data_out.write_vtu_in_parallel(tmp, d.comm);
-  if (rank == 0) std::filesystem::rename(tmp, path);
 }
 
 } // namespace psm::fem

@@ -1,12 +1,12 @@
 // The results: the force-displacement curve and its peak, nodal displacements, and the files
-// (params.yaml, summary.json, field.csv, mesh.vtu through DataOut, curve.csv).
+// (params.yaml, summary.json, field.csv, triangles.csv, mesh.vtu, curve.csv).
+#include "common/case/results_vtu.h"
 #include "common/io/atomic_file.h"
 #include "reference_fem/src/fem_mpi.h"
 #include "reference_fem/src/fem_problem_impl.h"
 
 #include <algorithm>
 #include <cmath>
-#include <deal.II/numerics/data_out.h>
 #include <filesystem>
 
 namespace psm::fem {
@@ -128,7 +128,6 @@ void FemProblem::Impl::output_results() {
   if (out_dir.empty()) return;
   std::filesystem::create_directories(out_dir);
   if (distributed) {
-    if (spec.outputs.fields) mpi::collectively([&] { write_vtu_distributed(); });
     mpi::collectively([&] {
       if (mpi::rank() == 0) write_files();
     });
@@ -141,9 +140,10 @@ void FemProblem::Impl::write_files() {
   io::write_file_atomic(out_dir + "/params.yaml", spec.effective_yaml);
   if (spec.outputs.fields) {
     const std::vector<cases::StressState> ts = triangle_stresses();
-    cases::write_field_csv(out_dir + "/field.csv", mesh, u_node, cases::particle_average(mesh, ts));
+    const std::vector<cases::StressState> ps = cases::particle_average(mesh, ts);
+    cases::write_field_csv(out_dir + "/field.csv", mesh, u_node, ps);
     cases::write_triangles_csv(out_dir + "/triangles.csv", mesh, ts);
-    if (!distributed) write_vtu();
+    write_vtu(ts, ps);
   }
   if (!curve.empty())
     io::write_curve(out_dir + "/curve.csv", curve, cases::reaction_keys(reaction_groups));
@@ -151,47 +151,14 @@ void FemProblem::Impl::write_files() {
   io::write_file_atomic(out_dir + "/summary.json", summary.to_json());
 }
 
-void FemProblem::Impl::write_vtu() const {
-  dealii::DataOut<2> data_out;
-  data_out.attach_dof_handler(dof_handler);
-  add_displacement(data_out, solution);
-  const std::size_t n_cells = triangulation.n_active_cells(); // P2 fills no `cells`
-  dealii::Vector<double> state(n_cells), syy(n_cells);
-  for (std::size_t c = 0; c < n_cells; ++c) {
-    state[c] = c < cell_state.size() ? cell_state[c] : 0.0;
-    syy[c] = c < cell_stress.size() ? cell_stress[c][1] : 0.0;
-  }
-  data_out.add_data_vector(state, "failed", dealii::DataOut<2>::type_cell_data);
-  data_out.add_data_vector(syy, "stress_yy", dealii::DataOut<2>::type_cell_data);
-  // The stresses both solvers write (docs/results.md): per cell sxx ... s2, and for P1 their
-  // nodal means as point data particle_sxx ... particle_s2 (two components per dof vector).
-  const std::vector<cases::StressState> ts = triangle_stresses();
-  std::vector<dealii::Vector<double>> cell_fields;
-  for (const cases::Column& c : cases::stress_fields(ts, ""))
-    cell_fields.emplace_back(c.values.begin(), c.values.end());
-  const std::vector<std::string>& names = cases::stress_names();
-  for (std::size_t k = 0; k < cell_fields.size(); ++k)
-    data_out.add_data_vector(cell_fields[k], names[k], dealii::DataOut<2>::type_cell_data);
-  std::vector<dealii::Vector<double>> node_fields;
-  if (!fe_high) {
-    const std::vector<cases::Column> ps =
-        cases::stress_fields(cases::particle_average(mesh, ts), "particle_");
-    for (std::size_t k = 0; k + 1 < ps.size(); k += 2) {
-      dealii::Vector<double> v(dof_handler.n_dofs());
-      for (std::size_t i = 0; i < mesh.points.size(); ++i)
-        v[node_dof[2 * i]] = ps[k].values[i], v[node_dof[2 * i + 1]] = ps[k + 1].values[i];
-      node_fields.push_back(std::move(v));
-    }
-    const std::vector<dealii::DataComponentInterpretation::DataComponentInterpretation> scalar(
-        2, dealii::DataComponentInterpretation::component_is_scalar);
-    for (std::size_t k = 0; k < node_fields.size(); ++k)
-      data_out.add_data_vector(node_fields[k], {ps[2 * k].name, ps[2 * k + 1].name},
-                               dealii::DataOut<2>::type_dof_data, scalar);
-  }
-  data_out.build_patches(mapping);
-  io::AtomicFile vtu(out_dir + "/mesh.vtu");
-  data_out.write_vtu(vtu.stream());
-  vtu.commit();
+void FemProblem::Impl::write_vtu(const std::vector<cases::StressState>& triangle,
+                                  const std::vector<cases::StressState>& particle) const {
+  std::vector<double> failed(mesh.triangles.size(), 0.0); // cell k is triangle k
+  for (std::size_t c = 0; c < failed.size() && c < cell_state.size(); ++c) failed[c] = cell_state[c];
+  std::vector<mesh::Field> cell_fields = {{"failed", 1, std::move(failed)}};
+  if (!cell_rank.empty()) cell_fields.push_back({"rank", 1, cell_rank});
+  cases::write_results_vtu(out_dir + "/mesh.vtu", mesh, {{"displacement", 2, u_node}},
+                           std::move(cell_fields), triangle, particle);
 }
 
 } // namespace psm::fem

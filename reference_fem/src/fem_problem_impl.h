@@ -18,7 +18,6 @@
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/vector.h>
-#include <deal.II/numerics/data_component_interpretation.h>
 #include <map>
 
 namespace dealii {
@@ -97,6 +96,8 @@ struct FemProblem::Impl {
   std::vector<CurvePoint> curve;
   std::vector<double> cell_state; ///< per cell: 0 elastic, 1 plastic / cracked (VTU)
   std::vector<Vec4> cell_stress;  ///< per cell [Pa]
+  /// A distributed run, on rank 0: the rank that owned each triangle (mesh.vtu's `rank`).
+  std::vector<double> cell_rank;
   /// Internal forces at the solution in node order (2 per node): elastic runs (rank 0 of a
   /// distributed one) and, from cell_stress, serial P1 failure runs; empty otherwise.
   std::vector<double> f_int_node;
@@ -129,10 +130,9 @@ struct FemProblem::Impl {
   void run_mohr_coulomb();
   void run_rankine_sla();
 
-  // distributed (fem_distributed.cpp): set-up, the elastic run, and the VTU through MPI I/O
+  // distributed (fem_distributed.cpp): set-up and the elastic run (rank 0 gathers the field)
   void setup_distributed();
   void run_elastic_distributed();
-  void write_vtu_distributed();
 
   // helpers
   Vec4 cell_strain(const CellData& c, const dealii::Vector<double>& u) const;
@@ -164,8 +164,11 @@ struct FemProblem::Impl {
   /// After the elastic solve, from u_node and the internal forces in node order (2 per node):
   /// the residual, the curve point, the peak and the apparent moduli.
   void finish_elastic(const std::vector<double>& f_int);
-  void write_vtu() const;
-  void write_files(); ///< params.yaml, field.csv, mesh.vtu (serial), curve.csv, summary
+  /// mesh.vtu through cases::write_results_vtu, the particle-spring solver's fields and names:
+  /// the nodal displacements, `failed` (cell_state), `rank` (distributed), the stresses.
+  void write_vtu(const std::vector<cases::StressState>& triangle,
+                 const std::vector<cases::StressState>& particle) const;
+  void write_files(); ///< params.yaml, field.csv, triangles.csv, mesh.vtu, curve.csv, summary
 };
 
 /// The strain operator and weight of a cell from its FEValues (P1: one quadrature point).
@@ -189,14 +192,6 @@ template <class VectorType>
 void add_element_forces(const CellData& c, const Vec4& s, VectorType& f) {
   for (int i = 0; i < 6; ++i) // Eq. f_int = B^T sigma A t
     f(c.dofs[i]) += (c.b[0][i] * s[0] + c.b[1][i] * s[1] + c.b[2][i] * s[3]) * c.weight;
-}
-/// The displacement field (a dof vector: serial or ghosted Trilinos) into a DataOut<2>.
-template <class DataOutType, class VectorType>
-void add_displacement(DataOutType& out, const VectorType& u) {
-  const std::vector<std::string> names(2, "displacement");
-  const std::vector<dealii::DataComponentInterpretation::DataComponentInterpretation> kind(
-      2, dealii::DataComponentInterpretation::component_is_part_of_vector);
-  out.add_data_vector(u, names, DataOutType::type_dof_data, kind);
 }
 /// Trilinos ML smoothed aggregation for elasticity, the rigid translations as constant modes.
 void initialize_amg(dealii::TrilinosWrappers::PreconditionAMG& amg,

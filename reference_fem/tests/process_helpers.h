@@ -63,4 +63,25 @@ inline int count_of(const std::string& text, const std::string& what) {
   return n;
 }
 
+/// The values of the DataArray `name` of an ASCII VTU file (mesh::write_vtu's layout: the
+/// values follow the opening tag's line), in file order; empty where there is none.
+inline std::vector<double> vtu_array(const std::string& vtu, const std::string& name) {
+  std::vector<double> values;
+  const std::size_t at = vtu.find("Name=\"" + name + "\"");
+  if (at == std::string::npos) return values;
+  const std::size_t begin = vtu.find('\n', at), end = vtu.find("</DataArray>", at);
+  std::istringstream in(vtu.substr(begin, end - begin));
+  for (double v; in >> v;) values.push_back(v);
+  return values;
+}
+
+/// The names of the DataArrays of `section` (PointData or CellData) of an ASCII VTU file.
+inline std::vector<std::string> vtu_names(const std::string& vtu, const std::string& section) {
+  std::vector<std::string> names;
+  const std::size_t begin = vtu.find("<" + section + ">"), end = vtu.find("</" + section + ">");
+  for (std::size_t at = vtu.find("Name=\"", begin); at < end; at = vtu.find("Name=\"", at + 1))
+    names.push_back(vtu.substr(at + 6, vtu.find('"', at + 6) - at - 6));
+  return names;
+}
+
 } // namespace psm::fem::testing

@@ -14,6 +14,8 @@ namespace {
 namespace fs = std::filesystem;
 using psm::fem::testing::read_text;
 using psm::fem::testing::summary_number;
+using psm::fem::testing::vtu_array;
+using psm::fem::testing::vtu_names;
 
 const char* kSolvers[2] = {PSM_BINARY, PSM_FEM_BINARY};
 
@@ -38,8 +40,9 @@ std::string header(const fs::path& csv) {
 // Requirement: a plate under a uniform traction sigma has, in both solvers, sxx = sigma in every
 // triangle and at every particle (to 1e-12), syy = sxy = 0, szz = nu (sxx + syy) (plane strain),
 // s1 = sigma; the reaction of the held side is -sigma H t and the reactions sum to minus the
-// applied load; a static run with outputs.curve writes its one-point curve; field.csv and
-// triangles.csv have the same columns in both solvers.
+// applied load; a static run with outputs.curve writes its one-point curve; field.csv,
+// triangles.csv and mesh.vtu have the same columns (fields) in both solvers, the FEM's mesh.vtu
+// with its `failed` cell field in addition.
 TEST(BothSolvers, StressesReactionsAndCurveOfAStaticPlate) {
   const fs::path dir = scene_dir("plate");
   const double sigma = 2e6, h = 0.01, nu = 0.23;
@@ -67,6 +70,19 @@ TEST(BothSolvers, StressesReactionsAndCurveOfAStaticPlate) {
     }
     headers[k][0] = header(out / "field.csv");
     headers[k][1] = header(out / "triangles.csv");
+    const std::string vtu = read_text((out / "mesh.vtu").string());
+    const std::vector<std::string> point = vtu_names(vtu, "PointData");
+    EXPECT_EQ(point, (std::vector<std::string>{"displacement", "node_tag", "particle_sxx",
+                                               "particle_syy", "particle_sxy", "particle_szz",
+                                               "particle_s1", "particle_s2"}))
+        << out;
+    std::vector<std::string> cell{"region", "sxx", "syy", "sxy", "szz", "s1", "s2"};
+    if (k == 1) cell.insert(cell.begin() + 1, "failed");
+    EXPECT_EQ(vtu_names(vtu, "CellData"), cell) << out;
+    const std::vector<double> cell_sxx = vtu_array(vtu, "sxx");
+    EXPECT_EQ(cell_sxx.size(), psm::io::read_table((out / "triangles.csv").string()).rows.size());
+    for (double v : cell_sxx) EXPECT_NEAR(v, sigma, 1e-12 * sigma) << out;
+    for (double v : vtu_array(vtu, "particle_sxx")) EXPECT_NEAR(v, sigma, 1e-12 * sigma) << out;
     const std::string json = read_text((out / "summary.json").string());
     const double rx = summary_number(json, "reaction_left_x"),
                  ry = summary_number(json, "reaction_bottom-left_y");
@@ -84,14 +100,15 @@ TEST(BothSolvers, StressesReactionsAndCurveOfAStaticPlate) {
   EXPECT_EQ(headers[0][0], "particle,x,y,ux,uy,node_tag,sxx,syy,sxy,szz,s1,s2");
 }
 
-// Requirement: field.csv carries the Gmsh file's node tags (both solvers renumber); a Gmsh run
-// reports no spacing; plane stress gives szz = 0.
+// Requirement: field.csv and mesh.vtu carry the Gmsh file's node tags (both solvers renumber),
+// mesh.vtu's exactly (a tag of eight digits, written at full precision); a Gmsh run reports no
+// spacing; plane stress gives szz = 0.
 TEST(BothSolvers, FieldCarriesGmshNodeTags) {
   const fs::path dir = scene_dir("tags");
   std::ofstream(dir / "square.msh")
       << "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n4\n"
-         "40 0 0 0\n17 1 0 0\n23 1 1 0\n5 0 1 0\n$EndNodes\n$Elements\n2\n"
-         "1 2 0 40 17 23\n2 2 0 40 23 5\n$EndElements\n";
+         "40 0 0 0\n17 1 0 0\n12345678 1 1 0\n5 0 1 0\n$EndNodes\n$Elements\n2\n"
+         "1 2 0 40 17 12345678\n2 2 0 40 12345678 5\n$EndElements\n";
   std::ofstream(dir / "square.yaml")
       << "case: square\ngeometry: {type: gmsh, mesh_file: square.msh}\n"
          "material: {plane_state: plane-stress}\n"
@@ -103,10 +120,15 @@ TEST(BothSolvers, FieldCarriesGmshNodeTags) {
               0);
     const psm::io::Table t = psm::io::read_table((out / "field.csv").string());
     ASSERT_EQ(t.rows.size(), 4u);
-    for (const auto& r : t.rows) {
+    const std::vector<double> vtu_tags =
+        vtu_array(read_text((out / "mesh.vtu").string()), "node_tag");
+    ASSERT_EQ(vtu_tags.size(), 4u) << out;
+    for (std::size_t i = 0; i < t.rows.size(); ++i) {
+      const std::vector<double>& r = t.rows[i];
       const double x = r[t.column("x")], y = r[t.column("y")];
-      const double tag = x == 0 ? (y == 0 ? 40 : 5) : (y == 0 ? 17 : 23);
+      const double tag = x == 0 ? (y == 0 ? 40 : 5) : (y == 0 ? 17 : 12345678);
       EXPECT_EQ(r[t.column("node_tag")], tag) << out << " at " << x << ", " << y;
+      EXPECT_EQ(vtu_tags[i], tag) << out << " at " << x << ", " << y; // particle order
       EXPECT_EQ(r[t.column("szz")], 0.0);
       EXPECT_NEAR(r[t.column("sxx")], 1e6, 1e-6);
     }

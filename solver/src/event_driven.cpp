@@ -389,6 +389,10 @@ EventDrivenResult EventDriver::run() {
   EventDrivenResult r;
   const std::vector<double> no_reactions(opt_.reaction_dofs.size(), 0.0);
   r.curve.push_back({0, 0.0, 0.0, 0.0, 0, no_reactions});
+  io::FirstPeak first_peak; // the first peak: the largest force up to the first drop
+  first_peak.add(r.curve.front());
+  double largest_force = 0.0; // stop_after_drop: below that fraction of the largest force
+  long largest_event = 0;
   std::vector<double> r_ref; // the reference state's reactions, scaled like its force
   const auto point = [&](long step, double lambda, double d, double f) {
     CurvePoint p{step, lambda * opt_.duration, lambda * d, lambda * f,
@@ -436,15 +440,16 @@ EventDrivenResult EventDriver::run() {
     r.curve.push_back(p);
     r.events.push_back(
         {event, p.time, lam, p.displacement, p.force, static_cast<int>(e), factors[e].mode});
-    if (p.force > r.peak_force) {
+    if (first_peak.add(p) && first_peak.peak().step == event) { // the curve's peak (io::curve_stats)
       r.peak_force = p.force, r.peak_displacement = p.displacement, r.peak_event = event;
       r.time_to_peak_seconds = seconds_since(t0);
     }
+    if (p.force > largest_force) largest_force = p.force, largest_event = event;
     r.u = u_;
     for (double& v : r.u)
       v *= lam;
-    if (opt_.stop_after_drop > 0.0 && event > r.peak_event &&
-        p.force < opt_.stop_after_drop * r.peak_force) {
+    if (opt_.stop_after_drop > 0.0 && event > largest_event &&
+        p.force < opt_.stop_after_drop * largest_force) { // as the explicit driver's rule
       r.stop_reason = "drop";
       break;
     }

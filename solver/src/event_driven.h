@@ -44,8 +44,10 @@ struct EventDrivenResult {
   std::vector<double> u;          ///< at the last event's load factor (before its break)
   std::vector<CurvePoint> curve;  ///< the origin, one point per event, the end of loading
   std::vector<BreakEvent> events; ///< one per event: the break, its load factor and point
+  /// The first peak (io::FirstPeak: the largest force up to the first drop), its event 1-based;
+  /// 0 before any event.
   double peak_force = 0.0, peak_displacement = 0.0;
-  long peak_event = 0;     ///< 1-based; 0 before any event
+  long peak_event = 0;
   std::string stop_reason; ///< drop | end-of-loading | no-more-events | max-events | collapse
   long n_factorizations = 0, n_rank_one = 0;
   long n_refactor_fallbacks = 0; ///< downdates that failed and were replaced by a factorization

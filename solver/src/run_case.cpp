@@ -9,6 +9,7 @@
 
 #include "common/case/exact.h"
 #include "common/case/results.h"
+#include "common/case/results_vtu.h"
 #include "common/io/atomic_file.h"
 #include "common/io/build_info.h"
 #include "common/mesh/io.h"
@@ -215,16 +216,8 @@ void CaseRun::write_vtu_with_stresses(std::vector<mesh::Field> point_fields,
                                       std::vector<mesh::Field> cell_fields,
                                       const std::vector<cases::StressState>& triangle,
                                       const std::vector<cases::StressState>& particle) const {
-  std::vector<double> tag(mesh_.points.size());
-  for (size_t i = 0; i < tag.size(); ++i)
-    tag[i] = i < mesh_.node_tag.size() ? static_cast<double>(mesh_.node_tag[i])
-                                       : static_cast<double>(i);
-  point_fields.push_back({"node_tag", 1, tag});
-  for (cases::Column& c : cases::stress_fields(particle, "particle_"))
-    point_fields.push_back({c.name, 1, std::move(c.values)});
-  for (cases::Column& c : cases::stress_fields(triangle, ""))
-    cell_fields.push_back({c.name, 1, std::move(c.values)});
-  mesh::write_vtu(out_dir_ + "/mesh.vtu", mesh_, point_fields, cell_fields);
+  cases::write_results_vtu(out_dir_ + "/mesh.vtu", mesh_, std::move(point_fields),
+                           std::move(cell_fields), triangle, particle);
 }
 
 void CaseRun::set_results_summary() {

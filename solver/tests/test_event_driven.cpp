@@ -1,6 +1,7 @@
 // The event-driven driver (solver/src/event_driven.h): first events in closed form on tiny
 // systems, rank-updated factorizations against fresh ones, the criteria's load factors against
 // the criteria, the total form of Eq. 33, determinism, and the keys that select it.
+#include "common/io/curve.h"
 #include "common/mesh/distributions.h"
 #include "solver/src/event_driven.h"
 #include "solver/src/run_case.h"
@@ -290,6 +291,24 @@ TEST(EventDriven, DeterministicAndUpdatesEqualRefactorizations) {
     EXPECT_NEAR(a.events[i].load_factor, c.events[i].load_factor, 1e-10 * a.events[i].load_factor);
   }
   EXPECT_GT(c.n_factorizations, static_cast<long>(a.events.size()) - 1);
+}
+
+// Requirement: the event-driven run's peak (peak_event, time_to_peak_seconds) shall be the
+// curve's first peak (io::FirstPeak, the largest force up to the first drop), the peak every
+// solver's summary reports (peak_step, peak_force), also in a run that goes on after the drop to
+// the end of the loading (regression: the driver took the largest force of the whole run).
+TEST(EventDriven, ThePeakEventIsTheCurvesFirstPeak) {
+  CaseRun r(dogbone({{"loading.stop_after_drop", "0"}}), "");
+  r.run();
+  const EventDrivenResult& ev = r.event_driven();
+  ASSERT_EQ(ev.stop_reason, "end-of-loading");
+  const io::CurveStats stats = io::curve_stats(ev.curve);
+  ASSERT_GT(ev.curve.back().step, ev.peak_event + 5); // events after the peak
+  EXPECT_LT(ev.curve.back().force, 0.75 * stats.peak_force); // and a drop among them
+  EXPECT_EQ(ev.peak_event, ev.curve[stats.peak_index].step);
+  EXPECT_EQ(ev.peak_force, stats.peak_force);
+  EXPECT_EQ(r.summary().number("peak_event"), r.summary().number("peak_step"));
+  EXPECT_EQ(r.summary().number("peak_force"), ev.peak_force);
 }
 
 cases::CaseSpec ucs(const std::vector<cases::Override>& extra) {
