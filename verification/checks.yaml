@@ -536,6 +536,15 @@ checks:
     source: "paper Eq. 35; under uniform stress every pair reaches Eq. 31 at once, and psi acts only after the first break (measured 10.392 MPa at the first event for all three); the paper's psi trend (its Fig. 19) is a loading-rate effect (docs/failure.md)"
 
   # ---- scenes a user writes: general domains, pressures, point forces, probes ----------
+  - id: brazilian-disc.splitting-load
+    requirement: the disc between frictionless rigid platens shall split at Hondros' load for a pressure on arcs of +-5 deg, P = sigma_t pi D t alpha / (2 (sin 2 alpha - alpha)) = 238.03 kN, within 5 % on the five distributions (event-driven, h = 2 mm)
+    label: quick
+    case: brazilian-disc
+    for_each: {particles.distribution: [mesh, hex, packed, jitter, grid]}
+    quantity: peak_force
+    expect: {near: 238030, rel_tol: 0.05}
+    source: "cases/brazilian-disc.yaml; measured 242.8 (mesh), 244.4 (hex), 247.5 (packed), 244.5 (jitter), 247.9 kN (grid) at h = 2 mm, 241.8 to 245.5 kN at 1.5 mm: the rigid platen loads the arc's ends more than a uniform pressure, and the criterion reads a patch-averaged particle stress"
+
   - id: lame-ring.inner-radial
     requirement: on the quarter ring under internal pressure the mean radial displacement of the bore shall be Lame's u_r(a) within 1 % on three distributions
     label: quick

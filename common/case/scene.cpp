@@ -384,7 +384,22 @@ CurveSide curve_side(const CaseSpec& spec, const mesh::Mesh& mesh) {
   Selector sel;
   sel.where = spec.outputs.curve;
   c.nodes = select_nodes(mesh, sel, spec.file, "outputs.curve");
-  c.component = (sel.where == "top" || sel.where == "bottom") ? 1 : 0;
+  if (sel.where == "top" || sel.where == "bottom" || sel.where == "left" || sel.where == "right") {
+    c.component = (sel.where == "top" || sel.where == "bottom") ? 1 : 0;
+  } else { // a named curve or group: the one component its conditions prescribe
+    bool x = false, y = false;
+    for (const BoundaryCondition& bc : spec.boundary_conditions)
+      if (bc.on.where == sel.where)
+        x = x || bc.has_ux || bc.has_vx, y = y || bc.has_uy || bc.has_vy;
+    if (x == y)
+      throw CaseError(spec.file, "outputs.curve", sel.where,
+                      std::string("the curve of a named curve is measured in the component its "
+                                  "boundary conditions prescribe, and they prescribe ") +
+                          (x ? "both ux and uy" : "neither") +
+                          " there; valid: a name whose conditions prescribe one component "
+                          "(ux/vx or uy/vy), or bottom, top, left, right");
+    c.component = y ? 1 : 0;
+  }
   double lo = INFINITY, hi = -INFINITY;
   for (int p : c.nodes) {
     const double x = c.component == 1 ? mesh.points[p].x : mesh.points[p].y;

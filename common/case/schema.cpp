@@ -53,6 +53,20 @@ Key string_key(std::string name, std::string def, std::string help) {
   return k;
 }
 
+namespace {
+/// outputs.curve: a bounding-box side or a name of the geometry (checked when the case is loaded,
+/// as a selector).
+Key curve_key(std::string def) {
+  Key k = string_key("curve", std::move(def),
+                     "the particles whose summed reaction force against their mean displacement "
+                     "is curve.csv (a static run: one point; docs/results.md): bottom/top in y, "
+                     "left/right in x, a named curve or group in the one component its boundary "
+                     "conditions prescribe");
+  k.range_note = "none, bottom, top, left, right, or a curve, loop or Gmsh line group name";
+  return k;
+}
+} // namespace
+
 Key enum_key(std::string name, std::string def, std::vector<std::string> names, std::string help,
              Names from) {
   Key k = make_key(std::move(name), Type::enumeration, std::move(help));
@@ -343,10 +357,7 @@ Key build_root() {
                          bool_key("cst_comparison", o.cst_comparison,
                                   "u_x against the CST FEM on the same mesh (elastic-block)"),
                          bool_key("fields", o.fields, "VTU + CSV of the displacement field"),
-                         enum_key("curve", o.curve, {"none", "bottom", "top", "left", "right"},
-                                  "reaction force on that side against its displacement (y for "
-                                  "bottom/top, x for left/right), as curve.csv (a static run: "
-                                  "one point; docs/results.md)"),
+                         curve_key(o.curve),
                          int_key("curve_points", o.curve_points,
                                  "samples of the curve over the loading", at_least(2)),
                          probes_key()});

@@ -2,12 +2,14 @@
 // systems, rank-updated factorizations against fresh ones, the criteria's load factors against
 // the criteria, the total form of Eq. 33, determinism, and the keys that select it.
 #include "common/io/curve.h"
+#include "common/tests/temp_dir.h"
 #include "common/mesh/distributions.h"
 #include "solver/src/event_driven.h"
 #include "solver/src/run_case.h"
 #include "solver/src/updatable_cholesky.h"
 
 #include <cmath>
+#include <fstream>
 #include <gtest/gtest.h>
 #include <numbers>
 #include <omp.h>
@@ -309,6 +311,72 @@ TEST(EventDriven, ThePeakEventIsTheCurvesFirstPeak) {
   EXPECT_EQ(ev.peak_force, stats.peak_force);
   EXPECT_EQ(r.summary().number("peak_event"), r.summary().number("peak_step"));
   EXPECT_EQ(r.summary().number("peak_force"), ev.peak_force);
+}
+
+// Requirement: a disc between frictionless rigid platens (cases/brazilian-disc.yaml: named arcs,
+// free along them) shall break first at its centre, split along the loaded diameter (the broken
+// springs within R/8 of it, R = 25 mm) and leave the halves free to move apart along the platens:
+// the run ends in a collapse (the half without the horizontal support is a mechanism). The curve
+// on the named arc is its reaction in y, the component its condition prescribes: force =
+// -reaction_top-platen_y at every point (pushed down), the summary's peak its largest.
+TEST(EventDriven, BrazilianDiscSplitsAlongTheLoadedDiameter) {
+  const psm::testing::TempDir dir("brazilian");
+  const std::string out = (dir.path / "run").string();
+  CaseRun r(cases::load_case(std::string(PSM_CASES_DIR) + "/brazilian-disc.yaml", {},
+                             solver_registries()),
+            out);
+  r.run();
+  EXPECT_EQ(r.event_driven().stop_reason, "collapse");
+  std::vector<std::array<double, 2>> at; // broken_springs.csv: ..., x, y (the edge's midpoint)
+  std::ifstream csv(out + "/broken_springs.csv");
+  std::string line;
+  std::getline(csv, line);
+  ASSERT_EQ(line.substr(line.size() - 4), ",x,y");
+  while (std::getline(csv, line)) {
+    const std::size_t y = line.rfind(','), x = line.rfind(',', y - 1);
+    at.push_back({std::stod(line.substr(x + 1, y - x - 1)), std::stod(line.substr(y + 1))});
+  }
+  ASSERT_GT(at.size(), 20u);
+  const double r_disc = 0.025, h = 0.002;
+  EXPECT_LT(std::hypot(at.front()[0], at.front()[1]), h) << "the first break at the centre";
+  std::vector<double> offset;
+  for (const std::array<double, 2>& p : at) offset.push_back(std::abs(p[0]));
+  std::nth_element(offset.begin(), offset.begin() + offset.size() / 2, offset.end());
+  EXPECT_LT(offset[offset.size() / 2], r_disc / 8) << "the median distance from the diameter";
+  const io::Table curve = io::read_table(out + "/curve.csv");
+  double largest = 0.0;
+  for (const std::vector<double>& row : curve.rows) {
+    EXPECT_NEAR(row[curve.column("force")], -row[curve.column("reaction_top-platen_y")],
+                1e-9 * 238e3);
+    largest = std::max(largest, row[curve.column("force")]);
+  }
+  EXPECT_EQ(r.summary().number("peak_force"), largest);
+}
+
+// Requirement: a curve on a named curve whose conditions prescribe both components, or none,
+// shall be refused naming outputs.curve, the name and what is valid; so shall a name the
+// geometry does not have, with the names it has.
+TEST(EventDriven, ACurveOnANamedCurveNeedsOneComponent) {
+  const std::string file = std::string(PSM_CASES_DIR) + "/brazilian-disc.yaml";
+  const auto error = [&](const std::vector<cases::Override>& o) -> std::string {
+    try {
+      CaseRun r(cases::load_case(file, o, solver_registries()), "");
+      r.run();
+    } catch (const cases::CaseError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string both = error({{"boundary_conditions.0.ux", "0"}});
+  EXPECT_NE(both.find("outputs.curve"), std::string::npos) << both;
+  EXPECT_NE(both.find("both ux and uy"), std::string::npos) << both;
+  const std::string none = error({{"outputs.curve", "left-arc"}});
+  EXPECT_NE(none.find("prescribe neither"), std::string::npos) << none;
+  const std::string unknown = error({{"outputs.curve", "top-platn"}});
+  EXPECT_NE(unknown.find("unknown name"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("top-platen"), std::string::npos) << unknown;
+  const std::string corner = error({{"outputs.curve", "top-left"}});
+  EXPECT_NE(corner.find("not on one particle"), std::string::npos) << corner;
 }
 
 cases::CaseSpec ucs(const std::vector<cases::Override>& extra) {
