@@ -1,4 +1,11 @@
 cmake_minimum_required(VERSION 3.20)
+# A build folder configured before BUILD_TESTING meant anything here holds CGAL's OFF for it:
+# turned on once (docs/architecture.md), so that its tests do not vanish. A new folder keeps
+# whatever -DBUILD_TESTING says.
+if(DEFINED CACHE{psmbench_BINARY_DIR} AND NOT DEFINED CACHE{PSM_BUILD_TESTING_MIGRATED})
+  set(BUILD_TESTING ON CACHE BOOL "Build the testing tree." FORCE)
+endif()
+set(PSM_BUILD_TESTING_MIGRATED ON CACHE INTERNAL "BUILD_TESTING is the project's option")
 project(psmbench VERSION 0.1.0 LANGUAGES CXX)
 
 # psmbench: a verification-first benchmark suite for the particle-spring method of
@@ -40,14 +47,19 @@ if(PSM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The tests (and GoogleTest) only with BUILD_TESTING (CTest's option, on by default): each
+# directory declares its libraries and programs first and returns before its tests without it.
+# Before find_package(CGAL), whose CGAL_add_test.cmake declares the same option with OFF.
+include(CTest)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
-find_package(GTest REQUIRED)
-
-enable_testing()
-include(GoogleTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+include(GNUInstallDirs)
 
 add_subdirectory(common)
 add_subdirectory(solver)
@@ -64,4 +76,25 @@ if(PSM_BUILD_FEM)
   endif()
   add_subdirectory(reference_fem)
   add_dependencies(psm_verify psm_fem_app)  # the checks run it
+endif()
+
+# `cmake --install build --prefix P`: the three solver programs in P/bin, the case catalogue and
+# the docs in P/share/psmbench. psm_verify is not installed: it is the harness of a checkout (its
+# registry runs the build tree's solvers, its checks and baselines are the source tree's).
+install(TARGETS psm psm_lammps RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(PSM_BUILD_FEM)
+  install(TARGETS psm_fem_app RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+install(DIRECTORY cases docs DESTINATION ${CMAKE_INSTALL_DATADIR}/psmbench)
+if(BUILD_TESTING)
+  # The installed programs run an installed case (a prefix in the build tree).
+  add_test(NAME install.runs
+           COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DPREFIX=${CMAKE_BINARY_DIR}/install-test
+                   -DFEM=${PSM_BUILD_FEM} -P ${PROJECT_SOURCE_DIR}/cmake/install_test.cmake)
+  set_tests_properties(install.runs PROPERTIES LABELS "unit")
+  # The dependency direction of docs/architecture.md: every include of the tree, and the check
+  # itself failing on a tree that breaks it.
+  add_test(NAME layering.includes COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_layering.sh)
+  add_test(NAME layering.catches COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_layering_test.sh)
+  set_tests_properties(layering.includes layering.catches PROPERTIES LABELS "unit")
 endif()

@@ -43,6 +43,10 @@ add_library(psm_case case/case_spec.cpp case/cli.cpp case/schema.cpp case/schema
 target_include_directories(psm_case PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(psm_case PUBLIC psm_mesh psm_expr psm_norms PRIVATE yaml-cpp Eigen3::Eigen)
 
+if(NOT BUILD_TESTING)
+  return()
+endif()
+
 add_executable(psm_mesh_tests tests/test_geometry.cpp tests/test_distributions.cpp tests/test_domains.cpp
                               tests/test_mesh_io.cpp)
 target_link_libraries(psm_mesh_tests PRIVATE psm_mesh GTest::gtest_main)

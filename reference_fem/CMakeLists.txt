@@ -27,6 +27,10 @@ add_executable(psm_fem_app app/psm_fem.cpp)
 set_target_properties(psm_fem_app PROPERTIES OUTPUT_NAME psm_fem)
 target_link_libraries(psm_fem_app PRIVATE psm_fem psm_dealii)
 
+if(NOT BUILD_TESTING)
+  return()
+endif()
+
 add_executable(psm_fem_material_tests tests/test_mohr_coulomb.cpp)
 target_link_libraries(psm_fem_material_tests PRIVATE psm_fem_material GTest::gtest_main)
 gtest_discover_tests(psm_fem_material_tests PROPERTIES LABELS "unit")

@@ -6,6 +6,8 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build=${PSM_BUILD_DIR:-$root/build}
 # Paths relative to the checkout in the compiler cache: a fresh clone elsewhere hits the cache.
 export CCACHE_BASEDIR="$root"
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release "$@" > "$build.configure.log" 2>&1 ||
+# BUILD_TESTING on unless an argument says otherwise (a build folder configured before the option
+# existed may hold CGAL's OFF in its cache).
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=ON "$@" > "$build.configure.log" 2>&1 ||
   { cat "$build.configure.log"; exit 1; }
 cmake --build "$build" -j"$(nproc)"

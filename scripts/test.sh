@@ -6,4 +6,4 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 bash scripts/setup.sh
 bash scripts/build.sh "$@"
-ctest --test-dir "${PSM_BUILD_DIR:-$root/build}" --output-on-failure -j"$(nproc)" -LE full
+ctest --test-dir "${PSM_BUILD_DIR:-$root/build}" --output-on-failure --no-tests=error -j"$(nproc)" -LE full

@@ -42,6 +42,16 @@ target_compile_options(psm_solver PRIVATE -fno-math-errno)
 add_executable(psm app/psm.cpp)
 target_link_libraries(psm PRIVATE psm_solver)
 
+if(PSM_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(psm_bench bench/bench_forces.cpp bench/bench_failure.cpp)
+  target_link_libraries(psm_bench PRIVATE psm_solver benchmark::benchmark)
+endif()
+
+if(NOT BUILD_TESTING)
+  return()
+endif()
+
 add_executable(psm_solver_tests
   tests/test_triangle.cpp
   tests/test_patch.cpp
@@ -65,9 +75,4 @@ target_compile_definitions(psm_cli_tests PRIVATE PSM_CASES_DIR="${PROJECT_SOURCE
                                                  PSM_BINARY="$<TARGET_FILE:psm>")
 gtest_discover_tests(psm_cli_tests PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 
-if(PSM_BUILD_BENCHMARKS)
-  find_package(benchmark REQUIRED)
-  add_executable(psm_bench bench/bench_forces.cpp bench/bench_failure.cpp)
-  target_link_libraries(psm_bench PRIVATE psm_solver benchmark::benchmark)
-endif()
 

@@ -22,6 +22,17 @@ if(PSM_MPIEXEC)
   target_compile_definitions(psm_verify PRIVATE PSM_MPIEXEC="${PSM_MPIEXEC}")
 endif()
 
+# The case loader's fuzz target (clang, libFuzzer): scripts/fuzz.sh builds and runs it.
+if(PSM_FUZZ)
+  add_executable(fuzz_case_loader fuzz/fuzz_case_loader.cpp)
+  target_link_libraries(fuzz_case_loader PRIVATE psm_case)
+  target_link_options(fuzz_case_loader PRIVATE -fsanitize=fuzzer)
+endif()
+
+if(NOT BUILD_TESTING)
+  return()
+endif()
+
 # One CTest test per declared check (labels: check + quick|full), regenerated when checks.yaml
 # changes. The README's test command runs the quick ones. All checks and baseline comparisons of
 # one CTest invocation share one run store (a run two of them need is done once); the fixture
@@ -64,9 +75,3 @@ endif()
 add_dependencies(psm_verify_tests psm_verify psm)
 gtest_discover_tests(psm_verify_tests PROPERTIES LABELS "unit")
 
-# The case loader's fuzz target (clang, libFuzzer): scripts/fuzz.sh builds and runs it.
-if(PSM_FUZZ)
-  add_executable(fuzz_case_loader fuzz/fuzz_case_loader.cpp)
-  target_link_libraries(fuzz_case_loader PRIVATE psm_case)
-  target_link_options(fuzz_case_loader PRIVATE -fsanitize=fuzzer)
-endif()

@@ -8,6 +8,10 @@ target_link_libraries(psm_lammps_lib PUBLIC psm_solver psm_case psm_mesh psm_io)
 add_executable(psm_lammps app/psm_lammps.cpp)
 target_link_libraries(psm_lammps PRIVATE psm_lammps_lib)
 
+if(NOT BUILD_TESTING)
+  return()
+endif()
+
 add_executable(psm_lammps_tests tests/test_network.cpp)
 target_link_libraries(psm_lammps_tests PRIVATE psm_lammps_lib GTest::gtest_main)
 target_compile_definitions(psm_lammps_tests PRIVATE PSM_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"

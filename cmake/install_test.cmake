@@ -1,0 +1,33 @@
+# install.runs (CTest): installs the build into PREFIX (cmake --install) and runs the installed
+# programs on an installed case: psm run (and psm_fem run) must exit 0 and write summary.json
+# with status ok. Arguments: -DBUILD=<build dir> -DPREFIX=<install prefix> -DFEM=<ON|OFF>.
+file(REMOVE_RECURSE ${PREFIX})
+execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD} --prefix ${PREFIX}
+                RESULT_VARIABLE rc OUTPUT_QUIET)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "cmake --install failed (${rc})")
+endif()
+set(case ${PREFIX}/share/psmbench/cases/five-distributions.yaml)
+if(NOT EXISTS ${case} OR NOT EXISTS ${PREFIX}/share/psmbench/docs/results.md)
+  message(FATAL_ERROR "the cases and docs were not installed in ${PREFIX}/share/psmbench")
+endif()
+set(programs psm)
+if(FEM)
+  list(APPEND programs psm_fem)
+endif()
+foreach(program ${programs})
+  set(out ${PREFIX}/runs/${program})
+  execute_process(COMMAND ${PREFIX}/bin/${program} run ${case} --set sweeps=[] --out ${out}
+                  RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "installed ${program} exited ${rc}: ${err}")
+  endif()
+  file(READ ${out}/summary.json summary)
+  if(NOT summary MATCHES "\"status\": *\"ok\"")
+    message(FATAL_ERROR "installed ${program}: ${out}/summary.json does not say ok")
+  endif()
+endforeach()
+if(NOT EXISTS ${PREFIX}/bin/psm_lammps)
+  message(FATAL_ERROR "psm_lammps was not installed")
+endif()
+file(REMOVE_RECURSE ${PREFIX})

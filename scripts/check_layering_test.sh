@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# layering.catches (CTest): check_layering.sh shall fail on a tree whose sources include against
+# the dependency direction, naming each file, line and include, and pass on the same tree fixed.
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+tree=$(mktemp -d)
+trap 'rm -rf "$tree"' EXIT
+mkdir -p "$tree"/common/mesh "$tree"/solver/src "$tree"/reference_fem/src "$tree"/verification/src
+printf '#include "common/io/curve.h"\n#include "solver/src/spring_model.h"\n' > "$tree"/common/mesh/a.cpp
+printf '#include <deal.II/grid/tria.h>\n' > "$tree"/solver/src/b.cpp
+printf '#include <deal.II/base/point.h>\n' > "$tree"/reference_fem/src/mohr_coulomb.cpp
+printf '#include "reference_fem/src/fem_problem.h"\n' > "$tree"/verification/src/c.cpp
+if out=$(bash "$here"/check_layering.sh "$tree"); then
+  echo "check_layering.sh passed a tree with four violations"; exit 1
+fi
+for expected in 'common/mesh/a.cpp:2: "solver/src/spring_model.h"' 'solver/src/b.cpp:1: <deal.II' \
+                'reference_fem/src/mohr_coulomb.cpp:1: <deal.II' 'verification/src/c.cpp:1:'; do
+  grep -qF "$expected" <<< "$out" || { echo "missing: $expected"; echo "$out"; exit 1; }
+done
+[[ $(wc -l <<< "$out") -eq 4 ]] || { echo "expected 4 violations:"; echo "$out"; exit 1; }
+rm "$tree"/common/mesh/a.cpp "$tree"/solver/src/b.cpp "$tree"/reference_fem/src/mohr_coulomb.cpp \
+   "$tree"/verification/src/c.cpp
+printf '#include "common/io/curve.h"\n' > "$tree"/common/mesh/a.cpp
+bash "$here"/check_layering.sh "$tree" || { echo "check_layering.sh failed a clean tree"; exit 1; }
+echo "ok"
