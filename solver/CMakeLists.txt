@@ -44,7 +44,7 @@ target_link_libraries(psm PRIVATE psm_solver)
 
 if(PSM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
-  add_executable(psm_bench bench/bench_forces.cpp bench/bench_failure.cpp)
+  add_executable(psm_bench bench/bench_forces.cpp bench/bench_failure.cpp bench/roofline.cpp)
   target_link_libraries(psm_bench PRIVATE psm_solver benchmark::benchmark)
 endif()
 

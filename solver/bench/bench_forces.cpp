@@ -3,8 +3,10 @@
 // 0.1 x 0.2 m rectangle at spacings giving about 1e4, 1e5 and 1e6 triangles.
 //   psm_bench --benchmark_filter=Step       (threads: the second argument)
 //   psm_bench --benchmark_filter=Static
+#include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <vector>
 #include <map>
 #include <memory>
 
@@ -13,6 +15,7 @@
 
 #include "common/mesh/distributions.h"
 #include "solver/bench/bench_common.h"
+#include "solver/bench/roofline.h"
 #include "solver/src/explicit_solver.h"
 #include "solver/src/static_solver.h"
 
@@ -58,14 +61,26 @@ void run_steps_on(benchmark::State& state, spring::ForceKernel kernel, const mes
   const std::vector<double> f_ext(model.n_dofs(), 1.0);
   const cases::Constraints c = bottom_fixed(m);
   spring::CentralDifference cd(model, c, f_ext, spring::Damping::local, 0.7, 1e-9, {}, {});
+  const auto t0 = std::chrono::steady_clock::now();
   for (auto _ : state) {
     const spring::CentralDifference::StepStats s = cd.step(false);
     benchmark::DoNotOptimize(s.unbalanced2);
   }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   state.counters["triangles"] = model.n_triangles();
   state.counters["gather"] = model.schedule() == spring::ForceSchedule::gather ? 1 : 0;
   state.counters["tri_updates_per_s"] = benchmark::Counter(
       static_cast<double>(model.n_triangles()), benchmark::Counter::kIsIterationInvariantRate);
+  if (kernel == spring::ForceKernel::cst) { // the fraction of the bandwidth roofline (roofline.h)
+    const double bytes = bench::compulsory_step_bytes(model.n_triangles(), m.n_points());
+    const double triad = bench::triad_bandwidth_cached(static_cast<int>(state.range(1)));
+    const double seconds_per_step =
+        state.iterations() > 0 ? seconds / static_cast<double>(state.iterations()) : 0.0;
+    state.counters["bytes_per_triangle"] = bytes / model.n_triangles();
+    state.counters["triad_GBps"] = triad * 1e-9;
+    state.counters["roofline_fraction"] =
+        seconds_per_step > 0.0 ? (bytes / seconds_per_step) / triad : 0.0;
+  }
 }
 
 // The exact calibration with the cst kernel, to run on state.range(1) threads.
@@ -188,5 +203,22 @@ void BM_Static(benchmark::State& state) {
 BENCHMARK(BM_Static)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
+
+// STREAM's triad on 3 x 2^24 doubles (384 MB) a pass, 1 and 2 threads: the bandwidth the
+// roofline_fraction of the cst steps is measured against.
+void BM_Triad(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  const long n = 1L << 24;
+  std::vector<double> a(n), b(n, 1.0), c(n, 2.0);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (long i = 0; i < n; ++i) a[i] = 0.0; // first touch on the threads that use it
+  for (auto _ : state) {
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (long i = 0; i < n; ++i) a[i] = b[i] + 3.0 * c[i]; // STREAM triad
+    benchmark::DoNotOptimize(a.data());
+  }
+  state.counters["bytes_per_s"] = benchmark::Counter(24.0 * n, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_Triad)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 BENCHMARK_MAIN();
