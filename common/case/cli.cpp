@@ -9,7 +9,7 @@
 
 namespace psm::cases {
 
-CommandLine parse_command_line(int argc, char** argv, bool accepts_threads) {
+CommandLine parse_command_line(int argc, char** argv, bool accepts_threads, bool accepts_verbose) {
   CommandLine a;
   if (argc < 2) throw std::invalid_argument("no command");
   a.command = argv[1];
@@ -23,6 +23,8 @@ CommandLine parse_command_line(int argc, char** argv, bool accepts_threads) {
       a.overrides.push_back(parse_override(value()));
     else if (arg == "--out")
       a.out = value();
+    else if (arg == "--verbose" && accepts_verbose)
+      a.verbose = true;
     else if (arg == "--threads" && accepts_threads) {
       const std::string v = value();
       try {

@@ -11,15 +11,18 @@
 
 namespace psm::cases {
 
-/// `PROGRAM COMMAND [CASE.yaml] [--set key=value]... [--out PATH] [--threads N]`. Throws
-/// std::invalid_argument (usage) for an unknown option, a missing value, a second positional
-/// argument, or --threads where `accepts_threads` is false or N is not a whole number >= 1.
+/// `PROGRAM COMMAND [CASE.yaml] [--set key=value]... [--out PATH] [--threads N] [--verbose]`.
+/// Throws std::invalid_argument (usage) for an unknown option, a missing value, a second
+/// positional argument, --threads where `accepts_threads` is false or N is not a whole number
+/// >= 1, or --verbose where `accepts_verbose` is false.
 struct CommandLine {
   std::string command, case_file, out; ///< case_file, out: "" when not given
   std::vector<Override> overrides;
-  int threads = 0; ///< 0: not given
+  int threads = 0;      ///< 0: not given
+  bool verbose = false; ///< the program's progress on stderr (psm_fem: its Newton iterations)
 };
-CommandLine parse_command_line(int argc, char** argv, bool accepts_threads);
+CommandLine parse_command_line(int argc, char** argv, bool accepts_threads,
+                               bool accepts_verbose = false);
 
 /// One run into the output folder `out` (io::RunFolder; "" : `run` gets "" and nothing is
 /// written): the folder is checked and locked before the run, put in place when `run` returns,

@@ -1,5 +1,5 @@
 // psm_fem: the deal.II FEM reference's command line.
-//   psm_fem run CASE.yaml [--set key=value]... [--out DIR]
+//   psm_fem run CASE.yaml [--set key=value]... [--out DIR] [--verbose]
 //   psm_fem sweep CASE.yaml [--set key=value]... [--out DIR]   (as psm sweep; one process)
 //   mpirun -np N psm_fem run CASE.yaml ...   (elasticity on N ranks)
 // Exit status (as psm): 0 success, 1 a run failed (Newton after all cutbacks, solver), 2 bad
@@ -23,16 +23,17 @@ using namespace psm;
 
 constexpr const char* kUsage =
     "usage:\n"
-    "  psm_fem run CASE.yaml [--set key=value]... [--out DIR]\n"
+    "  psm_fem run CASE.yaml [--set key=value]... [--out DIR] [--verbose]\n"
     "      one FEM run of the case as written (plus overrides); results in DIR\n"
-    "      (params.yaml, summary.json, field.csv, mesh.vtu, curve.csv)\n"
+    "      (params.yaml, summary.json, field.csv, mesh.vtu, curve.csv); --verbose prints\n"
+    "      every Newton iteration of an incremental (Mohr-Coulomb) run on stderr\n"
     "  mpirun -np N psm_fem run CASE.yaml ...\n"
     "      the same on N MPI ranks (elasticity; a failure model runs on one rank only)\n";
 
 using Args = cases::CommandLine;
 
 Args parse(int argc, char** argv) {
-  Args a = cases::parse_command_line(argc, argv, false);
+  Args a = cases::parse_command_line(argc, argv, false, true);
   if (a.command != "run" && a.command != "sweep")
     throw std::invalid_argument("unknown command '" + a.command + "'");
   if (a.command == "sweep" && fem::mpi::launched())
@@ -51,7 +52,11 @@ int sweep(const Args& a) {
     try {
       cases::run_into_folder(
           dir, spec.name,
-          [&](const std::string& d) { problem.emplace(spec, d, variant_id), problem->run(); },
+          [&](const std::string& d) {
+            problem.emplace(spec, d, variant_id);
+            problem->set_verbose(a.verbose);
+            problem->run();
+          },
           [&] { return problem ? problem->summary() : fem::Summary(); });
     } catch (...) {
       if (problem) partial = problem->summary();
@@ -71,6 +76,7 @@ int run(const Args& a) {
   std::optional<fem::FemProblem> problem;
   const auto one_run = [&](const std::string& dir) {
     problem.emplace(spec, dir);
+    problem->set_verbose(a.verbose);
     if (fem::mpi::launched()) problem->distribute();
     problem->run();
   };

@@ -135,9 +135,9 @@ void FemProblem::Impl::run_mohr_coulomb() {
         u = u_try;
         norm = best;
         const double scale = std::max(force_scale(lf), 1e-300);
-        if (std::getenv("PSM_FEM_DEBUG"))
-          std::fprintf(stderr, "t %.6g it %ld alpha %g |r| %.3e scale %.3e\n", t_new, it, alpha,
-                       norm, scale);
+        if (verbose)
+          std::fprintf(stderr, "psm_fem: newton t %.6g s iteration %ld step %g |r| %.3e scale %.3e\n",
+                       t_new, it, alpha, norm, scale);
         if (norm <= fs.newton_tolerance * scale) {
           converged = true;
           break;

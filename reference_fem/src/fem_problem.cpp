@@ -68,6 +68,10 @@ void FemProblem::distribute() {
   impl_->distributed = true;
 }
 
+void FemProblem::set_verbose(bool on) {
+  impl_->verbose = on;
+}
+
 void FemProblem::run() {
   Impl& p = *impl_;
   const FailureModel model = failure_model_of(p.spec);

@@ -50,6 +50,11 @@ public:
   /// the serial code on one. Call before run(), on every rank.
   void distribute();
 
+  /// Prints the progress of an incremental (Mohr-Coulomb) run to stderr: every Newton iteration
+  /// with its load time, line-search step, residual norm and the scale its tolerance is relative
+  /// to (psm_fem --verbose). Off by default.
+  void set_verbose(bool on);
+
   /// setup_system, then the analysis, then output_results. Throws cases::CaseError for bad input
   /// and std::runtime_error when the analysis fails (Newton after all cutbacks, ...); in a
   /// distributed run every rank throws the same (fem_mpi.h).

@@ -61,6 +61,7 @@ struct FemProblem::Impl {
   std::optional<Scene> given_scene;
   Summary summary;
   bool distributed = false; ///< on the ranks of MPI_COMM_WORLD (elasticity only)
+  bool verbose = false;     ///< Newton iterations on stderr (set_verbose)
   std::unique_ptr<Distributed, DistributedDeleter> dist;
 
   // setup_system

@@ -176,4 +176,36 @@ TEST(BothSolvers, ReactionsOfADisplacementControlledRun) {
   }
 }
 
+// Requirement: psm_fem --verbose shall print every Newton iteration of a Mohr-Coulomb run on
+// stderr (its residual against the tolerance's scale) and nothing without it; psm shall refuse
+// the option it does not have (exit 2, naming it). (Replaces a PSM_FEM_DEBUG variable read
+// inside the Newton loop.)
+TEST(PsmFemCli, VerbosePrintsTheNewtonIterations) {
+  const fs::path dir = scene_dir("verbose");
+  const std::string args = "run " + std::string(PSM_CASES_DIR) +
+                           "/ucs-compression.yaml --set sweeps=[] --set particles.spacing=0.01 "
+                           "--set loading.increments=4";
+  const auto stderr_of = [&](const std::string& binary, const std::string& extra,
+                             const std::string& name) {
+    const fs::path err = dir / (name + ".err");
+    const int status = psm::fem::testing::exit_status(binary + " " + args + " --out " +
+                                                      (dir / name).string() + extra + " > /dev/null 2> " +
+                                                      err.string());
+    return std::make_pair(status, read_text(err.string()));
+  };
+  const auto [quiet_status, quiet] = stderr_of(PSM_FEM_BINARY, "", "quiet");
+  const auto [verbose_status, verbose] = stderr_of(PSM_FEM_BINARY, " --verbose", "verbose");
+  ASSERT_EQ(quiet_status, 0) << quiet;
+  ASSERT_EQ(verbose_status, 0) << verbose;
+  EXPECT_EQ(quiet.find("newton"), std::string::npos) << quiet;
+  const double iterations =
+      summary_number(read_text((dir / "verbose" / "summary.json").string()), "newton_iterations");
+  EXPECT_GT(iterations, 0);
+  EXPECT_EQ(psm::fem::testing::count_of(verbose, "psm_fem: newton t "), static_cast<int>(iterations))
+      << verbose;
+  const auto [psm_status, psm_err] = stderr_of(PSM_BINARY, " --verbose", "psm");
+  EXPECT_EQ(psm_status, 2);
+  EXPECT_NE(psm_err.find("unknown option --verbose"), std::string::npos) << psm_err;
+}
+
 } // namespace
