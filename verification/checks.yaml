@@ -742,69 +742,69 @@ checks:
     source: "the explicit run stops at an unbalanced-force ratio of 1e-9 (explicit_vs_static <= 5.3e-8); measured relative L2 errors 3.7798e-3 and 9.5868e-4 for both. Not the energy error: by Galerkin orthogonality it moves with the square of the difference (measured equal to 1e-16)"
 
   # The approximate calibrations and the DEM comparator: the energy error of the manufactured
-  # square from h = 25 to 12.5 to 6.25 mm, where the exact calibration halves it at each step.
-  # A floor (observed order near 0) is declared as its size at the two finest spacings; a slow
+  # square from h = 25 to 12.5 to 6.25 to 3.125 mm, where the exact calibration halves it at each
+  # step. A floor (observed order near 0) is declared as its band over the four spacings; a slow
   # convergence as its observed order.
 
   - id: norms.paper.hex.energy-rate
-    requirement: on the manufactured square (hex) the paper calibration's energy error shall fall at an observed order in [0.49, 0.87] from h = 25 to 6.25 mm, where the exact calibration gives order 1
+    requirement: on the manufactured square (hex) the paper calibration's energy error shall fall at an observed order in [0.49, 0.87] from h = 25 to 3.125 mm, where the exact calibration gives order 1
     label: full
     case: manufactured-square
     set: {sweeps: "[]", model.calibration: paper, particles.distribution: hex}
-    for_each: {particles.spacing: ["0.025", "0.0125", "0.00625"]}
+    for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}
     quantity: energy_error
     expect: {rate: [0.49, 0.87]}
-    source: "measured relative energy errors 0.01868, 0.01133, 0.007253 (orders 0.72, 0.64)"
+    source: "measured relative energy errors 0.01868, 0.01133, 0.007253, 0.004826 at h = 25, 12.5, 6.25, 3.125 mm (orders 0.72, 0.64, 0.59)"
 
   - id: norms.paper.grid.energy-rate
-    requirement: on the manufactured square (grid) the paper calibration's energy error shall fall at an observed order in [0.03, 0.46] from h = 25 to 6.25 mm (a floor approached), where the exact calibration gives order 1
+    requirement: on the manufactured square (grid) the paper calibration's energy error shall fall at an observed order in [0.03, 0.46] from h = 25 to 3.125 mm (a floor approached), where the exact calibration gives order 1
     label: full
     case: manufactured-square
     set: {sweeps: "[]", model.calibration: paper, particles.distribution: grid}
-    for_each: {particles.spacing: ["0.025", "0.0125", "0.00625"]}
+    for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}
     quantity: energy_error
     expect: {rate: [0.03, 0.46]}
-    source: "measured relative energy errors 0.0496, 0.04012, 0.03531 (orders 0.31, 0.18)"
+    source: "measured relative energy errors 0.0496, 0.04012, 0.03531, 0.03287 at h = 25, 12.5, 6.25, 3.125 mm (orders 0.31, 0.18, 0.10)"
 
   - id: norms.paper.mesh.energy-floor
-    requirement: on the manufactured square (mesh) the paper calibration's relative energy error shall stay on a floor between 0.113 and 0.139 from h = 12.5 to 6.25 mm, where the exact calibration's error halves
+    requirement: on the manufactured square (mesh) the paper calibration's relative energy error shall stay on a floor between 0.108 and 0.14 from h = 25 to 3.125 mm, where the exact calibration's error halves
     label: full
     case: manufactured-square
     set: {sweeps: "[]", model.calibration: paper, particles.distribution: mesh}
-    for_each: {particles.spacing: ["0.0125", "0.00625"]}
+    for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}
     quantity: energy_error_relative
-    expect: {between: [0.113, 0.139]}
-    source: "measured 0.1204, 0.125, 0.1264 at h = 25, 12.5, 6.25 mm (orders -0.06, -0.02); the exact calibration 0.0136, 0.0068, 0.0034 on hex"
+    expect: {between: [0.108, 0.14]}
+    source: "measured 0.1204, 0.125, 0.1264, 0.1269 at h = 25, 12.5, 6.25, 3.125 mm (orders -0.05, -0.02, -0.01); bounds 0.9 x the smallest, 1.1 x the largest; the exact calibration 0.0136, 0.0068, 0.0034 at the first three (hex), order 1"
 
   - id: norms.paper.packed.energy-floor
-    requirement: on the manufactured square (packed) the paper calibration's relative energy error shall stay on a floor between 0.118 and 0.145 from h = 12.5 to 6.25 mm, where the exact calibration's error halves
+    requirement: on the manufactured square (packed) the paper calibration's relative energy error shall stay on a floor between 0.118 and 0.148 from h = 25 to 3.125 mm, where the exact calibration's error halves
     label: full
     case: manufactured-square
     set: {sweeps: "[]", model.calibration: paper, particles.distribution: packed}
-    for_each: {particles.spacing: ["0.0125", "0.00625"]}
+    for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}
     quantity: energy_error_relative
-    expect: {between: [0.118, 0.145]}
-    source: "measured 0.1349, 0.1312, 0.132 at h = 25, 12.5, 6.25 mm (orders 0.04, -0.01); the exact calibration 0.0136, 0.0068, 0.0034 on hex"
+    expect: {between: [0.118, 0.148]}
+    source: "measured 0.1349, 0.1312, 0.132, 0.1311 at h = 25, 12.5, 6.25, 3.125 mm (orders 0.04, -0.01, 0.01); bounds 0.9 x the smallest, 1.1 x the largest; the exact calibration 0.0136, 0.0068, 0.0034 at the first three (hex), order 1"
 
   - id: norms.paper.jitter.energy-floor
-    requirement: on the manufactured square (jitter) the paper calibration's relative energy error shall stay on a floor between 0.0818 and 0.101 from h = 12.5 to 6.25 mm, where the exact calibration's error halves
+    requirement: on the manufactured square (jitter) the paper calibration's relative energy error shall stay on a floor between 0.0817 and 0.101 from h = 25 to 3.125 mm, where the exact calibration's error halves
     label: full
     case: manufactured-square
     set: {sweeps: "[]", model.calibration: paper, particles.distribution: jitter}
-    for_each: {particles.spacing: ["0.0125", "0.00625"]}
+    for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}
     quantity: energy_error_relative
-    expect: {between: [0.0818, 0.101]}
-    source: "measured 0.09219, 0.09153, 0.09094 at h = 25, 12.5, 6.25 mm (orders 0.01, 0.01); the exact calibration 0.0136, 0.0068, 0.0034 on hex"
+    expect: {between: [0.0817, 0.101]}
+    source: "measured 0.09219, 0.09153, 0.09094, 0.09077 at h = 25, 12.5, 6.25, 3.125 mm (orders 0.01, 0.01, 0.00); bounds 0.9 x the smallest, 1.1 x the largest; the exact calibration 0.0136, 0.0068, 0.0034 at the first three (hex), order 1"
 
   - id: norms.paper-fit8.hex.energy-rate
-    requirement: on the manufactured square (hex) the paper-fit8 calibration's energy error shall fall at an observed order in [0.83, 1.14] from h = 25 to 6.25 mm, where the exact calibration gives order 1
+    requirement: on the manufactured square (hex) the paper-fit8 calibration's energy error shall fall at an observed order in [0.83, 1.14] from h = 25 to 3.125 mm, where the exact calibration gives order 1
     label: full
     case: manufactured-square
     set: {sweeps: "[]", model.calibration: paper-fit8, particles.distribution: hex}
-    for_each: {particles.spacing: ["0.025", "0.0125", "0.00625"]}
+    for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}
     quantity: energy_error
     expect: {rate: [0.83, 1.14]}
-    source: "measured relative energy errors 0.01364, 0.00685, 0.003472 (orders 0.99, 0.98)"
+    source: "measured relative energy errors 0.01364, 0.00685, 0.003472, 0.001747 at h = 25, 12.5, 6.25, 3.125 mm (orders 0.99, 0.98, 0.99)"
 
   - id: norms.paper-fit8.grid.energy-rate
     requirement: on the manufactured square (grid) the paper-fit8 calibration's energy error shall fall at order 1 (within 0.1) over four halvings of h, as the exact calibration's
@@ -830,84 +830,84 @@ checks:
     source: "paper-fit8 fits the paper's eight coefficients to the CST; on isosceles triangles the fit is exact (docs/spring-model.md); measured equal to 1e-14 relative at all four spacings"
 
   - id: norms.paper-fit8.mesh.energy-floor
-    requirement: on the manufactured square (mesh) the paper-fit8 calibration's relative energy error shall stay on a floor between 0.0174 and 0.022 from h = 12.5 to 6.25 mm, where the exact calibration's error halves
+    requirement: on the manufactured square (mesh) the paper-fit8 calibration's relative energy error shall stay on a floor between 0.0169 and 0.0259 from h = 25 to 3.125 mm, where the exact calibration's error halves
     label: full
     case: manufactured-square
     set: {sweeps: "[]", model.calibration: paper-fit8, particles.distribution: mesh}
-    for_each: {particles.spacing: ["0.0125", "0.00625"]}
+    for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}
     quantity: energy_error_relative
-    expect: {between: [0.0174, 0.022]}
-    source: "measured 0.02358, 0.02002, 0.01932 at h = 25, 12.5, 6.25 mm (orders 0.24, 0.05); the exact calibration 0.0136, 0.0068, 0.0034 on hex"
+    expect: {between: [0.0169, 0.0259]}
+    source: "measured 0.02358, 0.02002, 0.01932, 0.01878 at h = 25, 12.5, 6.25, 3.125 mm (orders 0.24, 0.05, 0.04); bounds 0.9 x the smallest, 1.1 x the largest; the exact calibration 0.0136, 0.0068, 0.0034 at the first three (hex), order 1"
 
   - id: norms.paper-fit8.packed.energy-floor
-    requirement: on the manufactured square (packed) the paper-fit8 calibration's relative energy error shall stay on a floor between 0.0245 and 0.0309 from h = 12.5 to 6.25 mm, where the exact calibration's error halves
+    requirement: on the manufactured square (packed) the paper-fit8 calibration's relative energy error shall stay on a floor between 0.0239 and 0.0341 from h = 25 to 3.125 mm, where the exact calibration's error halves
     label: full
     case: manufactured-square
     set: {sweeps: "[]", model.calibration: paper-fit8, particles.distribution: packed}
-    for_each: {particles.spacing: ["0.0125", "0.00625"]}
+    for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}
     quantity: energy_error_relative
-    expect: {between: [0.0245, 0.0309]}
-    source: "measured 0.03104, 0.02813, 0.02726 at h = 25, 12.5, 6.25 mm (orders 0.14, 0.05); the exact calibration 0.0136, 0.0068, 0.0034 on hex"
+    expect: {between: [0.0239, 0.0341]}
+    source: "measured 0.03104, 0.02813, 0.02726, 0.02653 at h = 25, 12.5, 6.25, 3.125 mm (orders 0.14, 0.05, 0.04); bounds 0.9 x the smallest, 1.1 x the largest; the exact calibration 0.0136, 0.0068, 0.0034 at the first three (hex), order 1"
 
   - id: norms.paper-fit8.jitter.energy-floor
-    requirement: on the manufactured square (jitter) the paper-fit8 calibration's relative energy error shall stay on a floor between 0.0172 and 0.0228 from h = 12.5 to 6.25 mm, where the exact calibration's error halves
+    requirement: on the manufactured square (jitter) the paper-fit8 calibration's relative energy error shall stay on a floor between 0.0169 and 0.0265 from h = 25 to 3.125 mm, where the exact calibration's error halves
     label: full
     case: manufactured-square
     set: {sweeps: "[]", model.calibration: paper-fit8, particles.distribution: jitter}
-    for_each: {particles.spacing: ["0.0125", "0.00625"]}
+    for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}
     quantity: energy_error_relative
-    expect: {between: [0.0172, 0.0228]}
-    source: "measured 0.02412, 0.02074, 0.01912 at h = 25, 12.5, 6.25 mm (orders 0.22, 0.12); the exact calibration 0.0136, 0.0068, 0.0034 on hex"
+    expect: {between: [0.0169, 0.0265]}
+    source: "measured 0.02412, 0.02074, 0.01912, 0.01874 at h = 25, 12.5, 6.25, 3.125 mm (orders 0.22, 0.12, 0.03); bounds 0.9 x the smallest, 1.1 x the largest; the exact calibration 0.0136, 0.0068, 0.0034 at the first three (hex), order 1"
 
   - id: norms.dem.hex.energy-rate
-    requirement: on the manufactured square (hex) the dem calibration's energy error shall fall at an observed order in [0.03, 0.43] from h = 25 to 6.25 mm (a floor approached), where the exact calibration gives order 1
+    requirement: on the manufactured square (hex) the dem calibration's energy error shall fall at an observed order in [0.03, 0.43] from h = 25 to 3.125 mm (a floor approached), where the exact calibration gives order 1
     label: full
     case: manufactured-square
     set: {sweeps: "[]", model.calibration: dem, particles.distribution: hex}
-    for_each: {particles.spacing: ["0.025", "0.0125", "0.00625"]}
+    for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}
     quantity: energy_error
     expect: {rate: [0.03, 0.43]}
-    source: "measured relative energy errors 0.07489, 0.06175, 0.05434 (orders 0.28, 0.18)"
+    source: "measured relative energy errors 0.07489, 0.06175, 0.05434, 0.05036 at h = 25, 12.5, 6.25, 3.125 mm (orders 0.28, 0.18, 0.11)"
 
   - id: norms.dem.grid.energy-floor
-    requirement: on the manufactured square (grid) the dem calibration's relative energy error shall stay on a floor between 0.17 and 0.212 from h = 12.5 to 6.25 mm, where the exact calibration's error halves
+    requirement: on the manufactured square (grid) the dem calibration's relative energy error shall stay on a floor between 0.167 and 0.223 from h = 25 to 3.125 mm, where the exact calibration's error halves
     label: full
     case: manufactured-square
     set: {sweeps: "[]", model.calibration: dem, particles.distribution: grid}
-    for_each: {particles.spacing: ["0.0125", "0.00625"]}
+    for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}
     quantity: energy_error_relative
-    expect: {between: [0.17, 0.212]}
-    source: "measured 0.2025, 0.1932, 0.1884 at h = 25, 12.5, 6.25 mm (orders 0.07, 0.04); the exact calibration 0.0136, 0.0068, 0.0034 on hex"
+    expect: {between: [0.167, 0.223]}
+    source: "measured 0.2025, 0.1932, 0.1884, 0.186 at h = 25, 12.5, 6.25, 3.125 mm (orders 0.07, 0.04, 0.02); bounds 0.9 x the smallest, 1.1 x the largest; the exact calibration 0.0136, 0.0068, 0.0034 at the first three (hex), order 1"
 
   - id: norms.dem.mesh.energy-floor
-    requirement: on the manufactured square (mesh) the dem calibration's relative energy error shall stay on a floor between 0.231 and 0.283 from h = 12.5 to 6.25 mm, where the exact calibration's error halves
+    requirement: on the manufactured square (mesh) the dem calibration's relative energy error shall stay on a floor between 0.223 and 0.283 from h = 25 to 3.125 mm, where the exact calibration's error halves
     label: full
     case: manufactured-square
     set: {sweeps: "[]", model.calibration: dem, particles.distribution: mesh}
-    for_each: {particles.spacing: ["0.0125", "0.00625"]}
+    for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}
     quantity: energy_error_relative
-    expect: {between: [0.231, 0.283]}
-    source: "measured 0.248, 0.2575, 0.2569 at h = 25, 12.5, 6.25 mm (orders -0.05, 0.00); the exact calibration 0.0136, 0.0068, 0.0034 on hex"
+    expect: {between: [0.223, 0.283]}
+    source: "measured 0.248, 0.2575, 0.2569, 0.2575 at h = 25, 12.5, 6.25, 3.125 mm (orders -0.05, 0.00, -0.00); bounds 0.9 x the smallest, 1.1 x the largest; the exact calibration 0.0136, 0.0068, 0.0034 at the first three (hex), order 1"
 
   - id: norms.dem.packed.energy-floor
-    requirement: on the manufactured square (packed) the dem calibration's relative energy error shall stay on a floor between 0.256 and 0.314 from h = 12.5 to 6.25 mm, where the exact calibration's error halves
+    requirement: on the manufactured square (packed) the dem calibration's relative energy error shall stay on a floor between 0.255 and 0.324 from h = 25 to 3.125 mm, where the exact calibration's error halves
     label: full
     case: manufactured-square
     set: {sweeps: "[]", model.calibration: dem, particles.distribution: packed}
-    for_each: {particles.spacing: ["0.0125", "0.00625"]}
+    for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}
     quantity: energy_error_relative
-    expect: {between: [0.256, 0.314]}
-    source: "measured 0.2942, 0.2847, 0.2853 at h = 25, 12.5, 6.25 mm (orders 0.05, -0.00); the exact calibration 0.0136, 0.0068, 0.0034 on hex"
+    expect: {between: [0.255, 0.324]}
+    source: "measured 0.2942, 0.2847, 0.2853, 0.2831 at h = 25, 12.5, 6.25, 3.125 mm (orders 0.05, -0.00, 0.01); bounds 0.9 x the smallest, 1.1 x the largest; the exact calibration 0.0136, 0.0068, 0.0034 at the first three (hex), order 1"
 
   - id: norms.dem.jitter.energy-floor
-    requirement: on the manufactured square (jitter) the dem calibration's relative energy error shall stay on a floor between 0.197 and 0.244 from h = 12.5 to 6.25 mm, where the exact calibration's error halves
+    requirement: on the manufactured square (jitter) the dem calibration's relative energy error shall stay on a floor between 0.197 and 0.248 from h = 25 to 3.125 mm, where the exact calibration's error halves
     label: full
     case: manufactured-square
     set: {sweeps: "[]", model.calibration: dem, particles.distribution: jitter}
-    for_each: {particles.spacing: ["0.0125", "0.00625"]}
+    for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}
     quantity: energy_error_relative
-    expect: {between: [0.197, 0.244]}
-    source: "measured 0.2254, 0.222, 0.219 at h = 25, 12.5, 6.25 mm (orders 0.02, 0.02); the exact calibration 0.0136, 0.0068, 0.0034 on hex"
+    expect: {between: [0.197, 0.248]}
+    source: "measured 0.2254, 0.222, 0.219, 0.2184 at h = 25, 12.5, 6.25, 3.125 mm (orders 0.02, 0.02, 0.00); bounds 0.9 x the smallest, 1.1 x the largest; the exact calibration 0.0136, 0.0068, 0.0034 at the first three (hex), order 1"
 
   # manufactured-disc: a curved boundary (the mesh's chords) with the field's displacements on
   # it and its body force inside: the same orders as on the square.
@@ -951,6 +951,66 @@ checks:
     quantity: energy_error
     expect: {rate: [0.9, 1.1]}
     source: "the exact calibration is the CST; the field is smooth beyond the circle, so the chord polygon's problem has it as its solution; measured relative errors 0.187, 0.0961, 0.0489, 0.0245, orders 0.96, 0.97, 1.00"
+
+  - id: norms.disc.exact.grid.l2-rate
+    requirement: on the manufactured disc (grid distribution) the exact calibration's L2 error shall fall at order 2 (within 0.1) over four halvings of h
+    label: quick
+    case: manufactured-disc
+    set: {sweeps: "[]", model.calibration: exact, particles.distribution: grid}
+    for_each: {particles.spacing: ["0.02", "0.01", "0.005", "0.0025"]}
+    quantity: l2_error
+    expect: {rate: [1.9, 2.1]}
+    source: "the exact calibration is the CST; the field is smooth beyond the circle, so the chord polygon's problem has it as its solution; measured relative errors 0.0409, 0.0105, 0.0027, 0.00068, orders 1.96, 1.96, 1.99"
+
+  - id: norms.disc.exact.grid.energy-rate
+    requirement: on the manufactured disc (grid distribution) the exact calibration's energy error shall fall at order 1 (within 0.1) over four halvings of h
+    label: quick
+    case: manufactured-disc
+    set: {sweeps: "[]", model.calibration: exact, particles.distribution: grid}
+    for_each: {particles.spacing: ["0.02", "0.01", "0.005", "0.0025"]}
+    quantity: energy_error
+    expect: {rate: [0.9, 1.1]}
+    source: "the exact calibration is the CST; the field is smooth beyond the circle, so the chord polygon's problem has it as its solution; measured relative errors 0.205, 0.105, 0.053, 0.0265, orders 0.97, 0.98, 1.00"
+
+  - id: norms.disc.exact.packed.l2-rate
+    requirement: on the manufactured disc (packed distribution) the exact calibration's L2 error shall fall at order 2 (within 0.1) over four halvings of h
+    label: quick
+    case: manufactured-disc
+    set: {sweeps: "[]", model.calibration: exact, particles.distribution: packed}
+    for_each: {particles.spacing: ["0.01", "0.005", "0.0025", "0.00125"]}
+    quantity: l2_error
+    expect: {rate: [1.9, 2.1]}
+    source: "the exact calibration is the CST; the field is smooth beyond the circle, so the chord polygon's problem has it as its solution; from h = 10 mm (the packing at 20 mm has 88 particles: order 1.90 on its first step); measured relative errors 0.0133, 0.00325, 0.000816, 0.000205, orders 2.04, 1.99, 2.00"
+
+  - id: norms.disc.exact.packed.energy-rate
+    requirement: on the manufactured disc (packed distribution) the exact calibration's energy error shall fall at order 1 (within 0.1) over four halvings of h
+    label: quick
+    case: manufactured-disc
+    set: {sweeps: "[]", model.calibration: exact, particles.distribution: packed}
+    for_each: {particles.spacing: ["0.01", "0.005", "0.0025", "0.00125"]}
+    quantity: energy_error
+    expect: {rate: [0.9, 1.1]}
+    source: "the exact calibration is the CST; the field is smooth beyond the circle, so the chord polygon's problem has it as its solution; from h = 10 mm as the L2 check; measured relative errors 0.124, 0.0609, 0.0305, 0.0152, orders 1.02, 1.00, 1.00"
+
+  - id: norms.disc.exact.jitter.l2-rate
+    requirement: on the manufactured disc (jitter distribution) the exact calibration's L2 error shall fall at order 2 (within 0.1) over four halvings of h
+    label: quick
+    case: manufactured-disc
+    set: {sweeps: "[]", model.calibration: exact, particles.distribution: jitter}
+    for_each: {particles.spacing: ["0.02", "0.01", "0.005", "0.0025"]}
+    quantity: l2_error
+    expect: {rate: [1.9, 2.1]}
+    source: "the exact calibration is the CST; the field is smooth beyond the circle, so the chord polygon's problem has it as its solution; measured relative errors 0.0408, 0.0105, 0.00265, 0.000644, orders 1.96, 1.98, 2.04"
+
+  - id: norms.disc.exact.jitter.energy-rate
+    requirement: on the manufactured disc (jitter distribution) the exact calibration's energy error shall fall at order 1 (within 0.1) over four halvings of h
+    label: quick
+    case: manufactured-disc
+    set: {sweeps: "[]", model.calibration: exact, particles.distribution: jitter}
+    for_each: {particles.spacing: ["0.02", "0.01", "0.005", "0.0025"]}
+    quantity: energy_error
+    expect: {rate: [0.9, 1.1]}
+    source: "the exact calibration is the CST; the field is smooth beyond the circle, so the chord polygon's problem has it as its solution; measured relative errors 0.206, 0.104, 0.0519, 0.026, orders 0.99, 1.00, 1.00"
 
   # LAMMPS through its adapter (adapters/lammps, docs/solver-contract.md): the same network and
   # springs as psm's dem-normal calibration; CTest label lammps (verification/solvers.yaml),
