@@ -1,7 +1,8 @@
-# A particle field (particles.csv of a failure run) as coloured points: column `col` (7 =
-# equivalent shear strain, Eq. 36; 6 = damage). Call:
-#   gnuplot -e "in='particles.csv'; col=7; out='fig'; tl='...'" fig_particle_field.gp
+# A particle field (particles.csv of a failure run) as coloured points: the column named `col`
+# (equivalent_shear_strain, Eq. 36; damage), x and y by name. Call:
+#   gnuplot -e "in='particles.csv'; col='damage'; out='fig'; tl='...'" fig_particle_field.gp
 set datafile separator ','
+set datafile columnheaders
 set size ratio -1
 set xlabel 'x [m]'; set ylabel 'y [m]'
 set palette rgbformulae 33,13,10
@@ -10,5 +11,5 @@ do for [term in 'pngcairo svg'] {
   if (term eq 'pngcairo') { set terminal pngcairo size 600,900 font ',10'; set output out.'.png' }
   else { set terminal svg size 600,900 font ',10'; set output out.'.svg' }
   set title tl noenhanced
-  plot in using 2:3:(column(col)) skip 1 with points pt 7 ps 0.35 palette
+  plot in using (column('x')):(column('y')):(column(col)) with points pt 7 ps 0.35 palette
 }

@@ -5,4 +5,4 @@ s=$results/studies
 studies=${PSM_STUDIES:-$root/reports/studies.yaml}  # a smaller file with the same study ids: a quick look
 gp() { gnuplot -e "$1" "$root/reports/$2" 2>> "$report/gnuplot.log"; }
 # A figure title for gnuplot's double quotes: lines of at most 170 characters joined by \n, no quotes.
-gp_title() { tr -d "\"'" | fold -s -w 170 | sed -e ':a' -e 'N' -e '$!ba' -e 's/\n/\\n/g'; }
+gp_title() { local t; t=$(cat); t=${t//[\"\']/}; t=$(fold -s -w 170 <<< "$t"); printf '%s' "${t//$'\n'/\\n}"; }

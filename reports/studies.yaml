@@ -2,6 +2,74 @@
 # per study (psm_verify study reports/studies.yaml --out DIR; docs/harness.md, "Studies"). The
 # runs go through the harness's run store, shared with the checks.
 studies:
+  # ---- the failure section at the cases' loading rates (paper 3.3, 3.4; issue 13 part 7) ------
+  # The runs the cases' own sweeps made (one run block per variant, so that each is a line: its
+  # curve, broken springs and particle fields are exported under its name).
+
+  - id: dogbone-failure
+    title: >-
+      dogbone-tension (paper 3.3, Fig. 14-16) at the case's loading rate (top pulled at 2.5 mm/s,
+      explicit, local damping 0.7, exact calibration, 1 thread): the paper's variants 1, 2, 3 and 5
+      and variant 4, the FEM with a Rankine criterion (sequentially linear analysis) on the packed
+      particles
+    runs:
+      - {case: dogbone-tension, line: "1 particle-stress", set: {sweeps: "[]", model.criterion: particle-stress}}
+      - {case: dogbone-tension, line: "2 conventional criterion", set: {sweeps: "[]", model.criterion: conventional}}
+      - {case: dogbone-tension, line: "3 DEM, conventional", set: {sweeps: "[]", model.calibration: dem, model.criterion: conventional}}
+      - {case: dogbone-tension, line: "5 particle-stress, FEM-mesh nodes",
+         set: {sweeps: "[]", particles.distribution: mesh, particles.spacing: "0.00115"}}
+      - {case: dogbone-tension, solver: psm_fem, line: "4 FEM Rankine (SLA)", set: {sweeps: "[]", fem.failure_model: rankine}}
+    columns: [peak_force, elastic_stiffness, broken_springs, n_particles, solve_seconds, wall_seconds]
+    derived:
+      - {name: peak_vs_fem, of: peak_force, relative_to: "4 FEM Rankine (SLA)"}
+      - {name: stiffness_vs_fem, of: elastic_stiffness, relative_to: "4 FEM Rankine (SLA)"}
+    table:
+      rows: [line]
+      row_quantities: [n_particles]
+      cells:
+        - {quantity: peak_force, title: "peak [kN/m]", scale: 1.0e-3, format: "%.1f"}
+        - {quantity: peak_vs_fem, title: "vs FEM [%]", scale: 100, format: "%+.1f"}
+        - {quantity: elastic_stiffness, title: "elastic stiffness [GN/m²]", scale: 1.0e-9, format: "%.2f"}
+        - {quantity: stiffness_vs_fem, title: "vs FEM [%]", scale: 100, format: "%+.1f"}
+        - {quantity: broken_springs, title: broken springs, format: "%.0f"}
+    export: [broken_springs.csv, particles.csv]
+    curves: {file: curve.csv, x: displacement, y: force}
+    timeout: 3600
+
+  - id: ucs-failure
+    title: >-
+      ucs-compression (paper 3.4, Fig. 18-20) at the case's loading rate (platen 20 mm/s,
+      explicit, D3 mesh h = 1.4 mm, frictionless platens, particle-stress criterion): the peak
+      stress against the sliding friction angle psi = 10 ... 30 deg, and the FEM with
+      Mohr-Coulomb (associated, perfect plasticity)
+    runs:
+      - {case: ucs-compression, line: "psm psi = 10", set: {sweeps: "[]", material.sliding_friction_angle: "10"}}
+      - {case: ucs-compression, line: "psm psi = 15", set: {sweeps: "[]", material.sliding_friction_angle: "15"}}
+      - {case: ucs-compression, line: "psm psi = 20", set: {sweeps: "[]", material.sliding_friction_angle: "20"}}
+      - {case: ucs-compression, line: "psm psi = 25", set: {sweeps: "[]", material.sliding_friction_angle: "25"}}
+      - {case: ucs-compression, line: "psm psi = 30", set: {sweeps: "[]", material.sliding_friction_angle: "30"}}
+      - {case: ucs-compression, solver: psm_fem, line: "FEM Mohr-Coulomb", set: {sweeps: "[]"}}
+    columns: [peak_stress, n_particles, solve_seconds, wall_seconds]
+    table:
+      - name: peaks
+        rows: [line]
+        cells: [{quantity: peak_stress, title: "peak stress [MPa]", scale: 1.0e-6, format: "%.3f"}]
+      - name: psi
+        rows: [material.sliding_friction_angle]
+        cells: [{quantity: peak_stress, title: "peak stress [MPa]", scale: 1.0e-6, format: "%.4f"}]
+    facts:
+      - {name: fem_peak, text: "the FEM's peak stress [MPa]", quantity: peak_stress, reduce: max,
+         line: FEM Mohr-Coulomb, scale: 1.0e-6, format: "%.3f"}
+      - {text: "psi at which the particle-spring peak equals 2c tan(45 + phi/2) = 10.392 MPa (linear interpolation) [deg]",
+         quantity: peak_stress, reduce: crossing, value: 10.392304845e6, along: material.sliding_friction_angle,
+         format: "%.1f"}
+      - {text: "the particle-spring peak from psi = 10 to 30 deg [MPa]", quantity: peak_stress, reduce: change,
+         along: material.sliding_friction_angle, scale: 1.0e-6, format: "%.2f"}
+    export: [broken_springs.csv, particles.csv]
+    curves: {file: curve.csv, x: displacement, y: force}
+    timeout: 3600
+
+  # ---- the failure studies in the quasi-static limit ------------------------------------------
   - id: dogbone-chain
     title: >-
       dogbone-tension (paper 3.3) in the quasi-static limit: the FEM's Rankine peak, the
@@ -10,19 +78,55 @@ studies:
     runs:
       - case: dogbone-tension
         solver: psm_fem
+        line: FEM Rankine (SLA)
         set: {sweeps: "[]", fem.failure_model: rankine}
-        for_each: {particles.spacing: ["0.004", "0.002", "0.001", "0.0009", "0.0005"]}
+        for_each: {particles.spacing: &chain_h ["0.004", "0.002", "0.001", "0.0009", "0.0005"]}
       - case: dogbone-tension
+        line: rate-free cst-average
         set: {sweeps: "[]", solver.method: event-driven}
-        for_each:
-          particles.spacing: ["0.004", "0.002", "0.001", "0.0009", "0.0005"]
-          model.particle_stress: [cst-average, intact-average, element]
+        for_each: {particles.spacing: *chain_h, model.particle_stress: [cst-average]}
       - case: dogbone-tension
+        line: rate-free intact-average
+        set: {sweeps: "[]", solver.method: event-driven}
+        for_each: {particles.spacing: *chain_h, model.particle_stress: [intact-average]}
+      - case: dogbone-tension
+        line: rate-free element
+        set: {sweeps: "[]", solver.method: event-driven}
+        for_each: {particles.spacing: *chain_h, model.particle_stress: [element]}
+      - case: dogbone-tension
+        line: explicit 2.5 mm/s
         set: {sweeps: "[]"}
-        for_each: {particles.spacing: ["0.004", "0.002", "0.001", "0.0009", "0.0005"]}
+        for_each: {particles.spacing: *chain_h}
     columns: [peak_force, first_break_force, displacement_at_peak, elastic_stiffness, n_particles,
               n_events, peak_event, broken_springs, time_to_peak_seconds, events_per_second,
               explicit_steps, solve_seconds, wall_seconds]
+    derived:
+      - {name: vs_fem, of: peak_force, relative_to: FEM Rankine (SLA), match: [particles.spacing]}
+      - {name: vs_rate_free, of: peak_force, relative_to: rate-free cst-average, match: [particles.spacing]}
+    table:
+      - name: chain
+        rows: [particles.spacing]
+        columns: line
+        format: "%.2f"
+        scale: 1.0e-3
+        cells:
+          - {quantity: peak_force, title: "[kN/m]"}
+          - {quantity: first_break_force, title: "first break [kN/m]", line: rate-free cst-average}
+          - {quantity: vs_fem, title: "vs FEM [%]", scale: 100, format: "%+.2f", line: rate-free cst-average}
+          - {quantity: vs_rate_free, title: "vs rate-free [%]", scale: 100, format: "%+.2f", line: explicit 2.5 mm/s}
+      - name: figure
+        rows: [particles.spacing]
+        columns: line
+        format: "%.3f"
+        scale: 1.0e-3
+        cells:
+          - {quantity: peak_force, title: "peak"}
+          - {quantity: first_break_force, title: "first break", line: rate-free cst-average}
+    facts:
+      - {text: "observed order of the cst-average gap to the FEM between the coarsest and the finest h",
+         quantity: vs_fem, reduce: order, along: particles.spacing, line: rate-free cst-average, format: "%.2f"}
+      - {text: "largest |element peak / FEM peak - 1| over h (the same model where it is below 1e-4)",
+         quantity: vs_fem, reduce: max_abs, line: rate-free element, format: "%.1e", expect: {at_most: 1.0e-4}}
     timeout: 3600
 
   - id: ucs-psi
@@ -39,6 +143,30 @@ studies:
     columns: [peak_stress, peak_force, displacement_at_peak, final_force_ratio,
               final_displacement_ratio, n_particles, n_events, broken_tension, broken_shear,
               stop_reason, solve_seconds]
+    derived:
+      - {name: end_stress, of: peak_stress, times: final_force_ratio}
+      - {name: peak_vs_analytic, of: peak_stress, relative_to_value: 10.392304845e6}
+    table:
+      - name: psi
+        rows: [material.sliding_friction_angle]
+        columns: particles.spacing
+        format: "%.3f"
+        cells:
+          - {quantity: peak_stress, title: "peak [MPa]", scale: 1.0e-6}
+          - {quantity: end_stress, title: "end stress [MPa]", scale: 1.0e-6}
+          - {quantity: final_displacement_ratio, title: "last displacement / peak displacement"}
+      - name: ductility
+        rows: [material.sliding_friction_angle]
+        columns: particles.spacing
+        format: "%.4f"
+        cells: [final_displacement_ratio]
+    facts:
+      - {text: "largest |peak / 10.392 MPa - 1|", quantity: peak_vs_analytic, reduce: max_abs, format: "%.1e"}
+      - {text: "how the runs ended", quantity: stop_reason, reduce: tally}
+      - {text: "last displacement / peak displacement from the smallest to the largest psi that ran", quantity: final_displacement_ratio,
+         reduce: change, along: material.sliding_friction_angle, per: particles.spacing, format: "%.2f"}
+      - {text: "the rate-free peak's relative change from the smallest to the largest psi that ran", quantity: peak_stress,
+         reduce: relative_change, along: material.sliding_friction_angle, per: particles.spacing, format: "%+.2e"}
     timeout: 3600
 
   - id: dogbone-variants
@@ -50,23 +178,57 @@ studies:
       the FEM mesh nodes (D3 mesh, h = 1.15 mm)
     runs:
       - case: dogbone-tension
+        line: 1 particle-stress
         set: {sweeps: "[]", solver.method: event-driven}
-        for_each: {model.criterion: [particle-stress, conventional]}
+        for_each: {model.criterion: [particle-stress]}
       - case: dogbone-tension
+        line: 2 conventional criterion
+        set: {sweeps: "[]", solver.method: event-driven}
+        for_each: {model.criterion: [conventional]}
+      - case: dogbone-tension
+        line: 3 DEM, conventional
         set: {sweeps: "[]", solver.method: event-driven, model.calibration: dem,
               model.criterion: conventional}
       - case: dogbone-tension
+        line: 5 particle-stress, FEM-mesh nodes
         set: {sweeps: "[]", solver.method: event-driven, particles.distribution: mesh,
               particles.spacing: "0.00115"}
       - case: dogbone-tension
         solver: psm_fem
+        line: FEM Rankine (SLA)
         set: {sweeps: "[]", fem.failure_model: rankine}
       - case: dogbone-tension
         solver: psm_fem
+        line: FEM Rankine (SLA)
         set: {sweeps: "[]", fem.failure_model: rankine, particles.distribution: mesh,
               particles.spacing: "0.00115"}
-    columns: [peak_force, first_break_force, displacement_at_peak, elastic_stiffness, n_particles,
-              n_events, broken_springs, solve_seconds, wall_seconds]
+    columns: [peak_force, first_break_force, displacement_at_peak, elastic_stiffness, distribution,
+              n_particles, n_events, broken_springs, solve_seconds, wall_seconds]
+    derived:
+      - {name: fem_peak, of: peak_force, reference: FEM Rankine (SLA), match: [particles.distribution]}
+      - {name: vs_fem, of: peak_force, relative_to: FEM Rankine (SLA), match: [particles.distribution]}
+      - {name: stiffness_vs_fem, of: elastic_stiffness, relative_to: FEM Rankine (SLA), match: [particles.distribution]}
+      - {name: stiffness_vs_1, of: elastic_stiffness, relative_to: 1 particle-stress}
+    table:
+      rows: [line]
+      row_quantities: [distribution, n_particles]
+      format: "%.2f"
+      cells:
+        - {quantity: first_break_force, title: "first break [kN/m]", scale: 1.0e-3}
+        - {quantity: peak_force, title: "rate-free peak [kN/m]", scale: 1.0e-3}
+        - {quantity: fem_peak, title: "FEM [kN/m]", scale: 1.0e-3}
+        - {quantity: vs_fem, title: "vs FEM [%]", scale: 100, format: "%+.1f"}
+        - {quantity: elastic_stiffness, title: "stiffness [GN/m²]", scale: 1.0e-9}
+        - {quantity: stiffness_vs_fem, title: "vs FEM [%]", scale: 100, format: "%+.1f"}
+    facts:
+      - {name: e1, text: "variant 1 about 12 % below the FEM (between -18 and -6 %) [%]", quantity: vs_fem,
+         reduce: max, line: 1 particle-stress, scale: 100, format: "%+.1f", expect: {between: [-18, -6]}}
+      - {text: "variant 2 (conventional criterion) greatly above the FEM (more than +10 %) [%]", quantity: vs_fem,
+         reduce: max, line: 2 conventional criterion, scale: 100, format: "%+.1f", expect: {at_least: 10}}
+      - {text: "variant 3 (DEM) too soft: its stiffness against variant 1's (below -1 %) [%]", quantity: stiffness_vs_1,
+         reduce: max, line: "3 DEM, conventional", scale: 100, format: "%+.1f", expect: {at_most: -1}}
+      - {text: "variant 5 (FEM-mesh nodes) closer to the FEM than variant 1 [%]", quantity: vs_fem,
+         reduce: max, line: "5 particle-stress, FEM-mesh nodes", scale: 100, format: "%+.1f", expect: {abs_below: e1}}
     timeout: 3600
 
   # ---- speed against error on the elastic problems with closed forms (issue 13 part 5) ----

@@ -2,7 +2,7 @@
 # baselines. It runs the solver executables as processes (docs/solver-contract.md); it links no
 # solver library, only the case loader (the features a case asks of a solver).
 add_library(psm_verify_lib src/checks.cpp src/runner.cpp src/baseline.cpp src/studies.cpp
-            src/study_lines.cpp src/study_tables.cpp src/solvers.cpp src/summary_schema.cpp)
+            src/study_lines.cpp src/study_tables.cpp src/study_derived.cpp src/study_facts.cpp src/solvers.cpp src/summary_schema.cpp)
 target_include_directories(psm_verify_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(psm_verify_lib PUBLIC psm_io PRIVATE psm_case yaml-cpp)
 target_compile_definitions(psm_verify_lib PRIVATE PSM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -52,7 +52,7 @@ foreach(_baseline elastic failure)
 endforeach()
 
 add_executable(psm_verify_tests tests/test_checks.cpp tests/test_integrity.cpp tests/test_studies.cpp
-               tests/test_contract.cpp tests/test_study_lines.cpp tests/test_study_tables.cpp)
+               tests/test_contract.cpp tests/test_study_lines.cpp tests/test_study_tables.cpp tests/test_study_derived.cpp)
 # The tests alone also link the case loader: the report's studies must name valid cases.
 target_link_libraries(psm_verify_tests PRIVATE psm_verify_lib psm_case GTest::gtest_main)
 target_compile_definitions(psm_verify_tests PRIVATE

@@ -10,9 +10,10 @@
 //   psm_verify baseline update NAME        (compare, then store what the same runs give now)
 //   psm_verify ctest-file FILE                                (CTest: one test per check)
 //   psm_verify study FILE [--select ID,...] [--label report|full]   (one tidy CSV per study;
-//                                  with `lines`: ID.lines.dat, ID.md, ID.title.txt as well;
-//                                  `table`: ID.table.{csv,md}; `facts`: ID.facts.md;
-//                                  `export`: ID.LINE.FILE)
+//                                  with `lines`: ID.lines.dat, ID.md as well;
+//                                  `table`: ID.table.{csv,md} (named: ID.NAME.table.*);
+//                                  `facts`: ID.facts.{md,csv}; `export`: ID.LINE.FILE;
+//                                  `curves`: ID.curves.dat; always ID.failed.md, ID.title.txt)
 // Options: --out DIR (checks.md, checks.csv; default results/verify), --runs DIR (the run store,
 // default OUT/runs), --reuse (take finished runs of the store whose key matches), --jobs N (1 to
 // 64 runs at a time, default 2), --checks FILE, --baselines DIR, --tolerances FILE, --solvers FILE
@@ -30,6 +31,8 @@
 #include "verification/src/runner.h"
 #include "verification/src/solvers.h"
 #include "verification/src/studies.h"
+#include "verification/src/study_derived.h"
+#include "verification/src/study_facts.h"
 #include "verification/src/study_lines.h"
 #include "verification/src/study_tables.h"
 #include "verification/src/summary_schema.h"
@@ -483,31 +486,39 @@ int run_studies(const Args& a) {
   int n_failed = 0;
   size_t k = 0;
   for (const Study& s : studies) {
-    const std::vector<RunOutcome> mine(outcomes.begin() + k, outcomes.begin() + k + s.runs.size());
+    std::vector<RunOutcome> mine(outcomes.begin() + k, outcomes.begin() + k + s.runs.size());
     k += s.runs.size();
+    apply_derived(s, mine); // study_derived.h
+    std::string failed;
     for (const RunOutcome& r : mine)
       if (r.summary.count("status") == 0 || r.summary.at("status") != "ok") {
         ++n_failed;
-        std::cerr << "study " << s.id << ": run " << r.effective.id() << " "
-                  << (r.summary.count("status") ? r.summary.at("status") : "?") << ": "
-                  << (r.summary.count("error") ? r.summary.at("error") : "") << "\n";
+        const std::string why = (r.summary.count("status") ? r.summary.at("status") : "?") + ": " +
+                                (r.summary.count("error") ? r.summary.at("error") : "");
+        std::cerr << "study " << s.id << ": run " << r.effective.id() << " " << why << "\n";
+        failed += "- " + s.id + ": run " + r.effective.id() + " " + why + "\n";
       }
+    psm::io::write_file_atomic(a.out + "/" + s.id + ".failed.md", failed.empty() ? "none\n" : failed);
+    psm::io::write_file_atomic(a.out + "/" + s.id + ".title.txt", s.title + "\n");
     psm::io::write_file_atomic(a.out + "/" + s.id + ".csv", study_csv(s, mine));
     std::cout << a.out << "/" << s.id << ".csv: " << s.runs.size() << " runs\n";
-    if (s.table) { // study_tables.h
-      psm::io::write_file_atomic(a.out + "/" + s.id + ".table.csv", table_csv(s, mine));
-      psm::io::write_file_atomic(a.out + "/" + s.id + ".table.md", table_markdown(s, mine));
+    for (size_t t = 0; t < s.tables.size(); ++t) { // study_tables.h
+      const std::string base = a.out + "/" + s.id + (s.tables[t].name.empty() ? "" : "." + s.tables[t].name);
+      psm::io::write_file_atomic(base + ".table.csv", table_csv(s, mine, t));
+      psm::io::write_file_atomic(base + ".table.md", table_markdown(s, mine, t));
     }
-    if (!s.facts.empty())
+    if (!s.facts.empty()) { // study_facts.h
       psm::io::write_file_atomic(a.out + "/" + s.id + ".facts.md", facts_markdown(s, mine));
+      psm::io::write_file_atomic(a.out + "/" + s.id + ".facts.csv", facts_csv(s, mine));
+    }
+    if (s.curves) psm::io::write_file_atomic(a.out + "/" + s.id + ".curves.dat", curves_dat(s, mine));
     for (const auto& [from, to] : export_files(s, mine, a.out))
       fs::copy_file(from, to, fs::copy_options::overwrite_existing);
     if (s.lines) { // the figure's data and the prose's tables (study_lines.h)
       const std::vector<Line> lines = study_lines(s, mine);
       psm::io::write_file_atomic(a.out + "/" + s.id + ".lines.dat", lines_dat(lines));
       psm::io::write_file_atomic(a.out + "/" + s.id + ".md", lines_markdown(s, lines));
-      psm::io::write_file_atomic(a.out + "/" + s.id + ".title.txt", s.title + "\n");
-      std::cout << a.out << "/" << s.id << ".lines.dat, .md, .title.txt: " << lines.size()
+      std::cout << a.out << "/" << s.id << ".lines.dat, .md: " << lines.size()
                 << " lines\n";
     }
   }

@@ -3,6 +3,7 @@
 #include "verification/src/solvers.h"
 
 #include <algorithm>
+#include <cctype>
 #include <sstream>
 #include <stdexcept>
 
@@ -96,6 +97,14 @@ bool contains(const std::vector<std::string>& list, const std::string& s) {
   return std::find(list.begin(), list.end(), s) != list.end();
 }
 
+/// A column of the study or one of its derived quantities.
+bool is_quantity(const Study& s, const std::string& q) {
+  if (contains(s.columns, q)) return true;
+  for (const DerivedSpec& d : s.derived)
+    if (d.name == q) return true;
+  return false;
+}
+
 /// `lines:` {x, y, along, labels, along_scale, relative_to, targets, cost_to_match}; its quantities
 /// must be columns of the study and its line names lines of its run blocks.
 LinesSpec lines_of(const YAML::Node& n, const Study& s, const std::string& file) {
@@ -168,11 +177,46 @@ bool is_run_key(const Study& s, const std::string& key) {
   return false;
 }
 
-TableSpec table_of(const YAML::Node& n, const Study& s, const std::string& file) {
-  const std::string w = "table";
+/// A printf format of one double: %.3g, %.2e, %+.1f.
+void check_format(const std::string& f, const std::string& file, const Study& s, const std::string& key) {
+  if (f.size() < 2 || f[0] != '%' || f.find('%', 1) != std::string::npos ||
+      f.find_first_of("eEfgG") != f.size() - 1)
+    fail(file, s.id, key, "'" + f + "' (valid: one printf conversion of a double: %.3g, %.2e, %.1f)");
+}
+
+CellSpec cell_of(const YAML::Node& n, const Study& s, const std::string& file, const std::string& w) {
+  CellSpec c;
+  if (n.IsScalar()) {
+    c.quantity = scalar(n, file, s.id, w);
+  } else {
+    if (!n.IsMap()) fail(file, s.id, w, "must be a quantity or a map {quantity, title, format, scale, line}");
+    only_keys(n, {"quantity", "title", "format", "scale", "line"}, file, s.id, w + ".");
+    c.quantity = scalar(n["quantity"], file, s.id, w + ".quantity");
+    if (n["title"]) c.title = scalar(n["title"], file, s.id, w + ".title");
+    if (n["format"]) check_format(c.format = scalar(n["format"], file, s.id, w + ".format"), file, s, w + ".format");
+    if (n["scale"]) c.scale = number_of(n["scale"], file, s.id, w + ".scale");
+    if (n["line"]) {
+      c.line = scalar(n["line"], file, s.id, w + ".line");
+      if (!contains(s.run_lines, c.line)) fail(file, s.id, w + ".line", "'" + c.line + "' is not the line of any run block");
+    }
+  }
+  if (!is_quantity(s, c.quantity)) fail(file, s.id, w, "'" + c.quantity + "' is not one of the study's columns");
+  return c;
+}
+
+TableSpec table_of(const YAML::Node& n, const Study& s, const std::string& file, const std::string& w,
+                   bool named) {
   if (!n.IsMap()) fail(file, s.id, w, "must be a map {rows, columns, cells, ...}");
-  only_keys(n, {"rows", "columns", "cells", "row_quantities", "format", "scale"}, file, s.id, w + ".");
+  only_keys(n, {"name", "rows", "columns", "cells", "row_quantities", "format", "scale"}, file, s.id, w + ".");
   TableSpec t;
+  if (named) {
+    t.name = scalar(n["name"], file, s.id, w + ".name");
+    for (char ch : t.name)
+      if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_'))
+        fail(file, s.id, w + ".name", "'" + t.name + "' (valid: letters, digits, - and _)");
+  } else if (n["name"]) {
+    t.name = scalar(n["name"], file, s.id, w + ".name");
+  }
   if (!n["rows"]) fail(file, s.id, w + ".rows", "missing (a list of keys)");
   t.rows = scalars(n["rows"], file, s.id, w + ".rows");
   if (n["columns"]) t.columns = scalar(n["columns"], file, s.id, w + ".columns");
@@ -181,44 +225,132 @@ TableSpec table_of(const YAML::Node& n, const Study& s, const std::string& file)
   for (const std::string& k : keys)
     if (!is_run_key(s, k))
       fail(file, s.id, w, "'" + k + "' is not line, solver, case or an override of the runs");
-  if (!n["cells"]) fail(file, s.id, w + ".cells", "missing (a list of the study's columns)");
-  t.cells = scalars(n["cells"], file, s.id, w + ".cells");
+  if (!n["cells"] || !n["cells"].IsSequence() || n["cells"].size() == 0)
+    fail(file, s.id, w + ".cells", "missing (a list of the study's columns)");
+  for (size_t i = 0; i < n["cells"].size(); ++i) t.cells.push_back(cell_of(n["cells"][i], s, file, w + ".cells." + std::to_string(i)));
   if (n["row_quantities"]) t.row_quantities = scalars(n["row_quantities"], file, s.id, w + ".row_quantities");
-  for (const std::vector<std::string>* list : {&t.cells, &t.row_quantities})
-    for (const std::string& q : *list)
-      if (!contains(s.columns, q)) fail(file, s.id, w, "'" + q + "' is not one of the study's columns");
+  for (const std::string& q : t.row_quantities)
+    if (!is_quantity(s, q)) fail(file, s.id, w, "'" + q + "' is not one of the study's columns");
   if (n["format"]) t.format = scalar(n["format"], file, s.id, w + ".format");
-  if (t.format.size() < 2 || t.format[0] != '%' || t.format.find('%', 1) != std::string::npos ||
-      t.format.find_first_of("eEfgG") != t.format.size() - 1)
-    fail(file, s.id, w + ".format", "'" + t.format + "' (valid: one printf conversion of a double: %.3g, %.2e, %.1f)");
+  check_format(t.format, file, s, w + ".format");
   if (n["scale"]) t.scale = number_of(n["scale"], file, s.id, w + ".scale");
   return t;
 }
 
 std::vector<FactSpec> facts_of(const YAML::Node& n, const Study& s, const std::string& file) {
   if (!n.IsSequence() || n.size() == 0) fail(file, s.id, "facts", "must be a non-empty list");
+  static const std::vector<std::string> reduces = {"max", "min", "max_abs", "order", "crossing",
+                                                   "change", "relative_change", "tally"};
   std::vector<FactSpec> out;
   for (size_t i = 0; i < n.size(); ++i) {
     const std::string w = "facts." + std::to_string(i);
-    if (!n[i].IsMap()) fail(file, s.id, w, "must be a map {text, quantity, reduce, line, format}");
-    only_keys(n[i], {"text", "quantity", "reduce", "line", "format"}, file, s.id, w + ".");
+    if (!n[i].IsMap()) fail(file, s.id, w, "must be a map {text, quantity, reduce, line, format, ...}");
+    only_keys(n[i], {"name", "text", "quantity", "reduce", "line", "along", "per", "value", "format",
+                     "scale", "expect"},
+              file, s.id, w + ".");
     FactSpec f;
+    if (n[i]["name"]) f.name = scalar(n[i]["name"], file, s.id, w + ".name");
     f.text = scalar(n[i]["text"], file, s.id, w + ".text");
     f.quantity = scalar(n[i]["quantity"], file, s.id, w + ".quantity");
-    if (!contains(s.columns, f.quantity))
+    if (!is_quantity(s, f.quantity))
       fail(file, s.id, w + ".quantity", "'" + f.quantity + "' is not one of the study's columns");
     f.reduce = scalar(n[i]["reduce"], file, s.id, w + ".reduce");
-    if (f.reduce != "max" && f.reduce != "min" && f.reduce != "max_abs")
-      fail(file, s.id, w + ".reduce", "'" + f.reduce + "' (valid: max, min, max_abs)");
+    if (!contains(reduces, f.reduce))
+      fail(file, s.id, w + ".reduce",
+           "'" + f.reduce + "' (valid: max, min, max_abs, order, crossing, change, relative_change, tally)");
     if (n[i]["line"]) {
       f.line = scalar(n[i]["line"], file, s.id, w + ".line");
       if (!contains(s.run_lines, f.line))
         fail(file, s.id, w + ".line", "'" + f.line + "' is not the line of any run block");
     }
+    const bool needs_along = f.reduce == "order" || f.reduce == "crossing" || f.reduce == "change" ||
+                             f.reduce == "relative_change";
+    if (n[i]["along"]) f.along = scalar(n[i]["along"], file, s.id, w + ".along");
+    if (needs_along && f.along.empty()) fail(file, s.id, w + ".along", "missing (reduce " + f.reduce + " needs it)");
+    if (!f.along.empty() && !is_run_key(s, f.along))
+      fail(file, s.id, w + ".along", "'" + f.along + "' is not line, solver, case or an override of the runs");
+    if (n[i]["per"]) {
+      f.per = scalar(n[i]["per"], file, s.id, w + ".per");
+      if (!is_run_key(s, f.per))
+        fail(file, s.id, w + ".per", "'" + f.per + "' is not line, solver, case or an override of the runs");
+    }
+    if (f.reduce == "crossing") {
+      if (!n[i]["value"]) fail(file, s.id, w + ".value", "missing (reduce crossing needs it)");
+      f.value = number_of(n[i]["value"], file, s.id, w + ".value");
+    }
     if (n[i]["format"]) f.format = scalar(n[i]["format"], file, s.id, w + ".format");
+    if (f.reduce != "tally") check_format(f.format, file, s, w + ".format");
+    if (n[i]["scale"]) f.scale = number_of(n[i]["scale"], file, s.id, w + ".scale");
+    if (const YAML::Node e = n[i]["expect"]) {
+      const std::string we = w + ".expect";
+      if (!e.IsMap() || e.size() != 1)
+        fail(file, s.id, we, "must be one of {between: [lo, hi]}, {at_most: x}, {at_least: x}, {abs_below: FACT}");
+      f.expect = e.begin()->first.Scalar();
+      const YAML::Node v = e.begin()->second;
+      if (f.expect == "between") {
+        if (!v.IsSequence() || v.size() != 2) fail(file, s.id, we + ".between", "must be [lo, hi]");
+        f.lo = number_of(v[0], file, s.id, we + ".between.0");
+        f.hi = number_of(v[1], file, s.id, we + ".between.1");
+        if (!(f.lo < f.hi)) fail(file, s.id, we + ".between", "lo must be below hi");
+      } else if (f.expect == "at_most" || f.expect == "at_least") {
+        f.lo = f.hi = number_of(v, file, s.id, we + "." + f.expect);
+      } else if (f.expect == "abs_below") {
+        f.other = scalar(v, file, s.id, we + ".abs_below");
+        const bool known = std::any_of(out.begin(), out.end(), [&](const FactSpec& g) { return g.name == f.other; });
+        if (!known) fail(file, s.id, we + ".abs_below", "'" + f.other + "' is not the name of a fact before this one");
+      } else {
+        fail(file, s.id, we, "'" + f.expect + "' (valid: between, at_most, at_least, abs_below)");
+      }
+      if (f.reduce == "tally" || f.reduce == "change" || !f.per.empty())
+        fail(file, s.id, we, "only for a fact of one number (not tally, change or per)");
+    }
+    for (const FactSpec& g : out)
+      if (!f.name.empty() && g.name == f.name) fail(file, s.id, w + ".name", "'" + f.name + "' used twice");
     out.push_back(f);
   }
   return out;
+}
+
+DerivedSpec derived_of(const YAML::Node& n, const Study& s, const std::string& file, const std::string& w) {
+  if (!n.IsMap()) fail(file, s.id, w, "must be a map {name, of, relative_to | reference | relative_to_value | times, match}");
+  only_keys(n, {"name", "of", "relative_to", "reference", "relative_to_value", "times", "match"}, file, s.id, w + ".");
+  DerivedSpec d;
+  d.name = scalar(n["name"], file, s.id, w + ".name");
+  if (is_quantity(s, d.name)) fail(file, s.id, w + ".name", "'" + d.name + "' is already a column or a derived quantity");
+  d.of = scalar(n["of"], file, s.id, w + ".of");
+  if (!is_quantity(s, d.of)) fail(file, s.id, w + ".of", "'" + d.of + "' is not one of the study's columns");
+  for (const char* k : {"relative_to", "reference", "relative_to_value", "times"})
+    if (n[k]) {
+      if (!d.kind.empty()) fail(file, s.id, w, "give one of relative_to, reference, relative_to_value, times");
+      d.kind = k;
+    }
+  if (d.kind.empty()) fail(file, s.id, w, "missing one of relative_to, reference, relative_to_value, times");
+  if (d.kind == "relative_to" || d.kind == "reference") {
+    d.line = scalar(n[d.kind], file, s.id, w + "." + d.kind);
+    if (!contains(s.run_lines, d.line))
+      fail(file, s.id, w + "." + d.kind, "'" + d.line + "' is not the line of any run block");
+    if (n["match"]) d.match = scalars(n["match"], file, s.id, w + ".match");
+    for (const std::string& k : d.match)
+      if (!is_run_key(s, k)) fail(file, s.id, w + ".match", "'" + k + "' is not solver, case or an override of the runs");
+  } else if (n["match"]) {
+    fail(file, s.id, w + ".match", "only with relative_to or reference");
+  }
+  if (d.kind == "relative_to_value") {
+    d.value = number_of(n["relative_to_value"], file, s.id, w + ".relative_to_value");
+    if (d.value == 0.0) fail(file, s.id, w + ".relative_to_value", "must not be 0");
+  }
+  if (d.kind == "times") {
+    d.times = scalar(n["times"], file, s.id, w + ".times");
+    if (!is_quantity(s, d.times)) fail(file, s.id, w + ".times", "'" + d.times + "' is not one of the study's columns");
+  }
+  return d;
+}
+
+CurvesSpec curves_of(const YAML::Node& n, const Study& s, const std::string& file) {
+  if (!n.IsMap()) fail(file, s.id, "curves", "must be a map {file, x, y}");
+  only_keys(n, {"file", "x", "y"}, file, s.id, "curves.");
+  return {scalar(n["file"], file, s.id, "curves.file"), scalar(n["x"], file, s.id, "curves.x"),
+          scalar(n["y"], file, s.id, "curves.y")};
 }
 
 }  // namespace
@@ -233,7 +365,7 @@ std::vector<Study> load_studies(const std::string& path) {
     for (const Study& other : studies)
       if (other.id == s.id) fail(path, s.id, "id", "used twice");
     only_keys(n, {"id", "title", "label", "runs", "columns", "timeout", "repeat", "lines", "table",
-                  "facts", "export"},
+                  "facts", "export", "derived", "curves"},
               path, s.id, "");
     s.title = scalar(n["title"], path, s.id, "title");
     s.label = n["label"] ? scalar(n["label"], path, s.id, "label") : "report";
@@ -253,7 +385,8 @@ std::vector<Study> load_studies(const std::string& path) {
       int repeat = s.repeat;
       std::vector<RunSpec> block = runs_of(n["runs"][i], path, s.id, where, &line, &repeat);
       if (n["lines"] && line.empty()) fail(path, s.id, where + ".line", "missing (the study has lines)");
-      if (n["export"] && line.empty()) fail(path, s.id, where + ".line", "missing (the study exports files)");
+      if ((n["export"] || n["curves"]) && line.empty())
+        fail(path, s.id, where + ".line", "missing (the study exports files)");
       for (int k = 0; k < repeat; ++k)
         for (RunSpec r : block) {
           r.repetition = k;
@@ -265,10 +398,27 @@ std::vector<Study> load_studies(const std::string& path) {
       fail(path, s.id, "columns", "missing (a list of summary quantities)");
     for (const auto& c : n["columns"]) s.columns.push_back(scalar(c, path, s.id, "columns"));
     if (n["lines"]) s.lines = lines_of(n["lines"], s, path);
-    if (n["table"]) s.table = table_of(n["table"], s, path);
+    if (const YAML::Node d = n["derived"]) {
+      if (!d.IsSequence() || d.size() == 0) fail(path, s.id, "derived", "must be a non-empty list");
+      for (size_t i = 0; i < d.size(); ++i)
+        s.derived.push_back(derived_of(d[i], s, path, "derived." + std::to_string(i)));
+    }
+    if (const YAML::Node t = n["table"]) {
+      if (t.IsSequence()) {
+        for (size_t i = 0; i < t.size(); ++i) {
+          s.tables.push_back(table_of(t[i], s, path, "table." + std::to_string(i), true));
+          for (size_t j = 0; j + 1 < s.tables.size(); ++j)
+            if (s.tables[j].name == s.tables.back().name)
+              fail(path, s.id, "table." + std::to_string(i) + ".name", "'" + s.tables.back().name + "' used twice");
+        }
+      } else {
+        s.tables.push_back(table_of(t, s, path, "table", false));
+      }
+    }
+    if (n["curves"]) s.curves = curves_of(n["curves"], s, path);
     if (n["facts"]) s.facts = facts_of(n["facts"], s, path);
-    if (n["export"]) {
-      s.exports = scalars(n["export"], path, s.id, "export");
+    if (n["export"] || n["curves"]) {
+      if (n["export"]) s.exports = scalars(n["export"], path, s.id, "export");
       for (size_t i = 0; i < s.runs.size(); ++i)
         for (size_t j = 0; j < i; ++j)
           if (s.run_lines[i] == s.run_lines[j] && s.runs[i].repetition == 0 && s.runs[j].repetition == 0)
@@ -300,7 +450,9 @@ std::string study_csv(const Study& study, const std::vector<RunOutcome>& outcome
   for (const std::string& k : keys) out << ',' << cell(k);
   if (repeated) out << ",repetition";
   out << ",status";
-  for (const std::string& c : study.columns) out << ',' << cell(c);
+  std::vector<std::string> quantities = study.columns;
+  for (const DerivedSpec& d : study.derived) quantities.push_back(d.name);
+  for (const std::string& c : quantities) out << ',' << cell(c);
   out << '\n';
   for (size_t i = 0; i < study.runs.size() && i < outcomes.size(); ++i) {
     const RunSpec& r = study.runs[i];
@@ -315,7 +467,7 @@ std::string study_csv(const Study& study, const std::vector<RunOutcome>& outcome
     }
     if (repeated) out << ',' << r.repetition;
     out << ',' << (s.count("status") ? s.at("status") : "?");
-    for (const std::string& c : study.columns) out << ',' << cell(s.count(c) ? s.at(c) : "");
+    for (const std::string& c : quantities) out << ',' << cell(s.count(c) ? s.at(c) : "");
     out << '\n';
   }
   return out.str();

@@ -33,25 +33,77 @@ struct LinesSpec {
   std::vector<std::pair<std::string, std::string>> match;
 };
 
-/// `table:` of a study: a row per distinct value of `rows` (keys: line, solver, case or an
-/// override key), a column group per value of `columns` (one such key, or none), a cell per
-/// quantity of `cells`; what study_tables.h writes (ID.table.csv, ID.table.md).
+/// A cell of a table: a quantity (a column of the study or a derived one), with its own header
+/// title, printf format and scale where given (else the table's), and, with `line`, only in that
+/// line's column group (or rows).
+struct CellSpec {
+  std::string quantity;
+  std::string title;  ///< "" : the quantity's name
+  std::string format; ///< "" : the table's
+  std::optional<double> scale;
+  std::string line;   ///< "" : every line
+};
+
+/// `table:` of a study (a map, or a list of maps each with its `name`): a row per distinct value
+/// of `rows` (keys: line, solver, case or an override key; a run that sets none of them is left
+/// out), a column group per value of `columns` (one such key, or none), a cell per entry of
+/// `cells`; what study_tables.h writes (ID.table.csv, ID.table.md; ID.NAME.table.* if named).
 struct TableSpec {
+  std::string name;                        ///< "" : the study's one table
   std::vector<std::string> rows;
   std::string columns;                     ///< "" : one column group
-  std::vector<std::string> cells;          ///< quantities per row and column value
+  std::vector<CellSpec> cells;             ///< quantities per row and column value
   std::vector<std::string> row_quantities; ///< shown once per row (its first run's)
   std::string format = "%.4g";             ///< printf format of a cell (times `scale`)
   double scale = 1.0;
 };
 
-/// `facts:` of a study: a number of the prose, reduced over the runs (of one line, if given).
+/// `derived:` of a study: a quantity computed per run from its summary (and a reference run's),
+/// added to the run's quantities before the CSV, tables and facts (study_derived.h). One of:
+/// relative_to (of / the reference line's of - 1), reference (the reference line's of),
+/// relative_to_value (of / value - 1), times (of * times). The reference run is the ok run of
+/// repetition 0 of that line whose `match` keys have the run's values.
+struct DerivedSpec {
+  std::string name;
+  std::string of;
+  std::string kind; ///< relative_to | reference | relative_to_value | times
+  std::string line; ///< relative_to, reference
+  std::vector<std::string> match;
+  double value = 0.0; ///< relative_to_value
+  std::string times;  ///< times
+};
+
+/// `curves:` of a study: each line's run's file (repetition 0, ok) read by column names into
+/// ID.curves.dat, a block per line (study_tables.h).
+struct CurvesSpec {
+  std::string file; ///< curve.csv
+  std::string x;    ///< a column name of that file (displacement)
+  std::string y;    ///< force
+};
+
+/// `facts:` of a study: a number of the prose, reduced over the runs (of one line, if given;
+/// study_facts.h). reduce: max | min | max_abs (the run's value, and which run), or over the
+/// runs in the order of the `along` key's values as declared: order (the observed order of the
+/// quantity between the first and last value: ln(q0 / qn) / ln(a0 / an)), crossing (the `along`
+/// value where the quantity crosses `value`, linear between the bracketing runs), change
+/// ("first → last"), relative_change (last / first - 1); tally ("n × value" per distinct value
+/// of a text quantity). `per`: one item per value of that key. `expect`: the claim the number
+/// is judged against (between / at_most / at_least, or abs_below: a fact's name, |this| <
+/// |that|), printed as "holds" or "does not hold".
 struct FactSpec {
+  std::string name;     ///< "" or an identifier: ID.facts.csv's key, abs_below's reference
   std::string text;     ///< what the number is, as the prose says it
-  std::string quantity; ///< a column of the study
-  std::string reduce;   ///< max | min | max_abs
+  std::string quantity; ///< a column of the study or a derived quantity
+  std::string reduce;   ///< see above
   std::string line;     ///< "" : every run
+  std::string along;    ///< order, crossing, change, relative_change
+  std::string per;      ///< "" : one item
+  double value = 0.0;   ///< crossing
   std::string format = "%.3g";
+  double scale = 1.0;   ///< the value times this before formatting
+  std::string expect;   ///< "" | between | at_most | at_least | abs_below
+  double lo = 0.0, hi = 0.0;
+  std::string other;    ///< abs_below: the other fact's name
 };
 
 struct Study {
@@ -66,8 +118,10 @@ struct Study {
   double timeout_seconds = 1800.0;
   int repeat = 1; ///< the study's; a run block may state its own
   std::optional<LinesSpec> lines;
-  std::optional<TableSpec> table;
+  std::vector<DerivedSpec> derived;
+  std::vector<TableSpec> tables;
   std::vector<FactSpec> facts;
+  std::optional<CurvesSpec> curves;
   /// `export:` files each run's folder has, copied to OUT/ID.LINE.FILE (one run per line).
   std::vector<std::string> exports;
 };

@@ -1,25 +1,20 @@
 #include "verification/src/study_tables.h"
 
+#include "verification/src/study_derived.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <stdexcept>
 #include <limits>
 #include <sstream>
 
 namespace psm::verify {
 
 namespace {
-
-std::string key_of(const Study& s, size_t i, const std::string& key) {
-  if (key == "line") return s.run_lines[i];
-  if (key == "solver") return s.runs[i].solver;
-  if (key == "case") return s.runs[i].case_name;
-  for (const auto& [k, v] : s.runs[i].overrides)
-    if (k == key) return v;
-  return "";
-}
 
 bool ok(const RunOutcome& r) {
   return r.summary.count("status") && r.summary.at("status") == "ok";
@@ -39,17 +34,19 @@ struct Grid {
   std::vector<std::vector<std::string>> cells;
 };
 
-Grid grid_of(const Study& s, const std::vector<RunOutcome>& outcomes) {
-  const TableSpec& t = *s.table;
+Grid grid_of(const Study& s, const TableSpec& t, const std::vector<RunOutcome>& outcomes) {
   Grid g;
-  std::vector<size_t> row_of(s.runs.size()), col_of(s.runs.size(), 0);
+  constexpr size_t none = static_cast<size_t>(-1);
+  std::vector<size_t> row_of(s.runs.size(), none), col_of(s.runs.size(), 0);
   for (size_t i = 0; i < s.runs.size(); ++i) {
     std::vector<std::string> r;
-    for (const std::string& k : t.rows) r.push_back(key_of(s, i, k));
+    bool any = false;
+    for (const std::string& k : t.rows) r.push_back(run_key(s, i, k)), any = any || !r.back().empty();
+    if (!any) continue; // a run that sets none of the row keys is not in the table
     auto it = std::find(g.rows.begin(), g.rows.end(), r);
     if (it == g.rows.end()) g.rows.push_back(r), it = g.rows.end() - 1;
     row_of[i] = it - g.rows.begin();
-    const std::string c = t.columns.empty() ? "" : key_of(s, i, t.columns);
+    const std::string c = t.columns.empty() ? "" : run_key(s, i, t.columns);
     auto jt = std::find(g.columns.begin(), g.columns.end(), c);
     if (jt == g.columns.end()) g.columns.push_back(c), jt = g.columns.end() - 1;
     col_of[i] = jt - g.columns.begin();
@@ -63,12 +60,15 @@ Grid grid_of(const Study& s, const std::vector<RunOutcome>& outcomes) {
   std::stable_sort(order.begin(), order.end(),
                    [&](size_t a, size_t b) { return s.runs[a].repetition < s.runs[b].repetition; });
   for (size_t i : order) {
-    if (i >= outcomes.size() || !ok(outcomes[i])) continue;
+    if (i >= outcomes.size() || row_of[i] == none || !ok(outcomes[i])) continue;
     const Summary& sum = outcomes[i].summary;
     for (size_t q = 0; q < nc; ++q) {
+      const CellSpec& cs = t.cells[q];
+      if (!cs.line.empty() && s.run_lines[i] != cs.line) continue;
       std::string& c = g.cells[row_of[i]][col_of[i] * nc + q];
       if (c.empty())
-        if (const std::optional<double> v = number(sum, t.cells[q])) c = fmt(t.format, *v * t.scale);
+        if (const std::optional<double> v = number(sum, cs.quantity))
+          c = fmt(cs.format.empty() ? t.format : cs.format, *v * cs.scale.value_or(t.scale));
     }
     for (size_t q = 0; q < t.row_quantities.size(); ++q) {
       std::string& c = g.row_q[row_of[i]][q];
@@ -78,14 +78,26 @@ Grid grid_of(const Study& s, const std::vector<RunOutcome>& outcomes) {
   return g;
 }
 
-std::vector<std::string> header(const Study& s, const Grid& g) {
-  const TableSpec& t = *s.table;
+std::vector<std::string> header(const TableSpec& t, const Grid& g) {
   std::vector<std::string> h = t.rows;
   h.insert(h.end(), t.row_quantities.begin(), t.row_quantities.end());
   for (const std::string& c : g.columns)
-    for (const std::string& q : t.cells)
+    for (const CellSpec& cs : t.cells) {
+      const std::string q = cs.title.empty() ? cs.quantity : cs.title;
       h.push_back(t.columns.empty() ? q : t.cells.size() == 1 ? c : c + " " + q);
+    }
   return h;
+}
+
+/// Leaves out the columns no row fills (a cell of one line in the other lines' groups).
+void drop_empty_columns(std::vector<std::string>& h, Grid& g, size_t n_keys) {
+  for (size_t c = h.size(); c-- > n_keys;) {
+    bool empty = true;
+    for (size_t r = 0; r < g.rows.size(); ++r) empty = empty && g.cells[r][c - n_keys].empty();
+    if (!empty) continue;
+    h.erase(h.begin() + static_cast<long>(c));
+    for (auto& row : g.cells) row.erase(row.begin() + static_cast<long>(c - n_keys));
+  }
 }
 
 std::vector<std::string> row(const Grid& g, size_t r) {
@@ -104,29 +116,34 @@ std::string csv_cell(const std::string& v) {
 
 } // namespace
 
-std::string table_csv(const Study& study, const std::vector<RunOutcome>& outcomes) {
-  if (!study.table) return "";
-  const Grid g = grid_of(study, outcomes);
+std::string table_csv(const Study& study, const std::vector<RunOutcome>& outcomes, size_t k) {
+  if (k >= study.tables.size()) return "";
+  const TableSpec& t = study.tables[k];
+  Grid g = grid_of(study, t, outcomes);
+  std::vector<std::string> h = header(t, g);
+  drop_empty_columns(h, g, t.rows.size() + t.row_quantities.size());
   std::ostringstream out;
   const auto line = [&](const std::vector<std::string>& cells) {
     for (size_t i = 0; i < cells.size(); ++i) out << (i ? "," : "") << csv_cell(cells[i]);
     out << '\n';
   };
-  line(header(study, g));
+  line(h);
   for (size_t r = 0; r < g.rows.size(); ++r) line(row(g, r));
   return out.str();
 }
 
-std::string table_markdown(const Study& study, const std::vector<RunOutcome>& outcomes) {
-  if (!study.table) return "";
-  const Grid g = grid_of(study, outcomes);
+std::string table_markdown(const Study& study, const std::vector<RunOutcome>& outcomes, size_t k) {
+  if (k >= study.tables.size()) return "";
+  const TableSpec& t = study.tables[k];
+  Grid g = grid_of(study, t, outcomes);
+  std::vector<std::string> h = header(t, g);
+  drop_empty_columns(h, g, t.rows.size() + t.row_quantities.size());
   std::ostringstream out;
   const auto line = [&](const std::vector<std::string>& cells) {
     out << '|';
     for (const std::string& c : cells) out << ' ' << (c.empty() ? "—" : c) << " |";
     out << '\n';
   };
-  const std::vector<std::string> h = header(study, g);
   line(h);
   out << '|';
   for (size_t i = 0; i < h.size(); ++i) out << "---|";
@@ -135,21 +152,53 @@ std::string table_markdown(const Study& study, const std::vector<RunOutcome>& ou
   return out.str();
 }
 
-std::string facts_markdown(const Study& study, const std::vector<RunOutcome>& outcomes) {
+std::string file_safe(std::string label) {
+  std::string out;
+  for (char c : label) {
+    const bool safe = std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_';
+    if (safe) out += c;
+    else if (out.empty() || out.back() != '_') out += '_';
+  }
+  return out;
+}
+
+std::string curves_dat(const Study& study, const std::vector<RunOutcome>& outcomes) {
+  if (!study.curves) return "";
+  const CurvesSpec& c = *study.curves;
   std::ostringstream out;
-  for (const FactSpec& f : study.facts) {
-    double best = 0.0;
-    std::string at;
-    for (size_t i = 0; i < study.runs.size() && i < outcomes.size(); ++i) {
-      if (!ok(outcomes[i]) || (!f.line.empty() && study.run_lines[i] != f.line)) continue;
-      const std::optional<double> v = number(outcomes[i].summary, f.quantity);
-      if (!v) continue;
-      const double x = f.reduce == "max_abs" ? std::abs(*v) : *v;
-      const bool better = at.empty() || (f.reduce == "min" ? x < best : x > best);
-      if (better) best = x, at = study.runs[i].id();
+  bool first = true;
+  for (size_t i = 0; i < study.runs.size() && i < outcomes.size(); ++i) {
+    if (study.runs[i].repetition != 0 || !ok(outcomes[i])) continue;
+    const std::string path = outcomes[i].dir + "/" + c.file;
+    std::ifstream in(path);
+    if (!in) continue;
+    std::string line;
+    std::getline(in, line);
+    std::vector<std::string> names;
+    {
+      std::stringstream hs(line);
+      for (std::string f; std::getline(hs, f, ',');) names.push_back(f);
     }
-    out << "- " << f.text << ": " << (at.empty() ? "no run" : fmt(f.format, best) + " (run " + at + ")")
-        << '\n';
+    const auto col = [&](const std::string& n) -> size_t {
+      const auto it = std::find(names.begin(), names.end(), n);
+      if (it == names.end())
+        throw std::runtime_error(path + ": no column '" + n + "' (study " + study.id +
+                                 ", curves; the file's columns: " + line + ")");
+      return static_cast<size_t>(it - names.begin());
+    };
+    const size_t ix = col(c.x), iy = col(c.y);
+    if (!first) out << "\n\n";
+    first = false;
+    std::string name = study.run_lines[i];
+    for (char& ch : name)
+      if (ch == '"') ch = '\'';
+    out << '"' << name << "\" " << c.x << ' ' << c.y << '\n';
+    while (std::getline(in, line)) {
+      std::vector<std::string> f;
+      std::stringstream ls(line);
+      for (std::string v; std::getline(ls, v, ',');) f.push_back(v);
+      if (f.size() > std::max(ix, iy)) out << f[ix] << ' ' << f[iy] << '\n';
+    }
   }
   return out.str();
 }
@@ -160,9 +209,7 @@ std::vector<std::pair<std::string, std::string>> export_files(const Study& study
   std::vector<std::pair<std::string, std::string>> out;
   for (size_t i = 0; i < study.runs.size() && i < outcomes.size(); ++i) {
     if (study.runs[i].repetition != 0 || !ok(outcomes[i])) continue;
-    std::string label = study.run_lines[i];
-    for (char& c : label)
-      if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_')) c = '_';
+    const std::string label = file_safe(study.run_lines[i]);
     for (const std::string& f : study.exports) {
       const std::string from = outcomes[i].dir + "/" + f;
       if (std::filesystem::exists(from))

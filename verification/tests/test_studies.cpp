@@ -117,5 +117,33 @@ TEST(Studies, EveryRunOfTheReportsStudiesIsAValidCase) {
   }
 }
 
+
+// shall declare what the report's shell reads by name (reports/*_section.sh, fig_peak_psi.gp):
+// the tables, the fact and the files it pastes and plots; a rename breaks this test, not the report
+TEST(Studies, TheReportsSectionsFindWhatTheyRead) {
+  const std::vector<Study> studies = load_studies(PSM_SOURCE_DIR "/reports/studies.yaml");
+  const auto find = [&](const std::string& id) -> const Study& {
+    for (const Study& s : studies)
+      if (s.id == id) return s;
+    throw std::runtime_error("no study " + id);
+  };
+  const auto table_names = [](const Study& s) {
+    std::vector<std::string> n;
+    for (const TableSpec& t : s.tables) n.push_back(t.name);
+    return n;
+  };
+  using V = std::vector<std::string>;
+  EXPECT_EQ(table_names(find("dogbone-failure")), V({""}));
+  EXPECT_TRUE(find("dogbone-failure").curves.has_value());
+  EXPECT_EQ(find("dogbone-failure").exports, V({"broken_springs.csv", "particles.csv"}));
+  EXPECT_EQ(table_names(find("ucs-failure")), V({"peaks", "psi"}));
+  EXPECT_EQ(find("ucs-failure").exports, V({"broken_springs.csv", "particles.csv"}));
+  EXPECT_EQ(find("ucs-failure").facts.at(0).name, "fem_peak");
+  EXPECT_EQ(table_names(find("dogbone-chain")), V({"chain", "figure"}));
+  EXPECT_EQ(table_names(find("ucs-psi")), V({"psi", "ductility"}));
+  EXPECT_EQ(table_names(find("dogbone-variants")), V({""}));
+  EXPECT_FALSE(find("dogbone-variants").facts.empty());
+}
+
 }  // namespace
 }  // namespace psm::verify

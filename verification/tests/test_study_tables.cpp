@@ -8,6 +8,7 @@
 
 #include "verification/tests/study_test_files.h"
 
+#include "verification/src/study_facts.h"
 #include "verification/src/study_tables.h"
 
 namespace psm::verify {
@@ -108,7 +109,7 @@ TEST(StudyTables, MalformedTablesAndFactsNameTheKey) {
   bad = kTable;
   bad.replace(bad.find("cells: [E2_error"), 16, "cells: [E3_error");
   e = load_error(bad);
-  EXPECT_NE(e.find("table: 'E3_error' is not one of the study's columns"), std::string::npos) << e;
+  EXPECT_NE(e.find("table.cells.0: 'E3_error' is not one of the study's columns"), std::string::npos) << e;
   bad = kTable;
   bad.replace(bad.find("\"%.2e\""), 6, "\"%s\"");
   e = load_error(bad);
@@ -116,7 +117,7 @@ TEST(StudyTables, MalformedTablesAndFactsNameTheKey) {
   bad = kTable;
   bad.replace(bad.find("reduce: max_abs"), 15, "reduce: mean");
   e = load_error(bad);
-  EXPECT_NE(e.find("facts.0.reduce: 'mean' (valid: max, min, max_abs)"), std::string::npos) << e;
+  EXPECT_NE(e.find("facts.0.reduce: 'mean' (valid: max, min, max_abs, order, crossing"), std::string::npos) << e;
   bad = kTable;
   bad.replace(bad.find("line: psm paper}"), 16, "line: lammps}");
   e = load_error(bad);
