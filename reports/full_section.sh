@@ -12,14 +12,12 @@ mkdir -p "$v"
 "$bin/verification/psm_verify" run --label full --out "$v" > "$v.log" 2>&1 || true
 [[ -f $v/checks.md ]] || { tail -5 "$v.log" >&2; echo "full_section: no check table" >&2; exit 1; }
 cp "$v/checks.csv" "$report/full-checks.csv"
-n_pass=$(grep -c ',pass,' "$v/checks.csv" || true)
-n_all=$(($(wc -l < "$v/checks.csv") - 1))
 cat <<MD
 
 ## Acceptance checks at the paper's sizes
 
 \`PSM_REPORT_FULL=1\`: the checks labelled \`full\` (\`psm_verify run --label full\`), at commit
-\`$commit\`: **$n_pass of $n_all passed**. CSV: [full-checks.csv](full-checks.csv).
+\`$commit\`: $(cat "$v/checks.tally.md"). CSV: [full-checks.csv](full-checks.csv).
 
-$(sed -E 's/psm(_fem)?__[a-z0-9-]+__//g' "$v/checks.md")
+$(cat "$v/checks.md")
 MD

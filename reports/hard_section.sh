@@ -26,8 +26,6 @@ v=$results/verify-hard
 "$bin/verification/psm_verify" run --select hard. --label quick --out "$v" > "$v.log" 2>&1 || true
 [[ -f $v/checks.md ]] || { tail -5 "$v.log" >&2; echo "hard_section: no check table" >&2; exit 1; }
 cp "$v/checks.csv" "$report/hard-checks.csv"
-n_pass=$(grep -c ',pass,' "$v/checks.csv" || true)
-n_all=$(($(wc -l < "$v/checks.csv") - 1))
 
 cat <<MD
 
@@ -35,11 +33,11 @@ cat <<MD
 
 Each hard case is a case file under \`cases/\` with its expected answer derived in the header,
 and each check a declared requirement in \`verification/checks.yaml\`; this table is the output
-of \`psm_verify run --select hard. --label quick\` at commit \`$commit\`: **$n_pass of $n_all
-passed**. CSV: [hard-checks.csv](hard-checks.csv). Measured values per run: run name (solver,
-case, overrides), quantity, value and bound.
+of \`psm_verify run --select hard. --label quick\` at commit \`$commit\`: $(cat "$v/checks.tally.md").
+CSV: [hard-checks.csv](hard-checks.csv). Measured values per run: run name (solver and
+overrides; the case is the check's), quantity, value and bound.
 
-$(sed -E 's/psm(_fem)?__hard-[a-z-]+__//g; s/psm(_fem)?__five-distributions__//g; s/(psm(_fem)?)__(hard-[a-z-]+)/\1 \3/g' "$v/checks.md")
+$(cat "$v/checks.md")
 
 **Mesh refinement** (case \`hard-refinement\`, study \`hard-refinement\`): the dog-bone's peak
 [kN/m] against h [m]; every run: [study-hard-refinement.csv](study-hard-refinement.csv).

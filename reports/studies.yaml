@@ -390,69 +390,69 @@ studies:
   - id: norms-floors
     title: >-
       the manufactured square (1 m, plane strain): the relative energy error of the exact,
-      paper, paper-fit8 and DEM calibrations per distribution at h = 25, 12.5, 6.25 mm, psm
+      paper, paper-fit8 and DEM calibrations per distribution at h = 25, 12.5, 6.25, 3.125 mm, psm
       static solve, seed 1
     runs:
       - {case: manufactured-square, line: "exact, hex",
          set: {sweeps: "[]", model.calibration: exact, particles.distribution: hex},
-         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625"]}}
+         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}}
       - {case: manufactured-square, line: "exact, grid",
          set: {sweeps: "[]", model.calibration: exact, particles.distribution: grid},
-         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625"]}}
+         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}}
       - {case: manufactured-square, line: "exact, mesh",
          set: {sweeps: "[]", model.calibration: exact, particles.distribution: mesh},
-         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625"]}}
+         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}}
       - {case: manufactured-square, line: "exact, packed",
          set: {sweeps: "[]", model.calibration: exact, particles.distribution: packed},
-         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625"]}}
+         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}}
       - {case: manufactured-square, line: "exact, jitter",
          set: {sweeps: "[]", model.calibration: exact, particles.distribution: jitter},
-         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625"]}}
+         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}}
       - {case: manufactured-square, line: "paper, hex",
          set: {sweeps: "[]", model.calibration: paper, particles.distribution: hex},
-         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625"]}}
+         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}}
       - {case: manufactured-square, line: "paper, grid",
          set: {sweeps: "[]", model.calibration: paper, particles.distribution: grid},
-         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625"]}}
+         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}}
       - {case: manufactured-square, line: "paper, mesh",
          set: {sweeps: "[]", model.calibration: paper, particles.distribution: mesh},
-         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625"]}}
+         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}}
       - {case: manufactured-square, line: "paper, packed",
          set: {sweeps: "[]", model.calibration: paper, particles.distribution: packed},
-         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625"]}}
+         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}}
       - {case: manufactured-square, line: "paper, jitter",
          set: {sweeps: "[]", model.calibration: paper, particles.distribution: jitter},
-         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625"]}}
+         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}}
       - {case: manufactured-square, line: "paper-fit8, hex",
          set: {sweeps: "[]", model.calibration: paper-fit8, particles.distribution: hex},
-         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625"]}}
+         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}}
       - {case: manufactured-square, line: "paper-fit8, grid",
          set: {sweeps: "[]", model.calibration: paper-fit8, particles.distribution: grid},
-         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625"]}}
+         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}}
       - {case: manufactured-square, line: "paper-fit8, mesh",
          set: {sweeps: "[]", model.calibration: paper-fit8, particles.distribution: mesh},
-         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625"]}}
+         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}}
       - {case: manufactured-square, line: "paper-fit8, packed",
          set: {sweeps: "[]", model.calibration: paper-fit8, particles.distribution: packed},
-         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625"]}}
+         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}}
       - {case: manufactured-square, line: "paper-fit8, jitter",
          set: {sweeps: "[]", model.calibration: paper-fit8, particles.distribution: jitter},
-         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625"]}}
+         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}}
       - {case: manufactured-square, line: "dem, hex",
          set: {sweeps: "[]", model.calibration: dem, particles.distribution: hex},
-         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625"]}}
+         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}}
       - {case: manufactured-square, line: "dem, grid",
          set: {sweeps: "[]", model.calibration: dem, particles.distribution: grid},
-         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625"]}}
+         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}}
       - {case: manufactured-square, line: "dem, mesh",
          set: {sweeps: "[]", model.calibration: dem, particles.distribution: mesh},
-         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625"]}}
+         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}}
       - {case: manufactured-square, line: "dem, packed",
          set: {sweeps: "[]", model.calibration: dem, particles.distribution: packed},
-         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625"]}}
+         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}}
       - {case: manufactured-square, line: "dem, jitter",
          set: {sweeps: "[]", model.calibration: dem, particles.distribution: jitter},
-         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625"]}}
+         for_each: {particles.spacing: ["0.025", "0.0125", "0.00625", "0.003125"]}}
     columns: [energy_error_relative, l2_error_relative, solve_seconds, n_particles]
     lines:
       x: solve_seconds

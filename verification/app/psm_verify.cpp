@@ -297,8 +297,28 @@ std::string keys_table(const std::vector<Check>& checks, const SummarySchema& sc
   return out.str();
 }
 
+/// The detail of a check for checks.md: each run id `solver__case__overrides` of its runs and
+/// references written `solver overrides` (the case is the check's; checks.csv keeps the ids).
+std::string compact_run_names(std::string detail, const Check& c) {
+  std::vector<RunSpec> all = c.runs;
+  all.insert(all.end(), c.references.begin(), c.references.end());
+  for (const RunSpec& r : all) {
+    const std::string id = r.id(), head = r.solver + "__" + r.case_name;
+    if (id.rfind(head, 0) != 0) continue;
+    const std::string rest = id.substr(head.size());
+    const std::string name = r.solver + (rest.size() > 2 ? " " + rest.substr(2) : "");
+    for (std::size_t at = detail.find(id); at != std::string::npos; at = detail.find(id, at + name.size())) {
+      const std::size_t end = at + id.size();
+      if (end < detail.size() && detail[end] != ':' && detail[end] != ' ') continue; // a longer id
+      detail.replace(at, id.size(), name);
+    }
+  }
+  return detail;
+}
+
 /// Runs the checks' runs (and references), judges, prints a table; returns the numbers failed
-/// and skipped.
+/// and skipped. OUT/checks.md (run names compacted), OUT/checks.csv, and OUT/checks.tally.md:
+/// "**P of N passed**" with the failed, skipped and not applicable counts.
 std::pair<int, int> run_checks(const std::vector<Check>& checks, const Args& a) {
   std::vector<RunSpec> specs;
   std::vector<double> timeouts;
@@ -355,15 +375,22 @@ std::pair<int, int> run_checks(const std::vector<Check>& checks, const Args& a) 
         else if (ch == '|' || ch == '"')
           ch = ' ';
     }
-    table << "| " << c.id << " | " << c.label << " | " << c.requirement << " | " << detail << " | "
-          << result << " |\n";
+    table << "| " << c.id << " | " << c.label << " | " << c.requirement << " | "
+          << compact_run_names(detail, c) << " | " << result << " |\n";
     csv << c.id << "," << c.label << "," << result << ",\"" << detail << "\"\n";
   }
   fs::create_directories(a.out);
   psm::io::write_file_atomic(a.out + "/checks.md", table.str());
   psm::io::write_file_atomic(a.out + "/checks.csv", csv.str());
-  std::cout << checks.size() - n_failed - n_skipped - n_na << " passed, " << n_failed
-            << " failed, " << n_skipped << " skipped, " << n_na << " not applicable\n";
+  const std::size_t n_passed = checks.size() - n_failed - n_skipped - n_na;
+  std::ostringstream tally;
+  tally << "**" << n_passed << " of " << checks.size() << " passed**";
+  if (n_failed + n_skipped + n_na > 0)
+    tally << " (" << n_failed << " failed, " << n_skipped << " skipped, " << n_na
+          << " not applicable)";
+  psm::io::write_file_atomic(a.out + "/checks.tally.md", tally.str() + "\n");
+  std::cout << n_passed << " passed, " << n_failed << " failed, " << n_skipped << " skipped, "
+            << n_na << " not applicable\n";
   return {n_failed, n_skipped + n_na};
 }
 

@@ -280,6 +280,33 @@ TEST(Integrity, OneRunServesEveryCheckThatNeedsIt) {
       << one << two;
 }
 
+// Requirement: psm_verify run shall write the tally the report quotes (checks.tally.md: passed
+// of all, and the failed, skipped and not applicable counts) and a checks.md whose run names
+// are the solver and the overrides (the case is the check's), while checks.csv keeps the ids.
+TEST(Integrity, RunWritesItsTallyAndCompactRunNames) {
+  const fs::path dir = kTmp / ("tally-" + std::to_string(::getpid()));
+  const fs::path f = dir / "checks.yaml";
+  spit(f, std::regex_replace(std::string(kTwoChecks), std::regex("\\{at_least: 0\\}"),
+                             "{at_least: 1.0}") + // b now fails (u_x is far below 1 m)
+              "  - id: c\n    requirement: E2 shall be set\n    label: quick\n"
+              "    case: elastic-block\n    set: {model.calibration: paper}\n"
+              "    quantity: cst_max_abs_ux\n    expect: {at_least: 0}\n    source: formula\n");
+  std::string out;
+  EXPECT_EQ(verify("run --checks " + f.string() + " --out " + (dir / "out").string() + " --runs " +
+                       (dir / "runs").string(),
+                   &out),
+            1)
+      << out;
+  EXPECT_EQ(slurp(dir / "out" / "checks.tally.md"),
+            "**2 of 3 passed** (1 failed, 0 skipped, 0 not applicable)\n");
+  const std::string md = slurp(dir / "out" / "checks.md"), csv = slurp(dir / "out" / "checks.csv");
+  EXPECT_EQ(md.find("psm__elastic-block"), std::string::npos) << md;
+  EXPECT_NE(md.find("psm: ux_max_diff_rel"), std::string::npos) << md;
+  EXPECT_NE(md.find("psm model.calibration-paper: cst_max_abs_ux"), std::string::npos) << md;
+  EXPECT_NE(csv.find("psm__elastic-block__model.calibration-paper"), std::string::npos) << csv;
+  fs::remove_all(dir);
+}
+
 // Item 7. Requirement: bad options and inputs shall exit 2 with a message naming the option or
 // file, the key and the value.
 TEST(Integrity, BadOptionsAndInputsNameWhatIsWrong) {
