@@ -236,6 +236,30 @@ void CentralDifference::advance(long n_steps) {
   f_current_ = !fuse;
 }
 
+double choose_time_step(double critical_time_step, Damping damping, double damping_coefficient,
+                        double safety, double given) {
+  if (given > 0.0) return given;
+  const double damping_factor =
+      damping == Damping::local ? 1.0 / std::sqrt(1.0 + damping_coefficient) : 1.0;
+  return safety * damping_factor * critical_time_step;
+}
+
+void check_stability(const char* driver, long step, double energy, double put_in,
+                     const char* put_in_what, double growth_limit, double dt,
+                     double critical_time_step, bool finite) {
+  if (finite && std::isfinite(energy) && energy <= growth_limit * put_in + 1e-300) return;
+  std::ostringstream msg;
+  msg.precision(4);
+  msg << driver << ": unstable at step " << step << ": the energy " << energy << " J is "
+      << (put_in > 0 ? energy / put_in : INFINITY) << " times the energy put in (" << put_in_what
+      << ": " << put_in << " J). Time step dt = " << dt
+      << " s; estimated critical step 2/sqrt(lambda_max) = " << critical_time_step
+      << " s (dt/dt_crit = " << dt / critical_time_step
+      << "). Lower solver.explicit.time_step_safety (valid range (0, 2]; below 1 is stable) or "
+         "solver.explicit.time_step.";
+  throw StabilityError(msg.str());
+}
+
 ExplicitResult run_explicit(const ForceOperator& op, const cases::Constraints& constraints,
                             const std::vector<double>& f_ext, const ExplicitOptions& opt,
                             std::vector<double> u0, std::vector<double> v0) {
@@ -249,13 +273,8 @@ ExplicitResult run_explicit(const ForceOperator& op, const cases::Constraints& c
   const EigenEstimate eig = estimate_max_eigenvalue(op, fixed);
   r.lambda_max = eig.lambda_max;
   r.critical_time_step = critical_time_step(eig);
-  // Local damping stiffens the highest mode: at the stability limit its velocity flips sign every
-  // step, so -alpha |F| sign(v(n-1/2)) points along F and the step sees (1 + alpha) F. Its
-  // stable step is therefore dt_crit / sqrt(1 + alpha).
-  const double damping_factor =
-      opt.damping == Damping::local ? 1.0 / std::sqrt(1.0 + opt.damping_coefficient) : 1.0;
-  r.time_step = opt.time_step > 0.0 ? opt.time_step
-                                    : opt.time_step_safety * damping_factor * r.critical_time_step;
+  r.time_step = choose_time_step(r.critical_time_step, opt.damping, opt.damping_coefficient,
+                                 opt.time_step_safety, opt.time_step);
   const double dt = r.time_step;
 
   CentralDifference cd(op, constraints, f_ext, opt.damping, opt.damping_coefficient, dt,
@@ -288,19 +307,9 @@ ExplicitResult run_explicit(const ForceOperator& op, const cases::Constraints& c
       r.energy.push_back({step, stats.kinetic_shadow, kinetic_plain, strain, work, r.residual_ratio});
     const double energy = kinetic_plain + strain;
     const double put_in = e_initial + std::abs(work);
-    if (!std::isfinite(energy) || !std::isfinite(r.residual_ratio) ||
-        energy > opt.growth_limit * put_in + 1e-300) {
-      std::ostringstream msg;
-      msg.precision(4);
-      msg << "explicit solver: unstable at step " << step << ": the energy " << energy
-          << " J/m is " << (put_in > 0 ? energy / put_in : INFINITY)
-          << " times the energy put in (" << put_in << " J/m). Time step dt = " << dt
-          << " s; estimated critical step 2/sqrt(lambda_max) = " << r.critical_time_step
-          << " s (dt/dt_crit = " << dt / r.critical_time_step
-          << "). Lower solver.explicit.time_step_safety (valid range (0, 2]; below 1 is stable) "
-             "or solver.explicit.time_step.";
-      throw StabilityError(msg.str());
-    }
+    check_stability("explicit solver", step, energy, put_in,
+                    "the initial energy and the work of the loads", opt.growth_limit, dt,
+                    r.critical_time_step, std::isfinite(r.residual_ratio));
     if (opt.damping == Damping::viscous) cd.update_viscous_coefficient(fallback_omega);
     if (opt.stop_at_equilibrium && r.residual_ratio < opt.tolerance) {
       r.converged = true;

@@ -26,6 +26,21 @@ public:
   using std::runtime_error::runtime_error;
 };
 
+/// The time step of an explicit run, for both drivers: `given` where > 0, else safety x dt_crit,
+/// times 1/sqrt(1 + alpha) under local damping (which stiffens the highest mode: at the limit its
+/// velocity flips sign every step, so -alpha |F| sign(v) points along F and the step sees
+/// (1 + alpha) F; docs/spring-model.md, "The critical time step").
+double choose_time_step(double critical_time_step, Damping damping, double damping_coefficient,
+                        double safety, double given);
+
+/// The stability guard of both drivers: throws StabilityError when `finite` is false, the energy
+/// is not finite, or it exceeds growth_limit times the energy put in, naming the driver, the
+/// step, the energy against what was put in (`put_in_what`), dt against dt_crit and the keys to
+/// change.
+void check_stability(const char* driver, long step, double energy, double put_in,
+                     const char* put_in_what, double growth_limit, double dt,
+                     double critical_time_step, bool finite = true);
+
 struct EnergySample {
   long step = 0;
   double kinetic = 0.0;        ///< 1/2 v(n-1/2).M v(n+1/2): conserved with the strain energy

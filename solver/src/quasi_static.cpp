@@ -28,10 +28,8 @@ QuasiStaticResult run_quasi_static(FailureModel& model, const cases::Constraints
   // contacts stay below it (contact.h).
   const EigenEstimate eig = estimate_max_eigenvalue(model.elastic(), fixed);
   r.critical_time_step = critical_time_step(eig);
-  const double damping_factor =
-      opt.damping == Damping::local ? 1.0 / std::sqrt(1.0 + opt.damping_coefficient) : 1.0;
-  r.time_step = opt.time_step > 0.0 ? opt.time_step
-                                    : opt.time_step_safety * damping_factor * r.critical_time_step;
+  r.time_step = choose_time_step(r.critical_time_step, opt.damping, opt.damping_coefficient,
+                                 opt.time_step_safety, opt.time_step);
   const double dt = r.time_step;
   const long n_steps = static_cast<long>(std::llround(opt.duration / dt));
   if (n_steps > opt.max_steps && opt.rate_control == QuasiStaticOptions::RateControl::fixed) {
@@ -180,18 +178,9 @@ QuasiStaticResult run_quasi_static(FailureModel& model, const cases::Constraints
       const double energy = kinetic + strain;
       const double put_in = std::abs(r.boundary_work) + std::abs(load_work);
       if (put_in > 0.0) r.max_energy_ratio = std::max(r.max_energy_ratio, energy / put_in);
-      if (!std::isfinite(energy) || !std::isfinite(p.force) ||
-          energy > opt.growth_limit * put_in + 1e-300) {
-        std::ostringstream msg;
-        msg.precision(4);
-        msg << "quasi-static explicit solver: unstable at step " << step << ": the energy "
-            << energy << " J is " << (put_in > 0 ? energy / put_in : INFINITY)
-            << " times the work put in by the prescribed displacements and loads (" << put_in
-            << " J). Time step dt = " << dt << " s, estimated critical step "
-            << r.critical_time_step << " s (dt/dt_crit = " << dt / r.critical_time_step
-            << "). Lower solver.explicit.time_step_safety (valid range (0, 2]).";
-        throw StabilityError(msg.str());
-      }
+      check_stability("quasi-static explicit solver", step, energy, put_in,
+                      "the work of the prescribed displacements and loads", opt.growth_limit, dt,
+                      r.critical_time_step, std::isfinite(p.force));
     }
     if (stopping) {
       if (r.curve.back().time != p.time) r.curve.push_back(p);

@@ -95,6 +95,32 @@ TEST(Explicit, AboveTheCriticalStepTheGuardFires) {
   }
 }
 
+// Requirement: both drivers shall take their step and their guard from one place: dt = safety x
+// dt_crit / sqrt(1 + alpha) under local damping (safety x dt_crit otherwise, a given step as
+// given), and the guard shall pass an energy at the limit and stop one above it, or a non-finite
+// value, naming the driver, what was put in and dt/dt_crit.
+TEST(Explicit, OneTimeStepChoiceAndOneGuard) {
+  EXPECT_DOUBLE_EQ(choose_time_step(2e-6, Damping::local, 0.7, 0.9, 0.0), 0.9 * 2e-6 / std::sqrt(1.7));
+  EXPECT_DOUBLE_EQ(choose_time_step(2e-6, Damping::viscous, 0.7, 0.9, 0.0), 0.9 * 2e-6);
+  EXPECT_EQ(choose_time_step(2e-6, Damping::local, 0.7, 0.9, 3e-7), 3e-7);
+  EXPECT_NO_THROW(check_stability("quasi-static explicit solver", 5, 10.0, 1.0, "the work", 10.0,
+                                  1e-7, 1e-7));
+  const auto message = [](double energy, bool finite) -> std::string {
+    try {
+      check_stability("quasi-static explicit solver", 5, energy, 1.0, "the work", 10.0, 1.05e-7,
+                      1e-7, finite);
+    } catch (const StabilityError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  for (const std::string& msg : {message(10.001, true), message(1.0, false), message(NAN, true)}) {
+    EXPECT_EQ(msg.rfind("quasi-static explicit solver: unstable at step 5", 0), 0u) << msg;
+    EXPECT_NE(msg.find("(the work: 1 J)"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("dt/dt_crit = 1.05"), std::string::npos) << msg;
+  }
+}
+
 // The Lanczos estimate is close to the true largest eigenvalue (dense check on a small mesh) and
 // never below it by more than round-off.
 TEST(Explicit, EigenvalueEstimateMatchesDenseSolve) {
