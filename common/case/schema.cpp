@@ -382,10 +382,6 @@ const Key& root() {
   return schema;
 }
 
-const std::vector<std::string>& feature_names() {
-  return feature_registry;
-}
-
 std::vector<std::string> valid_names(const Key& key, const Registries* registries) {
   switch (key.names_from) {
   case Names::fixed:

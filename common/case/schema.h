@@ -100,8 +100,6 @@ Key exact_key();
 
 /// The whole case: a map whose children are the top-level keys.
 const Key& root();
-/// The model features that exist (one registry: elastic, failure).
-const std::vector<std::string>& feature_names();
 
 struct Context {
   std::string file; ///< the file part of every message

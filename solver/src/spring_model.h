@@ -153,7 +153,6 @@ public:
   void deactivate_triangle(int t);
   /// The elasticity of region 0 (the matrix), the one of every triangle in a one-material model.
   const Elasticity& elasticity() const { return elasticity_; }
-  bool has_regions() const { return n_regions_ > 1; }
 
   /// Global stiffness K (n_dofs x n_dofs), compressed.
   Eigen::SparseMatrix<double> assemble_stiffness() const;
