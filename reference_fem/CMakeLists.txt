@@ -18,10 +18,11 @@ add_library(psm_fem_material src/mohr_coulomb.cpp)
 target_include_directories(psm_fem_material PUBLIC ${PROJECT_SOURCE_DIR})
 
 add_library(psm_fem src/fem_problem.cpp src/fem_setup.cpp src/fem_elastic.cpp src/fem_elastic_high.cpp
+                    src/fem_elastic_lagrange.cpp
                     src/fem_plasticity.cpp src/fem_sla.cpp src/fem_output.cpp src/fem_distributed.cpp
                     src/fem_mpi.cpp)
 target_include_directories(psm_fem PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(psm_fem PUBLIC psm_fem_material psm_case psm_mesh psm_io psm_model PRIVATE psm_dealii)
+target_link_libraries(psm_fem PUBLIC psm_fem_material psm_fem_lagrange psm_case psm_mesh psm_io psm_model PRIVATE psm_dealii)
 
 add_executable(psm_fem_app app/psm_fem.cpp)
 set_target_properties(psm_fem_app PROPERTIES OUTPUT_NAME psm_fem)
@@ -30,6 +31,15 @@ target_link_libraries(psm_fem_app PRIVATE psm_fem psm_dealii)
 add_executable(psm_fem_material_tests tests/test_mohr_coulomb.cpp)
 target_link_libraries(psm_fem_material_tests PRIVATE psm_fem_material GTest::gtest_main)
 gtest_discover_tests(psm_fem_material_tests PROPERTIES LABELS "unit")
+
+# Our own Lagrange triangle (fem.degree 3; checked against deal.II's P2): no deal.II either.
+add_library(psm_fem_lagrange src/lagrange_triangle.cpp)
+target_include_directories(psm_fem_lagrange PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(psm_fem_lagrange PUBLIC psm_mesh)
+
+add_executable(psm_fem_lagrange_tests tests/test_lagrange_triangle.cpp)
+target_link_libraries(psm_fem_lagrange_tests PRIVATE psm_fem_lagrange GTest::gtest_main)
+gtest_discover_tests(psm_fem_lagrange_tests PROPERTIES LABELS "unit")
 
 # FEM tests (quick ones "unit", long ones "full"); MPI where Trilinos needs it (fem_mpi.h).
 add_executable(psm_fem_tests tests/fem_test_main.cpp tests/test_elasticity.cpp tests/test_high_order.cpp

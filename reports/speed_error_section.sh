@@ -29,8 +29,9 @@ of the error (common/norms, docs/verification.md) against the time of the solve 
 (\`solve_seconds\`: not the start-up, the mesh or the files; the whole run is \`wall_seconds\`
 in the CSV). Methods: the particle-spring static solve with the exact, paper (Eq. 15/16),
 paper-fit8 and DEM calibrations, the damped explicit solver with the exact calibration, and the
-deal.II FEM with P1 and P2 triangles (FE_SimplexP; P3 is refused: deal.II 9.4 crashes in its
-constructor), each with the direct solver (UMFPACK) and CG + AMG (Trilinos ML). Each run was
+FEM with P1 and P2 triangles (deal.II's FE_SimplexP) and P3 triangles (the project's own
+Lagrange element: deal.II 9.4 crashes in FE_SimplexP<2>(3)'s constructor; it gives deal.II's P2
+solution at degree 2), each with the direct solver (UMFPACK) and CG + AMG (Trilinos ML). Each run was
 repeated (the \`repeat\` of the study): times are the median and [range]. Machine: $jobs cores
 shared with other work (load average $load when the studies started), $jobs runs at a time,
 psm on one thread.

@@ -97,6 +97,10 @@ studies:
          for_each: {particles.spacing: ["0.1", "0.05", "0.025", "0.0125"]}}
       - {case: manufactured-square, solver: psm_fem, line: "FEM P2, CG+AMG", set: {sweeps: "[]", fem.degree: 2, fem.linear_solver: cg-amg},
          for_each: {particles.spacing: ["0.1", "0.05", "0.025", "0.0125"]}}
+      - {case: manufactured-square, solver: psm_fem, line: "FEM P3, direct", set: {sweeps: "[]", fem.degree: 3, fem.linear_solver: direct},
+         for_each: {particles.spacing: ["0.1", "0.05", "0.025", "0.0125"]}}
+      - {case: manufactured-square, solver: psm_fem, line: "FEM P3, CG+AMG", set: {sweeps: "[]", fem.degree: 3, fem.linear_solver: cg-amg},
+         for_each: {particles.spacing: ["0.1", "0.05", "0.025", "0.0125"]}}
     columns: [energy_error_relative, l2_error_relative, point_stress_error, solve_seconds, wall_seconds,
               n_particles, n_dofs, explicit_steps, mpi_init_seconds]
     lines:
@@ -108,7 +112,7 @@ studies:
       along_label: h [mm]
       along_scale: 1000
       targets: [1.0e-2, 1.0e-3, 1.0e-4]
-      cost_to_match: [["FEM P1, direct", "FEM P2, direct"]]
+      cost_to_match: [["FEM P1, direct", "FEM P2, direct"], ["FEM P2, direct", "FEM P3, direct"]]
 
   - id: speed-error-cantilever
     title: >-
@@ -134,6 +138,10 @@ studies:
          for_each: {particles.spacing: ["0.02", "0.01", "0.005", "0.0025"]}}
       - {case: cantilever-end-shear, solver: psm_fem, line: "FEM P2, CG+AMG", set: {sweeps: "[]", fem.degree: 2, fem.linear_solver: cg-amg},
          for_each: {particles.spacing: ["0.02", "0.01", "0.005", "0.0025"]}}
+      - {case: cantilever-end-shear, solver: psm_fem, line: "FEM P3, direct", set: {sweeps: "[]", fem.degree: 3, fem.linear_solver: direct},
+         for_each: {particles.spacing: ["0.02", "0.01", "0.005", "0.0025"]}}
+      - {case: cantilever-end-shear, solver: psm_fem, line: "FEM P3, CG+AMG", set: {sweeps: "[]", fem.degree: 3, fem.linear_solver: cg-amg},
+         for_each: {particles.spacing: ["0.02", "0.01", "0.005", "0.0025"]}}
     columns: [energy_error_relative, l2_error_relative, point_stress_error, solve_seconds, wall_seconds,
               n_particles, n_dofs, explicit_steps, mpi_init_seconds]
     lines:
@@ -145,7 +153,7 @@ studies:
       along_label: h [mm]
       along_scale: 1000
       targets: [1.0e-2, 1.0e-3, 1.0e-4]
-      cost_to_match: [["FEM P1, direct", "FEM P2, direct"]]
+      cost_to_match: [["FEM P1, direct", "FEM P2, direct"], ["FEM P2, direct", "FEM P3, direct"]]
 
   - id: speed-error-lame
     title: >-
@@ -171,6 +179,10 @@ studies:
          for_each: {particles.spacing: ["0.01", "0.005", "0.0025", "0.00125"]}}
       - {case: lame-ring, solver: psm_fem, line: "FEM P2, CG+AMG", set: {sweeps: "[]", fem.degree: 2, fem.linear_solver: cg-amg},
          for_each: {particles.spacing: ["0.01", "0.005", "0.0025", "0.00125"]}}
+      - {case: lame-ring, solver: psm_fem, line: "FEM P3, direct", set: {sweeps: "[]", fem.degree: 3, fem.linear_solver: direct},
+         for_each: {particles.spacing: ["0.01", "0.005", "0.0025", "0.00125"]}}
+      - {case: lame-ring, solver: psm_fem, line: "FEM P3, CG+AMG", set: {sweeps: "[]", fem.degree: 3, fem.linear_solver: cg-amg},
+         for_each: {particles.spacing: ["0.01", "0.005", "0.0025", "0.00125"]}}
     columns: [energy_error_relative, l2_error_relative, point_stress_error, solve_seconds, wall_seconds,
               n_particles, n_dofs, explicit_steps, mpi_init_seconds]
     lines:
@@ -182,7 +194,7 @@ studies:
       along_label: h [mm]
       along_scale: 1000
       targets: [1.0e-2, 1.0e-3, 1.0e-4]
-      cost_to_match: [["FEM P1, direct", "FEM P2, direct"]]
+      cost_to_match: [["FEM P1, direct", "FEM P2, direct"], ["FEM P2, direct", "FEM P3, direct"]]
 
   - id: speed-error-disc
     title: >-
@@ -208,6 +220,10 @@ studies:
          for_each: {particles.spacing: ["0.02", "0.01", "0.005", "0.0025"]}}
       - {case: manufactured-disc, solver: psm_fem, line: "FEM P2, CG+AMG", set: {sweeps: "[]", fem.degree: 2, fem.linear_solver: cg-amg},
          for_each: {particles.spacing: ["0.02", "0.01", "0.005", "0.0025"]}}
+      - {case: manufactured-disc, solver: psm_fem, line: "FEM P3, direct", set: {sweeps: "[]", fem.degree: 3, fem.linear_solver: direct},
+         for_each: {particles.spacing: ["0.02", "0.01", "0.005", "0.0025"]}}
+      - {case: manufactured-disc, solver: psm_fem, line: "FEM P3, CG+AMG", set: {sweeps: "[]", fem.degree: 3, fem.linear_solver: cg-amg},
+         for_each: {particles.spacing: ["0.02", "0.01", "0.005", "0.0025"]}}
     columns: [energy_error_relative, l2_error_relative, point_stress_error, solve_seconds, wall_seconds,
               n_particles, n_dofs, explicit_steps, mpi_init_seconds]
     lines:
@@ -219,7 +235,7 @@ studies:
       along_label: h [mm]
       along_scale: 1000
       targets: [1.0e-2, 1.0e-3, 1.0e-4]
-      cost_to_match: [["FEM P1, direct", "FEM P2, direct"]]
+      cost_to_match: [["FEM P1, direct", "FEM P2, direct"], ["FEM P2, direct", "FEM P3, direct"]]
 
   # ---- the floors of the approximate calibrations, per distribution (issue 13 part 3) -------
   # The runs of the checks norms.paper.*, norms.paper-fit8.*, norms.dem.* (same overrides, in

@@ -728,6 +728,28 @@ checks:
     expect: {rate: [1.9, 2.1]}
     source: "P2 on affine triangles with consistent loads: O(h^3) in L2, O(h^2) in energy; measured relative errors 0.00135, 0.000349, 8.76e-05, 2.2e-05, orders 1.95, 1.99, 2.00"
 
+  - id: norms.fem-p3.l2-rate
+    requirement: the P3 FEM (fem.degree 3, the project's own Lagrange triangle) on the manufactured square shall converge at order 4 (within 0.1) in the L2 norm over four halvings of h
+    label: quick
+    case: manufactured-square
+    solver: psm_fem
+    set: {sweeps: "[]", particles.distribution: hex, fem.degree: 3}
+    for_each: {particles.spacing: ["0.1", "0.05", "0.025", "0.0125"]}
+    quantity: l2_error
+    expect: {rate: [3.9, 4.1]}
+    source: "P3 on affine triangles with consistent loads: O(h^4) in L2, O(h^3) in energy; measured relative errors 5.4e-07, 3.59e-08, 2.26e-09, 1.41e-10, orders 3.91, 3.99, 4.00"
+
+  - id: norms.fem-p3.energy-rate
+    requirement: the P3 FEM (fem.degree 3, the project's own Lagrange triangle) on the manufactured square shall converge at order 3 (within 0.1) in the energy norm over four halvings of h
+    label: quick
+    case: manufactured-square
+    solver: psm_fem
+    set: {sweeps: "[]", particles.distribution: hex, fem.degree: 3}
+    for_each: {particles.spacing: ["0.1", "0.05", "0.025", "0.0125"]}
+    quantity: energy_error
+    expect: {rate: [2.9, 3.1]}
+    source: "P3 on affine triangles with consistent loads: O(h^4) in L2, O(h^3) in energy; measured relative errors 2.31e-05, 3.02e-06, 3.80e-07, 4.76e-08, orders 2.93, 2.99, 3.00"
+
   - id: norms.explicit-equals-static
     requirement: the damped explicit solver's L2 error on the manufactured square shall be the static solve's within 1e-4 (relative) at two spacings
     label: quick

@@ -145,9 +145,10 @@ Key build_fem() {
        int_key("sla_max_events", f.sla_max_events, "rankine: stop after this many critical events",
                at_least(1)),
        int_key("degree", f.degree,
-               "the element: FE_SimplexP of this degree on the mesh's triangles (1: the CST, the "
-               "exact calibration's twin; 2, 3: elastic scenes, loads integrated with the "
-               "element's own shape functions)",
+               "the element on the mesh's triangles: 1 deal.II's FE_SimplexP(1) (the CST, the "
+               "exact calibration's twin), 2 deal.II's FE_SimplexP(2), 3 the project's own cubic "
+               "Lagrange triangle (reference_fem/src/lagrange_triangle.h); 2 and 3: elastic "
+               "scenes, loads integrated with the element's own shape functions",
                at_least(1), at_most(3))});
 }
 

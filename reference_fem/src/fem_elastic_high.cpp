@@ -1,9 +1,11 @@
-// The elastic run at fem.degree 2 or 3: FE_SimplexP<2>(k)^2 on the mesh's own triangles (affine
-// cells, so the chords of an arc stay chords, as for the particles). The loads are the case's,
-// integrated against the element's shape functions (cases::load_samples); a prescribed
-// displacement holds at every support point of a boundary edge whose two particles its
-// condition selects, evaluated there when it is an expression; the error norms use the same
-// common/norms code as every other run, on the degree-k field (docs/verification.md).
+// The elastic run at fem.degree 2 on deal.II's FE_SimplexP<2>(2)^2 (degree 3, and 2 on request:
+// our own element, fem_elastic_lagrange.cpp), on the mesh's own triangles (affine cells, so the
+// chords of an arc stay chords, as for the particles). The loads are the case's, integrated
+// against the element's shape functions (cases::load_samples); a prescribed displacement holds
+// at every support point of a boundary edge whose two particles its condition selects,
+// evaluated there when it is an expression; the error norms use the same common/norms code as
+// every other run, on the degree-k field (docs/verification.md). The part both elements share,
+// from the solve to the reactions, is finish_high_order.
 #include "common/case/case_expressions.h"
 #include "common/case/exact.h"
 #include "reference_fem/src/fem_problem_impl.h"
@@ -136,14 +138,7 @@ void FemProblem::Impl::setup_high_order() {
 
   // The particles' own conditions (conflicts checked by build_constraints), then every other
   // support point of a boundary edge whose two particles one condition selects.
-  prescribed.clear();
-  velocity.clear();
-  for (std::size_t j = 0; j < constraints.dofs.size(); ++j) {
-    const global_dof_index d = node_dof[constraints.dofs[j]];
-    prescribed[d] = constraints.values[j];
-    if (constraints.velocities.size() > j && constraints.velocities[j] != 0.0)
-      velocity[d] = constraints.velocities[j];
-  }
+  prescribe_particles(dof_handler.n_dofs());
   const std::vector<dealii::Point<2>>& unit = e.get_unit_support_points();
   for (std::size_t b = 0; b < spec.boundary_conditions.size(); ++b) {
     const cases::BoundaryCondition& bc = spec.boundary_conditions[b];
@@ -168,12 +163,7 @@ void FemProblem::Impl::setup_high_order() {
           const dealii::Point<2> x = cell->vertex(0) + r[0] * (cell->vertex(1) - cell->vertex(0)) +
                                      r[1] * (cell->vertex(2) - cell->vertex(0));
           if (std::abs(x.distance(pa) + x.distance(pz) - len) > 1e-9 * len) continue;
-          const global_dof_index d = local[i];
-          if (prescribed.count(d)) continue;
-          if (comp == 0 && bc.has_ux) prescribed[d] = ux(x[0], x[1]);
-          if (comp == 1 && bc.has_uy) prescribed[d] = uy(x[0], x[1]);
-          if (comp == 0 && bc.has_vx) prescribed[d] = 0.0, velocity[d] = bc.vx;
-          if (comp == 1 && bc.has_vy) prescribed[d] = 0.0, velocity[d] = bc.vy;
+          prescribe_edge_dof(b, local[i], static_cast<int>(comp), x[0], x[1], ux, uy);
         }
       }
   }
@@ -189,7 +179,6 @@ void FemProblem::Impl::run_elastic_high_order() {
   dealii::FullMatrix<double> k(n, n);
   std::vector<global_dof_index> local(n);
   std::vector<std::array<double, 3>> b(n); // the strain of each shape function (Voigt)
-  constexpr int r[3] = {0, 1, 3};          // Voigt rows of eps_xx, eps_yy, gamma_xy in Mat4
   const double thickness = spec.geometry.thickness;
   system_matrix = 0.0;
   for (const auto& cell : dof_handler.active_cell_iterators()) {
@@ -204,14 +193,7 @@ void FemProblem::Impl::run_elastic_high_order() {
         b[i] = c == 0 ? std::array<double, 3>{g[0], 0.0, g[1]}
                       : std::array<double, 3>{0.0, g[1], g[0]};
       }
-      const double w = fv.JxW(p) * thickness;
-      for (unsigned int i = 0; i < n; ++i) {
-        std::array<double, 3> db{}; // D B_i
-        for (int a = 0; a < 3; ++a)
-          db[a] = d[r[a]][0] * b[i][0] + d[r[a]][1] * b[i][1] + d[r[a]][3] * b[i][2];
-        for (unsigned int j = 0; j < n; ++j) // Eq. K_e = int B^T D B t dA
-          k(j, i) += (b[j][0] * db[0] + b[j][1] * db[1] + b[j][2] * db[2]) * w;
-      }
+      add_btdb(b, d, fv.JxW(p) * thickness, k);
     }
     for (unsigned int i = 0; i < n; ++i)
       for (unsigned int j = 0; j < n; ++j) system_matrix.add(local[i], local[j], k(i, j));
@@ -224,19 +206,74 @@ void FemProblem::Impl::run_elastic_high_order() {
   const std::map<global_dof_index, double> values = prescribed_at(end);
   solve(values, solution);
 
+  finish_high_order(stiffness, values, FemSolution(mesh, dof_handler, e, solution));
+}
+
+void add_btdb(const std::vector<std::array<double, 3>>& b, const Mat4& d, double w,
+              dealii::FullMatrix<double>& k) {
+  constexpr int r[3] = {0, 1, 3}; // Voigt rows of eps_xx, eps_yy, gamma_xy in Mat4
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    std::array<double, 3> db{}; // D B_i
+    for (int a = 0; a < 3; ++a)
+      db[a] = d[r[a]][0] * b[i][0] + d[r[a]][1] * b[i][1] + d[r[a]][3] * b[i][2];
+    for (std::size_t j = 0; j < b.size(); ++j) // Eq. K_e = int B^T D B t dA
+      k(j, i) += (b[j][0] * db[0] + b[j][1] * db[1] + b[j][2] * db[2]) * w;
+  }
+}
+
+void FemProblem::Impl::prescribe_particles(std::size_t n_dofs) {
+  prescribed.clear();
+  velocity.clear();
+  for (std::size_t j = 0; j < constraints.dofs.size(); ++j) {
+    const global_dof_index d = node_dof[constraints.dofs[j]];
+    prescribed[d] = constraints.values[j];
+    if (constraints.velocities.size() > j && constraints.velocities[j] != 0.0)
+      velocity[d] = constraints.velocities[j];
+  }
+  dof_group.assign(n_dofs, -1);
+  for (std::size_t g = 0; g < reaction_groups.size(); ++g)
+    for (int d : reaction_groups[g].dofs) dof_group[node_dof[d]] = static_cast<int>(g);
+}
+
+void FemProblem::Impl::prescribe_edge_dof(std::size_t condition, global_dof_index d, int comp,
+                                          double x, double y, const cases::SpatialValue& ux,
+                                          const cases::SpatialValue& uy) {
+  if (prescribed.count(d)) return; // the first condition's (the particles' included)
+  const cases::BoundaryCondition& bc = spec.boundary_conditions[condition];
+  if (comp == 0 && bc.has_ux) prescribed[d] = ux(x, y);
+  if (comp == 1 && bc.has_uy) prescribed[d] = uy(x, y);
+  if (comp == 0 && bc.has_vx) prescribed[d] = 0.0, velocity[d] = bc.vx;
+  if (comp == 1 && bc.has_vy) prescribed[d] = 0.0, velocity[d] = bc.vy;
+  if (prescribed.count(d)) dof_group[d] = reaction_group_of(condition, comp);
+}
+
+int FemProblem::Impl::reaction_group_of(std::size_t condition, int component) const {
+  const cases::BoundaryCondition& bc = spec.boundary_conditions[condition];
+  const std::string name =
+      bc.on.where == "point" ? "point-" + std::to_string(condition) : bc.on.where;
+  const std::string key = "reaction_" + name + (component == 0 ? "_x" : "_y"); // as reaction_groups
+  for (std::size_t g = 0; g < reaction_groups.size(); ++g)
+    if (reaction_groups[g].key == key) return static_cast<int>(g);
+  return -1;
+}
+
+void FemProblem::Impl::finish_high_order(const dealii::SparseMatrix<double>& stiffness,
+                                         const std::map<global_dof_index, double>& values,
+                                         const norms::DiscreteSolution& field) {
   // The residual K u - f on the free dofs against |K u| (the reactions included).
   dealii::Vector<double> ku(solution.size());
   stiffness.vmult(ku, solution);
   double r2 = 0.0, f2 = 0.0;
+  high_order_reactions.assign(reaction_groups.size(), 0.0);
   for (std::size_t i = 0; i < ku.size(); ++i) {
     f2 += ku[i] * ku[i];
     if (!values.count(i)) r2 += (ku[i] - f_ext[i]) * (ku[i] - f_ext[i]);
+    else if (dof_group[i] >= 0) high_order_reactions[dof_group[i]] += ku[i] - f_ext[i]; // f_int = f_ext + r
   }
   summary.set("method", std::string("static"));
   summary.set("static_relative_residual", f2 > 0 ? std::sqrt(r2 / f2) : 0.0);
 
-  const FemSolution field(mesh, dof_handler, e, solution);
-  cell_stress.assign(triangulation.n_active_cells(), Vec4{});
+  cell_stress.assign(mesh.triangles.size(), Vec4{});
   for (std::size_t c = 0; c < cell_stress.size(); ++c) { // at the centroid
     const Eigen::Vector3d eps = field.strain(static_cast<int>(c), {1.0 / 3, 1.0 / 3, 1.0 / 3});
     cell_stress[c] = stress_of(cell_d[c], Vec4{eps[0], eps[1], 0.0, eps[2]});

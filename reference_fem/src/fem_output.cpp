@@ -89,9 +89,14 @@ void FemProblem::Impl::record_peak() {
 }
 
 void FemProblem::Impl::record_reactions() {
-  // Not on another rank of a distributed run, for degree > 1, or for a given scene (whose
-  // constraints are not the case's conditions).
-  if (u_node.empty() || fe_high || given_scene) return;
+  // Degree > 1: sum of K u - f over each condition's dofs (finish_high_order). Not on another
+  // rank of a distributed run or for a given scene (whose constraints are not the case's).
+  if (!high_order_reactions.empty()) {
+    for (std::size_t g = 0; g < reaction_groups.size(); ++g)
+      summary.set(reaction_groups[g].key, high_order_reactions[g]);
+    return;
+  }
+  if (u_node.empty() || fe_high || own || given_scene) return;
   if (f_int_node.empty() && !cells.empty()) { // a failure run: f_int of its final stresses
     dealii::Vector<double> f;
     internal_forces(cell_stress, f);
@@ -143,7 +148,7 @@ void FemProblem::Impl::write_files() {
     const std::vector<cases::StressState> ts = triangle_stresses();
     cases::write_field_csv(out_dir + "/field.csv", mesh, u_node, cases::particle_average(mesh, ts));
     cases::write_triangles_csv(out_dir + "/triangles.csv", mesh, ts);
-    if (!distributed) write_vtu();
+    if (!distributed && !own) write_vtu(); // own element: from u_node when mesh::write_vtu lands
   }
   if (!curve.empty())
     io::write_curve(out_dir + "/curve.csv", curve, cases::reaction_keys(reaction_groups));

@@ -63,6 +63,10 @@ const std::vector<CurvePoint>& FemProblem::curve() const {
   return impl_->curve;
 }
 
+void FemProblem::use_own_element() {
+  impl_->prefer_own = true;
+}
+
 void FemProblem::distribute() {
   mpi::ensure_initialized();
   impl_->distributed = true;
@@ -103,6 +107,7 @@ void FemProblem::run() {
   switch (model) {
   case FailureModel::none:
     if (p.fe_high) p.run_elastic_high_order();
+    else if (p.own) p.run_elastic_lagrange();
     else if (p.distributed) p.run_elastic_distributed();
     else p.run_elastic();
     break;
@@ -125,6 +130,7 @@ void FemProblem::run() {
     mpi::collectively([&] {
       if (p.distributed && mpi::rank() != 0) return;
       for (const auto& [key, value] : p.fe_high ? p.high_order_norms()
+                                      : p.own   ? p.lagrange_norms()
                                                 : cases::norm_quantities(p.spec, p.mesh, p.u_node))
         p.summary.set(key, value);
     });
@@ -182,10 +188,16 @@ void FemProblem::Impl::internal_forces(const std::vector<Vec4>& stresses,
 void initialize_amg(dealii::TrilinosWrappers::PreconditionAMG& amg,
                     const dealii::TrilinosWrappers::SparseMatrix& k,
                     const dealii::DoFHandler<2>& dof_handler) {
-  // CG with Trilinos ML smoothed aggregation, the rigid-body translations as constant modes.
-  dealii::TrilinosWrappers::PreconditionAMG::AdditionalData data;
   std::vector<std::vector<bool>> modes;
   dealii::DoFTools::extract_constant_modes(dof_handler, dealii::ComponentMask(), modes);
+  initialize_amg(amg, k, modes);
+}
+
+void initialize_amg(dealii::TrilinosWrappers::PreconditionAMG& amg,
+                    const dealii::TrilinosWrappers::SparseMatrix& k,
+                    const std::vector<std::vector<bool>>& modes) {
+  // CG with Trilinos ML smoothed aggregation, the rigid-body translations as constant modes.
+  dealii::TrilinosWrappers::PreconditionAMG::AdditionalData data;
   data.constant_modes = modes;
   data.elliptic = true;
   data.higher_order_elements = false;
@@ -197,7 +209,7 @@ void initialize_amg(dealii::TrilinosWrappers::PreconditionAMG& amg,
 void FemProblem::Impl::solve(const std::map<global_dof_index, double>& values,
                              dealii::Vector<double>& x) {
   const auto t0 = std::chrono::steady_clock::now();
-  x.reinit(dof_handler.n_dofs());
+  x.reinit(system_rhs.size());
   dealii::MatrixTools::apply_boundary_values(values, system_matrix, x, system_rhs, true);
   if (linear_solver == "direct") {
     // UMFPACK "solves" a numerically singular matrix too: its failure (a message of 30 lines)
@@ -222,7 +234,13 @@ void FemProblem::Impl::solve(const std::map<global_dof_index, double>& values,
     dealii::TrilinosWrappers::SparseMatrix k;
     k.reinit(system_matrix);
     dealii::TrilinosWrappers::PreconditionAMG amg;
-    initialize_amg(amg, k, dof_handler);
+    if (own) { // dof 2 node + component
+      std::vector<std::vector<bool>> modes(2, std::vector<bool>(x.size(), false));
+      for (std::size_t d = 0; d < x.size(); ++d) modes[d % 2][d] = true;
+      initialize_amg(amg, k, modes);
+    } else {
+      initialize_amg(amg, k, dof_handler);
+    }
     for (const auto& [d, v] : values)
       x[d] = v;
     dealii::SolverControl control(10000, spec.fem.solver_tolerance * system_rhs.l2_norm());

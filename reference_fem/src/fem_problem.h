@@ -50,6 +50,11 @@ public:
   /// the serial code on one. Call before run(), on every rank.
   void distribute();
 
+  /// fem.degree 2 on our own Lagrange triangle (reference_fem/src/lagrange_triangle.h, the
+  /// element of fem.degree 3) instead of deal.II's FE_SimplexP<2>(2): the cross-check of the two
+  /// (test_high_order.cpp). No effect at degree 1. Call before run().
+  void use_own_element();
+
   /// setup_system, then the analysis, then output_results. Throws cases::CaseError for bad input
   /// and std::runtime_error when the analysis fails (Newton after all cutbacks, ...); in a
   /// distributed run every rank throws the same (fem_mpi.h).

@@ -4,6 +4,7 @@
 // linear analysis) and fem_distributed.cpp (elasticity on MPI ranks, whose state stays there).
 #include "common/case/results.h"
 #include "reference_fem/src/fem_problem.h"
+#include "reference_fem/src/lagrange_triangle.h"
 #include "reference_fem/src/mohr_coulomb.h"
 
 #include <array>
@@ -20,6 +21,7 @@
 #include <deal.II/lac/vector.h>
 #include <deal.II/numerics/data_component_interpretation.h>
 #include <map>
+#include <optional>
 
 namespace dealii {
 template <int dim, int spacedim> class FEValues;
@@ -28,6 +30,13 @@ class PreconditionAMG;
 class SparseMatrix;
 } // namespace TrilinosWrappers
 } // namespace dealii
+
+namespace psm::norms {
+class DiscreteSolution;
+}
+namespace psm::cases {
+class SpatialValue;
+}
 
 namespace psm::fem {
 
@@ -75,6 +84,12 @@ struct FemProblem::Impl {
   /// fem.degree 2 or 3: FE_SimplexP<2>(degree)^2 (fem_elastic_high.cpp); null for degree 1.
   std::unique_ptr<dealii::FESystem<2>> fe_high;
   const dealii::FESystem<2>& element() const { return fe_high ? *fe_high : fe; }
+  /// fem.degree 3, and 2 after FemProblem::use_own_element(): our own Lagrange triangle
+  /// (lagrange_triangle.h) with its numbering, dof 2 node + component (fem_elastic_lagrange.cpp);
+  /// the dof_handler has no dofs then.
+  std::optional<lagrange::LagrangeTriangle> own;
+  lagrange::Numbering own_nodes;
+  bool prefer_own = false; ///< FemProblem::use_own_element
   dealii::MappingFE<2> mapping{dealii::FE_SimplexP<2>(1)};
   dealii::QGaussSimplex<2> quadrature{1};
   dealii::DoFHandler<2> dof_handler;
@@ -85,6 +100,11 @@ struct FemProblem::Impl {
   dealii::Vector<double> solution, system_rhs, f_ext;
   std::map<dealii::types::global_dof_index, double> prescribed; ///< dof -> value at t = 0
   std::map<dealii::types::global_dof_index, double> velocity;   ///< dof -> v [m/s]
+  /// Degree > 1: the reaction group (index into reaction_groups) of each dof that a condition
+  /// prescribes, the particles' and the edge support points' (the first condition's), else -1.
+  std::vector<int> dof_group;
+  /// Degree > 1: the reaction of each group, sum of K u - f over its dofs (record_reactions).
+  std::vector<double> high_order_reactions;
   Mat4 elastic_d{};           ///< plane strain or plane stress; row zz gives sigma_zz (matrix)
   std::vector<Mat4> region_d; ///< D of each region (0: the matrix, k + 1: inclusion k)
   std::vector<Mat4> cell_d;   ///< serial: D of each cell's material (inclusions: elastic only)
@@ -126,6 +146,26 @@ struct FemProblem::Impl {
   void run_elastic_high_order();
   /// The error norms (exact.h) of the degree 2 or 3 field.
   std::vector<std::pair<std::string, double>> high_order_norms() const;
+  /// Our own element (fem.degree 3, or 2 with use_own_element): the numbering, the loads, the
+  /// prescribed values at the boundary edges' nodes, then K, the solve and the norms.
+  void setup_lagrange();
+  void run_elastic_lagrange();
+  std::vector<std::pair<std::string, double>> lagrange_norms() const;
+  /// Any degree: the particles' prescribed values and velocities (constraints), and dof_group
+  /// (n_dofs entries) from reaction_groups.
+  void prescribe_particles(std::size_t n_dofs);
+  /// Degree > 1: dof d (component comp) of an edge support point at x, y under condition
+  /// `condition` (ux, uy: its values), unless a condition before it prescribes d.
+  void prescribe_edge_dof(std::size_t condition, dealii::types::global_dof_index d, int comp,
+                          double x, double y, const cases::SpatialValue& ux,
+                          const cases::SpatialValue& uy);
+  /// The index in reaction_groups of the group of condition `condition`'s component, -1 for none.
+  int reaction_group_of(std::size_t condition, int component) const;
+  /// After a degree > 1 solve with the stiffness before the boundary values: the residual, the
+  /// reactions (dof_group), the centroid stresses, u_node, the apparent moduli and the probes.
+  void finish_high_order(const dealii::SparseMatrix<double>& stiffness,
+                         const std::map<dealii::types::global_dof_index, double>& values,
+                         const norms::DiscreteSolution& field);
   void run_mohr_coulomb();
   void run_rankine_sla();
 
@@ -198,10 +238,17 @@ void add_displacement(DataOutType& out, const VectorType& u) {
       2, dealii::DataComponentInterpretation::component_is_part_of_vector);
   out.add_data_vector(u, names, DataOutType::type_dof_data, kind);
 }
-/// Trilinos ML smoothed aggregation for elasticity, the rigid translations as constant modes.
+/// Trilinos ML smoothed aggregation for elasticity, the rigid translations as constant modes
+/// (modes[c][d]: dof d is of component c), or those of a DoFHandler.
+void initialize_amg(dealii::TrilinosWrappers::PreconditionAMG& amg,
+                    const dealii::TrilinosWrappers::SparseMatrix& k,
+                    const std::vector<std::vector<bool>>& modes);
 void initialize_amg(dealii::TrilinosWrappers::PreconditionAMG& amg,
                     const dealii::TrilinosWrappers::SparseMatrix& k,
                     const dealii::DoFHandler<2>& dof_handler);
+/// K_e += B^T D B w with b[i] the strain (e_xx, e_yy, gamma_xy) of local dof i.
+void add_btdb(const std::vector<std::array<double, 3>>& b, const Mat4& d, double w,
+              dealii::FullMatrix<double>& k);
 
 /// sigma = D eps with the in-plane strain (eps_zz = 0).
 Vec4 stress_of(const Mat4& d, const Vec4& eps);

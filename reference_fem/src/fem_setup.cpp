@@ -104,17 +104,15 @@ void FemProblem::Impl::setup_system() {
     cell_d[t] = region_d.at(mesh.region.empty() ? 0 : mesh.region[t]);
   make_triangulation(triangulation);
   if (spec.fem.degree > 1) {
-#if !DEAL_II_VERSION_GTE(9, 5, 0)
-    // Measured: deal.II 9.4.1's FE_SimplexP<2>(3) dies in its constructor (a segmentation fault
-    // in BarycentricPolynomial::value): refused here rather than crashed.
-    if (spec.fem.degree == 3)
-      throw cases::CaseError(spec.file, "fem.degree", "3",
-                             "FE_SimplexP of the installed deal.II " DEAL_II_PACKAGE_VERSION
-                             " has degrees 1 and 2 only (valid here: 1, 2)");
-#endif
     if (given_scene)
       throw std::invalid_argument("FemProblem: a given scene has P1 nodal loads; fem.degree " +
                                   std::to_string(spec.fem.degree) + " needs the case's loads");
+    // Degree 3 on our own element: deal.II 9.4.1's FE_SimplexP<2>(3) dies in its constructor
+    // (measured: a segmentation fault in BarycentricPolynomial::value).
+    if (spec.fem.degree == 3 || prefer_own) {
+      setup_lagrange();
+      return;
+    }
     fe_high = std::make_unique<dealii::FESystem<2>>(
         dealii::FE_SimplexP<2>(static_cast<unsigned int>(spec.fem.degree)), 2);
   }
@@ -161,14 +159,7 @@ void FemProblem::Impl::setup_p1() {
   for (std::size_t i = 0; i < mesh.points.size(); ++i)
     for (int comp = 0; comp < 2; ++comp)
       f_ext[node_dof[2 * i + comp]] = f_node[2 * i + comp];
-  prescribed.clear();
-  velocity.clear();
-  for (std::size_t k = 0; k < constraints.dofs.size(); ++k) {
-    const global_dof_index d = node_dof[constraints.dofs[k]];
-    prescribed[d] = constraints.values[k];
-    if (constraints.velocities.size() > k && constraints.velocities[k] != 0.0)
-      velocity[d] = constraints.velocities[k];
-  }
+  prescribe_particles(dof_handler.n_dofs());
 }
 
 void FemProblem::Impl::describe_setup(long n_dofs) {
@@ -199,8 +190,9 @@ void FemProblem::Impl::describe_setup(long n_dofs) {
                            given_scene ? std::string("given") : cases::distribution_name(spec));
   summary.set("n_dofs", n_dofs);
   const std::string k = std::to_string(spec.fem.degree), nq = std::to_string(spec.fem.degree + 1);
-  summary.set("element", fe_high ? "FE_SimplexP<2>(" + k + ")^2, QGaussSimplex<2>(" + nq + ")"
-                                 : std::string("FE_SimplexP<2>(1)^2, QGaussSimplex<2>(1)"));
+  summary.set("element", own       ? "Lagrange P" + k + "^2 (lagrange_triangle.h), Dunavant degree 6"
+                        : fe_high ? "FE_SimplexP<2>(" + k + ")^2, QGaussSimplex<2>(" + nq + ")"
+                                  : std::string("FE_SimplexP<2>(1)^2, QGaussSimplex<2>(1)"));
   summary.set("linear_solver", linear_solver);
   // Under mpirun only: the serial runs' baselines have no such quantity (absent means 1).
   if (distributed || mpi::launched()) summary.set("n_ranks", static_cast<long>(mpi::n_ranks()));
