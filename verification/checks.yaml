@@ -750,6 +750,28 @@ checks:
     expect: {rate: [2.9, 3.1]}
     source: "P3 on affine triangles with consistent loads: O(h^4) in L2, O(h^3) in energy; measured relative errors 2.31e-05, 3.02e-06, 3.80e-07, 4.76e-08, orders 2.93, 2.99, 3.00"
 
+  - id: norms.fem-p3.cantilever-exact
+    requirement: the P3 FEM shall reproduce the cantilever's exact elasticity solution (Timoshenko and Goodier's, a cubic field) to round-off, a relative energy error of at most 1e-9 at h = 20 and 10 mm
+    label: quick
+    case: cantilever-end-shear
+    solver: psm_fem
+    set: {sweeps: "[]", fem.degree: 3}
+    for_each: {particles.spacing: ["0.02", "0.01"]}
+    quantity: energy_error_relative
+    expect: {at_most: 1.0e-9}
+    source: "case header: u is a cubic polynomial of x, y, which P3 contains; measured 1.20e-11, 1.52e-11 (P2: 2.86e-3, 7.22e-4)"
+
+  - id: fem.high-order.cantilever.reaction
+    requirement: at fem.degree 2 and 3 the cantilever's fixed end shall carry the end shear's resultant P = 10 kN (reaction_fixed-end_y, the particles' and the edge nodes' K u - f) within 1e-9
+    label: quick
+    case: cantilever-end-shear
+    solver: psm_fem
+    set: {sweeps: "[]", particles.spacing: "0.02"}
+    for_each: {fem.degree: ["2", "3"]}
+    quantity: reaction_fixed-end_y
+    expect: {near: 10000, rel_tol: 1.0e-9}
+    source: "equilibrium of the beam (case header: the traction's resultant P downward); measured 9999.99999995 (P2), 10000.0000002 (P3)"
+
   - id: norms.explicit-equals-static
     requirement: the damped explicit solver's L2 error on the manufactured square shall be the static solve's within 1e-4 (relative) at two spacings
     label: quick
