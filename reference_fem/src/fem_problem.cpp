@@ -94,8 +94,8 @@ void FemProblem::run() {
     if (n > 1)
       throw cases::CaseError(
           p.spec.file, "fem.degree", std::to_string(p.spec.fem.degree),
-          "runs on one MPI rank only (degree 2 is set up on the serial triangulation, "
-          "fem_elastic_high.cpp), and this run has " +
+          "runs on one MPI rank only (degrees 2 and 3 are set up on the serial mesh, "
+          "fem_elastic_high.cpp and fem_elastic_lagrange.cpp), and this run has " +
               std::to_string(n) +
               " ranks: run it without mpirun or with -np 1 (valid on several ranks: 1)");
     p.distributed = false; // one rank: the serial code

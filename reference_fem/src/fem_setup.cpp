@@ -1,6 +1,6 @@
 // setup_system: the scene (mesh, constraints, loads, materials), the serial triangulation of
 // exactly the mesh's triangles, the dofs and each cell's strain operator (P1; fem.degree 2 in
-// fem_elastic_high.cpp); the summary's set-up keys. The distributed set-up is in
+// fem_elastic_high.cpp, 3 in fem_elastic_lagrange.cpp); the summary's set-up keys. The distributed set-up is in
 // fem_distributed.cpp.
 #include "reference_fem/src/fem_mpi.h"
 #include "common/case/scene_summary.h"
