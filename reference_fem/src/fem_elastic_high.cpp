@@ -140,13 +140,8 @@ void FemProblem::Impl::setup_high_order() {
   // support point of a boundary edge whose two particles one condition selects.
   prescribe_particles(dof_handler.n_dofs());
   const std::vector<dealii::Point<2>>& unit = e.get_unit_support_points();
-  for (std::size_t b = 0; b < spec.boundary_conditions.size(); ++b) {
-    const cases::BoundaryCondition& bc = spec.boundary_conditions[b];
-    const std::string key = "boundary_conditions." + std::to_string(b);
-    std::vector<char> selected(mesh.points.size(), 0);
-    for (int node : cases::select_nodes(mesh, bc.on, spec.file, key)) selected[node] = 1;
-    const cases::SpatialValue ux(spec, bc.ux, bc.ux_expression, key + ".ux");
-    const cases::SpatialValue uy(spec, bc.uy, bc.uy_expression, key + ".uy");
+  for_each_condition([&](std::size_t b, const std::vector<char>& selected,
+                         const cases::SpatialValue& ux, const cases::SpatialValue& uy) {
     for (const auto& cell : dof_handler.active_cell_iterators())
       for (unsigned int f = 0; f < cell->n_faces(); ++f) {
         if (!cell->face(f)->at_boundary()) continue;
@@ -166,6 +161,21 @@ void FemProblem::Impl::setup_high_order() {
           prescribe_edge_dof(b, local[i], static_cast<int>(comp), x[0], x[1], ux, uy);
         }
       }
+  });
+}
+
+void FemProblem::Impl::for_each_condition(
+    const std::function<void(std::size_t b, const std::vector<char>& selected,
+                             const cases::SpatialValue& ux, const cases::SpatialValue& uy)>& body)
+    const {
+  for (std::size_t b = 0; b < spec.boundary_conditions.size(); ++b) {
+    const cases::BoundaryCondition& bc = spec.boundary_conditions[b];
+    const std::string key = "boundary_conditions." + std::to_string(b);
+    std::vector<char> selected(mesh.points.size(), 0);
+    for (int node : cases::select_nodes(mesh, bc.on, spec.file, key)) selected[node] = 1;
+    const cases::SpatialValue ux(spec, bc.ux, bc.ux_expression, key + ".ux");
+    const cases::SpatialValue uy(spec, bc.uy, bc.uy_expression, key + ".uy");
+    body(b, selected, ux, uy);
   }
 }
 

@@ -99,13 +99,8 @@ void FemProblem::Impl::setup_lagrange() {
   // every boundary edge whose two particles one condition selects.
   prescribe_particles(n_dofs);
   const std::vector<mesh::BoundaryEdge> boundary = mesh::boundary_edges(mesh);
-  for (std::size_t b = 0; b < spec.boundary_conditions.size(); ++b) {
-    const cases::BoundaryCondition& bc = spec.boundary_conditions[b];
-    const std::string key = "boundary_conditions." + std::to_string(b);
-    std::vector<char> selected(mesh.points.size(), 0);
-    for (int node : cases::select_nodes(mesh, bc.on, spec.file, key)) selected[node] = 1;
-    const cases::SpatialValue ux(spec, bc.ux, bc.ux_expression, key + ".ux");
-    const cases::SpatialValue uy(spec, bc.uy, bc.uy_expression, key + ".uy");
+  for_each_condition([&](std::size_t b, const std::vector<char>& selected,
+                         const cases::SpatialValue& ux, const cases::SpatialValue& uy) {
     for (const mesh::BoundaryEdge& edge : boundary) {
       if (!selected[edge.a] || !selected[edge.b]) continue;
       for (long n : own_nodes.edge_nodes(edge.a, edge.b)) {
@@ -113,7 +108,7 @@ void FemProblem::Impl::setup_lagrange() {
         for (int comp = 0; comp < 2; ++comp) prescribe_edge_dof(b, 2 * n + comp, comp, x.x, x.y, ux, uy);
       }
     }
-  }
+  });
   describe_setup(static_cast<long>(n_dofs));
 }
 

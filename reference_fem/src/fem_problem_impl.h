@@ -9,6 +9,7 @@
 
 #include <array>
 #include <chrono>
+#include <functional>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_simplex_p.h>
@@ -161,6 +162,12 @@ struct FemProblem::Impl {
   void prescribe_edge_dof(std::size_t condition, dealii::types::global_dof_index d, int comp,
                           double x, double y, const cases::SpatialValue& ux,
                           const cases::SpatialValue& uy);
+  /// Degree > 1: `body(b, selected, ux, uy)` for each boundary condition b in order, with the
+  /// particles it selects (selected[node] != 0) and its ux, uy (values or expressions).
+  void for_each_condition(
+      const std::function<void(std::size_t b, const std::vector<char>& selected,
+                               const cases::SpatialValue& ux, const cases::SpatialValue& uy)>& body)
+      const;
   /// The index in reaction_groups of the group of condition `condition`'s component, -1 for none.
   int reaction_group_of(std::size_t condition, int component) const;
   /// After a degree > 1 solve with the stiffness before the boundary values: the residual, the

@@ -116,7 +116,7 @@ void BM_StepSprings(benchmark::State& s) { run_steps(s, spring::ForceKernel::spr
 // inside the triangulation still scrambles the triangles): the cost of poor locality.
 void BM_StepCstNoRenumbering(benchmark::State& s) { run_steps(s, spring::ForceKernel::cst, mesh::Renumbering::none); }
 void BM_StepCstShuffled(benchmark::State& s) { run_steps_on(s, spring::ForceKernel::cst, shuffled_lattice(s.range(0))); }
-// The two force schedules forced, on either side of kGatherMaxTriangles.
+// The two force schedules forced (automatic is gather).
 void BM_StepCstColours(benchmark::State& s) {
   run_steps_on(s, spring::ForceKernel::cst, lattice(s.range(0), mesh::Renumbering::hilbert),
                spring::ForceSchedule::colours);

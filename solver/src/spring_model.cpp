@@ -123,8 +123,10 @@ SpringModel::SpringModel(const mesh::Mesh& mesh,
       mass_[2 * tri[c] + 1] += rho * area * thickness / 3.0;
     }
   }
-  if (schedule_ == ForceSchedule::automatic)
-    schedule_ = n_tri <= kGatherMaxTriangles ? ForceSchedule::gather : ForceSchedule::colours;
+  // The gather schedule at every size: at 1e6 triangles it ran 2.2x the colour schedule on one
+  // thread (psm_bench, README.md "Benchmarks"), whose scattered sums into f cost more than the
+  // corner buffer's traffic.
+  if (schedule_ == ForceSchedule::automatic) schedule_ = ForceSchedule::gather;
   if (schedule_ == ForceSchedule::gather) build_gather();
   else build_colours(128);
   inactive_.assign(n_tri, 0);

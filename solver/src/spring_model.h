@@ -85,14 +85,11 @@ inline constexpr int kParallelThreshold = 4096;
 /// How the force pass avoids two threads adding into one particle. Both sum each particle's
 /// forces in an order fixed by the mesh alone, so the bits never depend on the thread count.
 enum class ForceSchedule {
-  automatic,  ///< gather up to kGatherMaxTriangles triangles, colours above
+  automatic,  ///< gather (at every size: measured faster than colours from 1e4 to 1e6 triangles)
   colours,    ///< chunks of triangles coloured conflict-free; one barrier per colour (5-6)
   gather      ///< triangles write their corner forces to a buffer, then each particle sums its
               ///< corners: two balanced passes, two barriers, 48 B a triangle more traffic
 };
-/// Where the buffer of the gather schedule stops fitting in cache and the colour schedule's
-/// smaller traffic wins over its extra barriers (measured with psm_bench: README.md, Benchmarks).
-inline constexpr int kGatherMaxTriangles = 200000;
 
 class SpringModel : public ForceOperator {
 public:

@@ -115,8 +115,8 @@ TEST(Static, ThreadCountDoesNotChangeTheBits) {
   }
 }
 
-// Requirement: the automatic schedule shall gather up to kGatherMaxTriangles triangles and use
-// colours above (the bits of a run depend on the mesh only, never on the thread count).
+// Requirement: the automatic schedule shall gather (the bits of a run depend on the mesh only,
+// never on the thread count); the colour schedule stays available when asked for.
 TEST(Static, AutomaticScheduleDependsOnTheMeshSizeOnly) {
   mesh::ParticleOptions opt;
   opt.distribution = mesh::Distribution::hex;
