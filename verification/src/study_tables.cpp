@@ -114,14 +114,26 @@ std::string csv_cell(const std::string& v) {
   return q + "\"";
 }
 
+/// Table k's grid and header, its empty columns dropped: what both formats print.
+struct BuiltTable {
+  Grid grid;
+  std::vector<std::string> header;
+};
+BuiltTable build_table(const Study& study, const TableSpec& t,
+                       const std::vector<RunOutcome>& outcomes) {
+  BuiltTable b{grid_of(study, t, outcomes), {}};
+  b.header = header(t, b.grid);
+  drop_empty_columns(b.header, b.grid, t.rows.size() + t.row_quantities.size());
+  return b;
+}
+
 } // namespace
 
 std::string table_csv(const Study& study, const std::vector<RunOutcome>& outcomes, size_t k) {
   if (k >= study.tables.size()) return "";
-  const TableSpec& t = study.tables[k];
-  Grid g = grid_of(study, t, outcomes);
-  std::vector<std::string> h = header(t, g);
-  drop_empty_columns(h, g, t.rows.size() + t.row_quantities.size());
+  const BuiltTable b = build_table(study, study.tables[k], outcomes);
+  const Grid& g = b.grid;
+  const std::vector<std::string>& h = b.header;
   std::ostringstream out;
   const auto line = [&](const std::vector<std::string>& cells) {
     for (size_t i = 0; i < cells.size(); ++i) out << (i ? "," : "") << csv_cell(cells[i]);
@@ -134,10 +146,9 @@ std::string table_csv(const Study& study, const std::vector<RunOutcome>& outcome
 
 std::string table_markdown(const Study& study, const std::vector<RunOutcome>& outcomes, size_t k) {
   if (k >= study.tables.size()) return "";
-  const TableSpec& t = study.tables[k];
-  Grid g = grid_of(study, t, outcomes);
-  std::vector<std::string> h = header(t, g);
-  drop_empty_columns(h, g, t.rows.size() + t.row_quantities.size());
+  const BuiltTable b = build_table(study, study.tables[k], outcomes);
+  const Grid& g = b.grid;
+  const std::vector<std::string>& h = b.header;
   std::ostringstream out;
   const auto line = [&](const std::vector<std::string>& cells) {
     out << '|';
