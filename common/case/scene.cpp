@@ -384,8 +384,13 @@ CurveSide curve_side(const CaseSpec& spec, const mesh::Mesh& mesh) {
   Selector sel;
   sel.where = spec.outputs.curve;
   c.nodes = select_nodes(mesh, sel, spec.file, "outputs.curve");
+  const std::vector<std::string>& builtin = builtin_selectors();
   if (sel.where == "top" || sel.where == "bottom" || sel.where == "left" || sel.where == "right") {
     c.component = (sel.where == "top" || sel.where == "bottom") ? 1 : 0;
+  } else if (std::find(builtin.begin(), builtin.end(), sel.where) != builtin.end()) {
+    throw CaseError(spec.file, "outputs.curve", sel.where,
+                    "a curve is measured on a side or a named curve, not on one particle; valid: "
+                    "none, bottom, top, left, right, or a name of the geometry");
   } else { // a named curve or group: the one component its conditions prescribe
     bool x = false, y = false;
     for (const BoundaryCondition& bc : spec.boundary_conditions)

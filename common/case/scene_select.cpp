@@ -188,11 +188,6 @@ void check_scene(const CaseSpec& spec) {
   for (std::size_t k = 0; k < spec.outputs.probes.size(); ++k)
     check(spec.outputs.probes[k].on, "outputs.probes." + std::to_string(k));
   const std::string& curve = spec.outputs.curve;
-  const bool side = curve == "bottom" || curve == "top" || curve == "left" || curve == "right";
-  if (is_builtin(curve) && !side)
-    throw CaseError(spec.file, "outputs.curve", curve,
-                    "a curve is measured on a side or a named curve, not on one particle; valid: "
-                    "none, bottom, top, left, right, or a name of the geometry");
   if (curve != "none" && !is_builtin(curve) &&
       std::find(names.begin(), names.end(), curve) == names.end())
     throw CaseError(spec.file, "outputs.curve", curve,
