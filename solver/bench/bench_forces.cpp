@@ -211,7 +211,7 @@ void BM_Triad(benchmark::State& state) {
   const long n = 1L << 24;
   std::vector<double> a(n), b(n, 1.0), c(n, 2.0);
 #pragma omp parallel for num_threads(threads) schedule(static)
-  for (long i = 0; i < n; ++i) a[i] = 0.0; // first touch on the threads that use it
+  for (long i = 0; i < n; ++i) a[i] = b[i] + 3.0 * c[i]; // a warm-up pass, not timed
   for (auto _ : state) {
 #pragma omp parallel for num_threads(threads) schedule(static)
     for (long i = 0; i < n; ++i) a[i] = b[i] + 3.0 * c[i]; // STREAM triad

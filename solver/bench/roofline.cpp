@@ -13,7 +13,8 @@ double triad_bandwidth(std::size_t n, int threads, int passes) {
   const double s = 3.0;
   std::vector<double> rate;
   const long count = static_cast<long>(n);
-  for (int p = 0; p <= passes; ++p) { // pass 0 touches the pages (first-touch on each thread)
+  for (int p = 0; p <= passes; ++p) { // pass 0 warms up (not timed); the vectors' pages are
+                                      // already touched by their construction
     const auto t0 = std::chrono::steady_clock::now();
 #pragma omp parallel for num_threads(threads) schedule(static)
     for (long i = 0; i < count; ++i) a[i] = b[i] + s * c[i]; // STREAM triad

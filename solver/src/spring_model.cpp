@@ -123,7 +123,7 @@ SpringModel::SpringModel(const mesh::Mesh& mesh,
       mass_[2 * tri[c] + 1] += rho * area * thickness / 3.0;
     }
   }
-  // The gather schedule at every size: at 1e6 triangles it ran 2.2x the colour schedule on one
+  // The gather schedule at every size: at 1e6 triangles it ran 2.1-2.9x the colour schedule on one
   // thread (psm_bench, README.md "Benchmarks"), whose scattered sums into f cost more than the
   // corner buffer's traffic.
   if (schedule_ == ForceSchedule::automatic) schedule_ = ForceSchedule::gather;

@@ -101,26 +101,22 @@ TEST(StudyTables, ExportsAreNamedByLine) {
 
 // shall refuse a table or a fact naming what the study does not have
 TEST(StudyTables, MalformedTablesAndFactsNameTheKey) {
-  std::string bad = kTable;
-  bad.replace(bad.find("rows: [particles.distribution]"), 30, "rows: [particles.seed]");
-  std::string e = load_error(bad);
+  // The error of kTable with its first `what` replaced by `with`.
+  const auto error_with = [](const std::string& what, const std::string& with) {
+    std::string bad = kTable;
+    bad.replace(bad.find(what), what.size(), with);
+    return load_error(bad);
+  };
+  std::string e = error_with("rows: [particles.distribution]", "rows: [particles.seed]");
   EXPECT_NE(e.find("study 'table1': table: 'particles.seed' is not line, solver, case or an override"),
             std::string::npos) << e;
-  bad = kTable;
-  bad.replace(bad.find("cells: [E2_error"), 16, "cells: [E3_error");
-  e = load_error(bad);
+  e = error_with("cells: [E2_error", "cells: [E3_error");
   EXPECT_NE(e.find("table.cells.0: 'E3_error' is not one of the study's columns"), std::string::npos) << e;
-  bad = kTable;
-  bad.replace(bad.find("\"%.2e\""), 6, "\"%s\"");
-  e = load_error(bad);
+  e = error_with("\"%.2e\"", "\"%s\"");
   EXPECT_NE(e.find("table.format: '%s' (valid: one printf conversion"), std::string::npos) << e;
-  bad = kTable;
-  bad.replace(bad.find("reduce: max_abs"), 15, "reduce: mean");
-  e = load_error(bad);
+  e = error_with("reduce: max_abs", "reduce: mean");
   EXPECT_NE(e.find("facts.0.reduce: 'mean' (valid: max, min, max_abs, order, crossing"), std::string::npos) << e;
-  bad = kTable;
-  bad.replace(bad.find("line: psm paper}"), 16, "line: lammps}");
-  e = load_error(bad);
+  e = error_with("line: psm paper}", "line: lammps}");
   EXPECT_NE(e.find("facts.0.line: 'lammps' is not the line of any run block"), std::string::npos) << e;
 }
 
