@@ -7,6 +7,7 @@
 // Owen, Computational Methods for Plasticity, 2008, section 8.2). No deal.II here.
 #include <array>
 #include <string>
+#include <vector>
 
 namespace psm::fem {
 
@@ -77,6 +78,27 @@ private:
   };
   Strength strength_at(double kappa_shear, double kappa_tension, bool floor_shear,
                        bool floor_tension) const;
+
+  // The stages of update (mohr_coulomb.cpp), as step-42 splits its constitutive law.
+  struct Trial;     ///< the elastic trial state in principal stresses
+  struct Candidate; ///< the closest-point return onto one active set
+  struct Returned;  ///< the principal stress, tangent and plastic increments of a return
+  /// The elastic trial stress of `strain` - `plastic_strain_old`, in principal stresses.
+  Trial trial_state(const Vec4& strain, const Vec4& plastic_strain_old) const;
+  /// The closest-point return of the trial state onto the surfaces of `set` (one plane, an
+  /// edge of two, a corner or the apex of three); false where it violates Kuhn-Tucker.
+  bool return_to_set(const std::vector<int>& set, const Trial& trial, const Strength& strength,
+                     const std::array<double, 9>& f_trial, Candidate& out) const;
+  /// The return at the given strength: elastic, or the admissible active set (the closest).
+  Returned return_at_strength(const Trial& trial, const Strength& strength) const;
+  /// The return with softening: redone at the residual strength where a step softens past it.
+  Returned return_mapping(const Trial& trial, double kappa_shear_old,
+                          double kappa_tension_old) const;
+  /// The consistent tangent in principal stresses of an accepted active set.
+  void principal_tangent(const Candidate& c, const Trial& trial, Returned& out) const;
+  /// The returned state rotated back to x, y, z: stress, tangent (spin term), plastic strain.
+  StressUpdate to_cartesian(const Trial& trial, const Returned& ret, const Vec4& plastic_strain_old,
+                            double kappa_shear_old, double kappa_tension_old) const;
 
   double lambda_, mu_;
   double c0_, sigma_t0_, h_c_, h_t_;
