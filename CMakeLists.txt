@@ -75,7 +75,7 @@ if(PSM_BUILD_FEM)
                         "configure with -DPSM_BUILD_FEM=OFF to build without reference_fem/")
   endif()
   add_subdirectory(reference_fem)
-  add_dependencies(psm_verify psm_fem_app)  # the checks run it
+  add_dependencies(psm_verify psm_fem)  # the checks run it
 endif()
 
 # `cmake --install build --prefix P`: the three solver programs in P/bin, the case catalogue and
@@ -83,7 +83,7 @@ endif()
 # registry runs the build tree's solvers, its checks and baselines are the source tree's).
 install(TARGETS psm psm_lammps RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 if(PSM_BUILD_FEM)
-  install(TARGETS psm_fem_app RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(TARGETS psm_fem RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 install(DIRECTORY cases docs DESTINATION ${CMAKE_INSTALL_DATADIR}/psmbench)
 if(BUILD_TESTING)

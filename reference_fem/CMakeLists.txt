@@ -17,16 +17,16 @@ target_link_libraries(psm_dealii INTERFACE ${DEAL_II_TARGET_RELEASE})
 add_library(psm_fem_material src/mohr_coulomb.cpp)
 target_include_directories(psm_fem_material PUBLIC ${PROJECT_SOURCE_DIR})
 
-add_library(psm_fem src/fem_problem.cpp src/fem_setup.cpp src/fem_elastic.cpp src/fem_elastic_high.cpp
+add_library(psm_reference_fem src/fem_problem.cpp src/fem_setup.cpp src/fem_elastic.cpp src/fem_elastic_high.cpp
                     src/fem_elastic_lagrange.cpp
                     src/fem_plasticity.cpp src/fem_sla.cpp src/fem_output.cpp src/fem_distributed.cpp
                     src/fem_mpi.cpp)
-target_include_directories(psm_fem PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(psm_fem PUBLIC psm_fem_material psm_fem_lagrange psm_case psm_mesh psm_io psm_model PRIVATE psm_dealii)
+target_include_directories(psm_reference_fem PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(psm_reference_fem PUBLIC psm_fem_material psm_fem_lagrange psm_case psm_mesh psm_io psm_model PRIVATE psm_dealii)
 
-add_executable(psm_fem_app app/psm_fem.cpp)
-set_target_properties(psm_fem_app PROPERTIES OUTPUT_NAME psm_fem)
-target_link_libraries(psm_fem_app PRIVATE psm_fem psm_dealii)
+# The program psm_fem (the library above is psm_reference_fem, named after its folder).
+add_executable(psm_fem app/psm_fem.cpp)
+target_link_libraries(psm_fem PRIVATE psm_reference_fem psm_dealii)
 
 if(NOT BUILD_TESTING)
   return()
@@ -48,7 +48,7 @@ gtest_discover_tests(psm_fem_lagrange_tests PROPERTIES LABELS "unit")
 # FEM tests (quick ones "unit", long ones "full"); MPI where Trilinos needs it (fem_mpi.h).
 add_executable(psm_fem_tests tests/fem_test_main.cpp tests/test_elasticity.cpp tests/test_high_order.cpp
                              tests/test_failure.cpp)
-target_link_libraries(psm_fem_tests PRIVATE psm_fem psm_dealii GTest::gtest)
+target_link_libraries(psm_fem_tests PRIVATE psm_reference_fem psm_dealii GTest::gtest)
 target_compile_definitions(psm_fem_tests PRIVATE PSM_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
 gtest_discover_tests(psm_fem_tests TEST_FILTER "-*Full*" PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(psm_fem_tests TEST_FILTER "*Full*" TEST_SUFFIX ".full" PROPERTIES LABELS "full" DISCOVERY_TIMEOUT 60)
@@ -59,9 +59,9 @@ if(PSM_MPIEXEC)
   add_executable(psm_fem_mpi_tests tests/test_mpi.cpp)
   target_link_libraries(psm_fem_mpi_tests PRIVATE GTest::gtest_main)
   target_include_directories(psm_fem_mpi_tests PRIVATE ${PROJECT_SOURCE_DIR})
-  add_dependencies(psm_fem_mpi_tests psm_fem_app)
+  add_dependencies(psm_fem_mpi_tests psm_fem)
   target_compile_definitions(psm_fem_mpi_tests PRIVATE
-    PSM_CASES_DIR="${PROJECT_SOURCE_DIR}/cases" PSM_FEM_BINARY="$<TARGET_FILE:psm_fem_app>"
+    PSM_CASES_DIR="${PROJECT_SOURCE_DIR}/cases" PSM_FEM_BINARY="$<TARGET_FILE:psm_fem>"
     PSM_MPIEXEC="${PSM_MPIEXEC}" PSM_MPIEXEC_FLAGS="--allow-run-as-root --oversubscribe"
     PSM_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/mpi")
   # Open MPI's ob1 messaging: no probing for network transports at each start (0.2 s a rank).
@@ -75,10 +75,10 @@ endif()
 if(TARGET psm)
   add_executable(psm_fem_crosscheck_tests tests/fem_test_main.cpp tests/test_crosscheck.cpp
                                           tests/test_results_both.cpp)
-  target_link_libraries(psm_fem_crosscheck_tests PRIVATE psm_fem psm_dealii GTest::gtest)
-  add_dependencies(psm_fem_crosscheck_tests psm psm_fem_app)
+  target_link_libraries(psm_fem_crosscheck_tests PRIVATE psm_reference_fem psm_dealii GTest::gtest)
+  add_dependencies(psm_fem_crosscheck_tests psm psm_fem)
   target_compile_definitions(psm_fem_crosscheck_tests PRIVATE
     PSM_CASES_DIR="${PROJECT_SOURCE_DIR}/cases" PSM_BINARY="$<TARGET_FILE:psm>"
-    PSM_FEM_BINARY="$<TARGET_FILE:psm_fem_app>" PSM_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/crosscheck")
+    PSM_FEM_BINARY="$<TARGET_FILE:psm_fem>" PSM_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/crosscheck")
   gtest_discover_tests(psm_fem_crosscheck_tests PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 endif()

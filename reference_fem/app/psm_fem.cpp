@@ -46,7 +46,7 @@ Args parse(int argc, char** argv) {
 int sweep(const Args& a) {
   const cases::Registries none{}; // the FEM does not check the particle solver's names
   const auto one = [&](const std::vector<cases::Override>& all, const std::string& dir,
-                       const std::string& variant_id, fem::Summary& partial) {
+                       const std::string& variant_id, io::Summary& partial) {
     const cases::CaseSpec spec = cases::load_case(a.case_file, all, none);
     std::optional<fem::FemProblem> problem;
     try {
@@ -57,7 +57,7 @@ int sweep(const Args& a) {
             problem->set_verbose(a.verbose);
             problem->run();
           },
-          [&] { return problem ? problem->summary() : fem::Summary(); });
+          [&] { return problem ? problem->summary() : io::Summary(); });
     } catch (...) {
       if (problem) partial = problem->summary();
       throw;
@@ -80,7 +80,7 @@ int run(const Args& a) {
     if (fem::mpi::launched()) problem->distribute();
     problem->run();
   };
-  const auto summary = [&] { return problem ? problem->summary() : fem::Summary(); };
+  const auto summary = [&] { return problem ? problem->summary() : io::Summary(); };
   // Under mpirun rank 0 holds the folder's lock and every rank writes into its temporary folder.
   if (fem::mpi::launched())
     fem::mpi::run_into_folder(a.out, spec.name, one_run, summary);
@@ -89,7 +89,7 @@ int run(const Args& a) {
   if (fem::mpi::rank() != 0) return 0;
   std::cout << spec.name << (a.out.empty() ? "" : " -> " + a.out) << "\n";
   for (const auto& [k, v] : problem->summary().entries())
-    std::cout << "  " << k << ": " << fem::Summary::format(v) << "\n";
+    std::cout << "  " << k << ": " << io::Summary::format(v) << "\n";
   return 0;
 }
 

@@ -90,7 +90,7 @@ void FemProblem::Impl::setup_distributed() {
     make_triangulation(d.serial);
     dealii::GridTools::partition_triangulation(n_ranks, d.serial); // METIS
   });
-  summary.set("partition_seconds", seconds_since(t0));
+  out.summary.set("partition_seconds", seconds_since(t0));
   t0 = std::chrono::steady_clock::now();
   mpi::collectively([&] {
     // Rank 0 describes each rank's cells (its own and a ghost layer) and sends them.
@@ -101,41 +101,43 @@ void FemProblem::Impl::setup_distributed() {
             static_cast<int>(n_ranks));
     d.triangulation.create_triangulation(description);
     d.dof_handler.reinit(d.triangulation);
-    d.dof_handler.distribute_dofs(fe);
+    d.dof_handler.distribute_dofs(disc.fe);
     d.owned = d.dof_handler.locally_owned_dofs();
     dealii::DoFTools::extract_locally_relevant_dofs(d.dof_handler, d.relevant);
   });
-  summary.set("distribute_seconds", seconds_since(t0));
+  out.summary.set("distribute_seconds", seconds_since(t0));
   mpi::collectively([&] {
-    dealii::FEValues<2> fe_values(mapping, fe, quadrature,
+    dealii::FEValues<2> fe_values(disc.mapping, disc.fe, disc.quadrature,
                                   dealii::update_gradients | dealii::update_JxW_values);
-    std::vector<global_dof_index> local(fe.n_dofs_per_cell());
+    std::vector<global_dof_index> local(disc.fe.n_dofs_per_cell());
     d.node_of_relevant.assign(d.relevant.n_elements(), -1);
     for (const auto& cell : d.dof_handler.active_cell_iterators()) {
       if (cell->is_artificial()) continue;
       const std::size_t k = cell->id().get_coarse_cell_id();
-      if (k >= mesh.triangles.size()) throw std::logic_error("a distributed cell has no triangle");
+      if (k >= disc.mesh.triangles.size())
+        throw std::logic_error("a distributed cell has no triangle");
       cell->get_dof_indices(local);
-      for (unsigned int i = 0; i < fe.n_dofs_per_cell(); ++i) {
-        const auto [comp, vertex] = fe.system_to_component_index(i);
-        const int n = node_at(mesh, mesh.triangles[k], cell->vertex(vertex));
+      for (unsigned int i = 0; i < disc.fe.n_dofs_per_cell(); ++i) {
+        const auto [comp, vertex] = disc.fe.system_to_component_index(i);
+        const int n = node_at(disc.mesh, disc.mesh.triangles[k], cell->vertex(vertex));
         d.node_of_relevant[d.relevant.index_within_set(local[i])] = 2L * n + comp;
       }
       if (!cell->is_locally_owned()) continue;
       fe_values.reinit(cell);
       CellData c;
-      fill_strain_operator(fe_values, fe, spec.geometry.thickness, c);
+      fill_strain_operator(fe_values, disc.fe, input.spec.geometry.thickness, c);
       std::copy(local.begin(), local.end(), c.dofs.begin());
       d.cells.push_back(c);
       d.cell_triangle.push_back(k);
     }
     // The prescribed displacements at the end of the loading, on the locally relevant dofs.
-    std::vector<double> value(2 * mesh.points.size(), std::numeric_limits<double>::quiet_NaN());
-    for (std::size_t k = 0; k < constraints.dofs.size(); ++k)
-      value[constraints.dofs[k]] =
-          constraints.values[k] +
-          (constraints.velocities.size() > k ? constraints.velocities[k] : 0.0) *
-              spec.loading.duration;
+    std::vector<double> value(2 * disc.mesh.points.size(),
+                              std::numeric_limits<double>::quiet_NaN());
+    for (std::size_t k = 0; k < disc.constraints.dofs.size(); ++k)
+      value[disc.constraints.dofs[k]] =
+          disc.constraints.values[k] +
+          (disc.constraints.velocities.size() > k ? disc.constraints.velocities[k] : 0.0) *
+              input.spec.loading.duration;
     d.prescribed.reinit(d.relevant);
     for (std::size_t i = 0; i < d.relevant.n_elements(); ++i) {
       if (d.node_of_relevant[i] < 0) throw std::logic_error("a relevant dof has no node");
@@ -155,7 +157,7 @@ void FemProblem::Impl::setup_distributed() {
 void FemProblem::Impl::run_elastic_distributed() {
   Distributed& d = *dist;
   const auto d_of = [&](std::size_t triangle) -> const Mat4& {
-    return region_d.at(mesh.region.empty() ? 0 : mesh.region[triangle]);
+    return mat.region_d.at(disc.mesh.region.empty() ? 0 : disc.mesh.region[triangle]);
   };
   mpi::collectively([&] { // assemble_system: K u = f_ext with u = the prescribed values
     const auto t0 = std::chrono::steady_clock::now();
@@ -174,27 +176,28 @@ void FemProblem::Impl::run_elastic_distributed() {
     }
     for (const global_dof_index dof : d.owned) // the nodal loads on the free dofs
       if (!d.prescribed.is_constrained(dof))
-        d.system_rhs(dof) += f_node[d.node_of_relevant[d.relevant.index_within_set(dof)]];
+        d.system_rhs(dof) += disc.f_node[d.node_of_relevant[d.relevant.index_within_set(dof)]];
     d.system_matrix.compress(dealii::VectorOperation::add);
     d.system_rhs.compress(dealii::VectorOperation::add);
-    timings.assemble += seconds_since(t0);
+    sys.timings.assemble += seconds_since(t0);
   });
   mpi::collectively([&] { // solve
     const auto t0 = std::chrono::steady_clock::now();
     d.solution.reinit(d.owned, d.comm);
-    if (linear_solver == "direct") { // the matrix gathered to one rank: for checks, not for size
+    if (sys.solver == "direct") { // the matrix gathered to one rank: for checks, not for size
       dealii::SolverControl control(1, 0.0);
       dealii::TrilinosWrappers::SolverDirect direct(
           control, dealii::TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Klu"));
       direct.solve(d.system_matrix, d.solution, d.system_rhs);
-      summary.set("direct_solver", std::string("Amesos_Klu"));
+      out.summary.set("direct_solver", std::string("Amesos_Klu"));
     } else {
       dealii::TrilinosWrappers::PreconditionAMG amg;
       initialize_amg(amg, d.system_matrix, d.dof_handler);
-      dealii::SolverControl control(10000, spec.fem.solver_tolerance * d.system_rhs.l2_norm());
+      dealii::SolverControl control(10000,
+                                    input.spec.fem.solver_tolerance * d.system_rhs.l2_norm());
       dealii::SolverCG<TrilinosVector> cg(control);
       cg.solve(d.system_matrix, d.solution, d.system_rhs, amg);
-      summary.set("cg_iterations", static_cast<long>(control.last_step()));
+      out.summary.set("cg_iterations", static_cast<long>(control.last_step()));
     }
     d.prescribed.distribute(d.solution);
     d.ghosted_solution.reinit(d.owned, d.relevant, d.comm);
@@ -203,12 +206,13 @@ void FemProblem::Impl::run_elastic_distributed() {
     for (const global_dof_index dof : d.owned)
       finite = finite && std::isfinite(d.solution(dof));
     if (dealii::Utilities::MPI::min(finite ? 1 : 0, d.comm) == 0)
-      throw std::runtime_error(spec.file + ": the linear solve gave a non-finite displacement "
-                                           "(singular stiffness: a mechanism)");
-    timings.solve += seconds_since(t0);
-    ++timings.solves;
+      throw std::runtime_error(input.spec.file +
+                               ": the linear solve gave a non-finite displacement "
+                               "(singular stiffness: a mechanism)");
+    sys.timings.solve += seconds_since(t0);
+    ++sys.timings.solves;
   });
-  std::vector<double> f_int_node;
+  std::vector<double> f_int_gathered; // rank 0: node order
   mpi::collectively([&] { // stresses, internal forces; u and f_int of each owned dof to rank 0
     TrilinosVector f_int;
     f_int.reinit(d.owned, d.relevant, d.comm, true); // ghosts writable: summed by compress
@@ -232,23 +236,23 @@ void FemProblem::Impl::run_elastic_distributed() {
       owned_cells.insert(owned_cells.end(), {static_cast<double>(t), static_cast<double>(rank)});
     const std::vector<double> cell_owner = gather_to_rank_0(owned_cells, d.comm);
     if (rank != 0) return;
-    cell_rank.assign(mesh.triangles.size(), -1.0);
+    out.cell_rank.assign(disc.mesh.triangles.size(), -1.0);
     for (std::size_t j = 0; j < cell_owner.size(); j += 2)
-      cell_rank.at(static_cast<std::size_t>(cell_owner[j])) = cell_owner[j + 1];
-    if (std::count(cell_rank.begin(), cell_rank.end(), -1.0) != 0)
+      out.cell_rank.at(static_cast<std::size_t>(cell_owner[j])) = cell_owner[j + 1];
+    if (std::count(out.cell_rank.begin(), out.cell_rank.end(), -1.0) != 0)
       throw std::logic_error("the gathered cells are not the mesh's triangles");
-    const std::size_t n = 2 * mesh.points.size();
+    const std::size_t n = 2 * disc.mesh.points.size();
     if (all.size() != 3 * n) throw std::logic_error("the gathered dofs are not the mesh's");
-    u_node.assign(n, 0.0);
-    f_int_node.assign(n, 0.0);
+    out.u_node.assign(n, 0.0);
+    f_int_gathered.assign(n, 0.0);
     for (std::size_t j = 0; j < all.size(); j += 3) {
       const auto entry = static_cast<std::size_t>(all[j]);
-      u_node.at(entry) = all[j + 1];
-      f_int_node.at(entry) = all[j + 2];
+      out.u_node.at(entry) = all[j + 1];
+      f_int_gathered.at(entry) = all[j + 2];
     }
   });
   mpi::collectively([&] { // rank 0: residual, curve, peak, apparent moduli
-    if (dealii::Utilities::MPI::this_mpi_process(d.comm) == 0) finish_elastic(f_int_node);
+    if (dealii::Utilities::MPI::this_mpi_process(d.comm) == 0) finish_elastic(f_int_gathered);
   });
 }
 

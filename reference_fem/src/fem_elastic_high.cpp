@@ -108,41 +108,41 @@ private:
 } // namespace
 
 void FemProblem::Impl::setup_high_order() {
-  const dealii::FESystem<2>& e = *fe_high;
+  const dealii::FESystem<2>& e = *disc.fe_high;
   const unsigned int n = e.n_dofs_per_cell();
-  const std::vector<CellMap> maps = cell_maps(dof_handler);
-  std::vector<std::vector<global_dof_index>> cell_dofs(triangulation.n_active_cells(),
+  const std::vector<CellMap> maps = cell_maps(disc.dof_handler);
+  std::vector<std::vector<global_dof_index>> cell_dofs(disc.triangulation.n_active_cells(),
                                                        std::vector<global_dof_index>(n));
-  for (const auto& cell : dof_handler.active_cell_iterators()) {
+  for (const auto& cell : disc.dof_handler.active_cell_iterators()) {
     std::vector<global_dof_index>& local = cell_dofs[cell->active_cell_index()];
     cell->get_dof_indices(local);
     for (unsigned int i = 0; i < n; ++i) {
       const auto [comp, base] = e.system_to_component_index(i);
-      if (base < 3) node_dof[2 * cell->vertex_index(base) + comp] = local[i]; // vertex dofs
+      if (base < 3) disc.node_dof[2 * cell->vertex_index(base) + comp] = local[i]; // vertex dofs
     }
   }
 
   // f_i = sum over the load samples of f . phi_i(x): tractions by 6 Gauss points per edge (exact
   // to degree 11: a cubic shape function times a traction of degree up to 8), body forces by a
   // rule of degree 2 k + 4.
-  f_ext = 0.0;
-  const int k = static_cast<int>(spec.fem.degree);
-  for (const cases::LoadSample& s : cases::load_samples(spec, mesh, 6, 2 * k + 4)) {
+  sys.f_ext = 0.0;
+  const int k = static_cast<int>(input.spec.fem.degree);
+  for (const cases::LoadSample& s : cases::load_samples(input.spec, disc.mesh, 6, 2 * k + 4)) {
     const dealii::Point<2> xi = maps[s.triangle].reference(s.x, s.y);
     const std::vector<global_dof_index>& local = cell_dofs[s.triangle];
     for (unsigned int i = 0; i < n; ++i) {
       const unsigned int c = e.system_to_component_index(i).first;
-      f_ext[local[i]] += (c == 0 ? s.fx : s.fy) * e.shape_value_component(i, xi, c);
+      sys.f_ext[local[i]] += (c == 0 ? s.fx : s.fy) * e.shape_value_component(i, xi, c);
     }
   }
 
   // The particles' own conditions (conflicts checked by build_constraints), then every other
   // support point of a boundary edge whose two particles one condition selects.
-  prescribe_particles(dof_handler.n_dofs());
+  prescribe_particles(disc.dof_handler.n_dofs());
   const std::vector<dealii::Point<2>>& unit = e.get_unit_support_points();
   for_each_condition([&](std::size_t b, const std::vector<char>& selected,
                          const cases::SpatialValue& ux, const cases::SpatialValue& uy) {
-    for (const auto& cell : dof_handler.active_cell_iterators())
+    for (const auto& cell : disc.dof_handler.active_cell_iterators())
       for (unsigned int f = 0; f < cell->n_faces(); ++f) {
         if (!cell->face(f)->at_boundary()) continue;
         const unsigned int a = cell->face(f)->vertex_index(0), z = cell->face(f)->vertex_index(1);
@@ -168,33 +168,34 @@ void FemProblem::Impl::for_each_condition(
     const std::function<void(std::size_t b, const std::vector<char>& selected,
                              const cases::SpatialValue& ux, const cases::SpatialValue& uy)>& body)
     const {
-  for (std::size_t b = 0; b < spec.boundary_conditions.size(); ++b) {
-    const cases::BoundaryCondition& bc = spec.boundary_conditions[b];
+  for (std::size_t b = 0; b < input.spec.boundary_conditions.size(); ++b) {
+    const cases::BoundaryCondition& bc = input.spec.boundary_conditions[b];
     const std::string key = "boundary_conditions." + std::to_string(b);
-    std::vector<char> selected(mesh.points.size(), 0);
-    for (int node : cases::select_nodes(mesh, bc.on, spec.file, key)) selected[node] = 1;
-    const cases::SpatialValue ux(spec, bc.ux, bc.ux_expression, key + ".ux");
-    const cases::SpatialValue uy(spec, bc.uy, bc.uy_expression, key + ".uy");
+    std::vector<char> selected(disc.mesh.points.size(), 0);
+    for (int node : cases::select_nodes(disc.mesh, bc.on, input.spec.file, key))
+      selected[node] = 1;
+    const cases::SpatialValue ux(input.spec, bc.ux, bc.ux_expression, key + ".ux");
+    const cases::SpatialValue uy(input.spec, bc.uy, bc.uy_expression, key + ".uy");
     body(b, selected, ux, uy);
   }
 }
 
 void FemProblem::Impl::run_elastic_high_order() {
   const auto t0 = std::chrono::steady_clock::now();
-  const dealii::FESystem<2>& e = *fe_high;
+  const dealii::FESystem<2>& e = *disc.fe_high;
   const unsigned int n = e.n_dofs_per_cell();
   // K = sum_cells int B^T D B t dA, exact for the affine cells with QGaussSimplex(k + 1).
-  const dealii::QGaussSimplex<2> q(static_cast<unsigned int>(spec.fem.degree) + 1);
-  dealii::FEValues<2> fv(mapping, e, q, dealii::update_gradients | dealii::update_JxW_values);
+  const dealii::QGaussSimplex<2> q(static_cast<unsigned int>(input.spec.fem.degree) + 1);
+  dealii::FEValues<2> fv(disc.mapping, e, q, dealii::update_gradients | dealii::update_JxW_values);
   dealii::FullMatrix<double> k(n, n);
   std::vector<global_dof_index> local(n);
   std::vector<std::array<double, 3>> b(n); // the strain of each shape function (Voigt)
-  const double thickness = spec.geometry.thickness;
-  system_matrix = 0.0;
-  for (const auto& cell : dof_handler.active_cell_iterators()) {
+  const double thickness = input.spec.geometry.thickness;
+  sys.matrix = 0.0;
+  for (const auto& cell : disc.dof_handler.active_cell_iterators()) {
     fv.reinit(cell);
     cell->get_dof_indices(local);
-    const Mat4& d = cell_d[cell->active_cell_index()];
+    const Mat4& d = mat.cell_d[cell->active_cell_index()];
     k = 0.0;
     for (unsigned int p = 0; p < q.size(); ++p) {
       for (unsigned int i = 0; i < n; ++i) {
@@ -206,17 +207,18 @@ void FemProblem::Impl::run_elastic_high_order() {
       add_btdb(b, d, fv.JxW(p) * thickness, k);
     }
     for (unsigned int i = 0; i < n; ++i)
-      for (unsigned int j = 0; j < n; ++j) system_matrix.add(local[i], local[j], k(i, j));
+      for (unsigned int j = 0; j < n; ++j)
+        sys.matrix.add(local[i], local[j], k(i, j));
   }
-  timings.assemble += seconds_since(t0);
-  dealii::SparseMatrix<double> stiffness(sparsity); // K before the boundary values change it
-  stiffness.copy_from(system_matrix);
-  system_rhs = f_ext;
-  const double end = spec.loading.duration;
+  sys.timings.assemble += seconds_since(t0);
+  dealii::SparseMatrix<double> stiffness(sys.sparsity); // K before the boundary values change it
+  stiffness.copy_from(sys.matrix);
+  sys.rhs = sys.f_ext;
+  const double end = input.spec.loading.duration;
   const std::map<global_dof_index, double> values = prescribed_at(end);
-  solve(values, solution);
+  solve(values, sys.solution);
 
-  finish_high_order(stiffness, values, FemSolution(mesh, dof_handler, e, solution));
+  finish_high_order(stiffness, values, FemSolution(disc.mesh, disc.dof_handler, e, sys.solution));
 }
 
 void add_btdb(const std::vector<std::array<double, 3>>& b, const Mat4& d, double w,
@@ -232,38 +234,39 @@ void add_btdb(const std::vector<std::array<double, 3>>& b, const Mat4& d, double
 }
 
 void FemProblem::Impl::prescribe_particles(std::size_t n_dofs) {
-  prescribed.clear();
-  velocity.clear();
-  for (std::size_t j = 0; j < constraints.dofs.size(); ++j) {
-    const global_dof_index d = node_dof[constraints.dofs[j]];
-    prescribed[d] = constraints.values[j];
-    if (constraints.velocities.size() > j && constraints.velocities[j] != 0.0)
-      velocity[d] = constraints.velocities[j];
+  disc.prescribed.clear();
+  disc.velocity.clear();
+  for (std::size_t j = 0; j < disc.constraints.dofs.size(); ++j) {
+    const global_dof_index d = disc.node_dof[disc.constraints.dofs[j]];
+    disc.prescribed[d] = disc.constraints.values[j];
+    if (disc.constraints.velocities.size() > j && disc.constraints.velocities[j] != 0.0)
+      disc.velocity[d] = disc.constraints.velocities[j];
   }
-  dof_group.assign(n_dofs, -1);
-  for (std::size_t g = 0; g < reaction_groups.size(); ++g)
-    for (int d : reaction_groups[g].dofs) dof_group[node_dof[d]] = static_cast<int>(g);
+  disc.dof_group.assign(n_dofs, -1);
+  for (std::size_t g = 0; g < disc.reaction_groups.size(); ++g)
+    for (int d : disc.reaction_groups[g].dofs)
+      disc.dof_group[disc.node_dof[d]] = static_cast<int>(g);
 }
 
 void FemProblem::Impl::prescribe_edge_dof(std::size_t condition, global_dof_index d, int comp,
                                           double x, double y, const cases::SpatialValue& ux,
                                           const cases::SpatialValue& uy) {
-  if (prescribed.count(d)) return; // the first condition's (the particles' included)
-  const cases::BoundaryCondition& bc = spec.boundary_conditions[condition];
-  if (comp == 0 && bc.has_ux) prescribed[d] = ux(x, y);
-  if (comp == 1 && bc.has_uy) prescribed[d] = uy(x, y);
-  if (comp == 0 && bc.has_vx) prescribed[d] = 0.0, velocity[d] = bc.vx;
-  if (comp == 1 && bc.has_vy) prescribed[d] = 0.0, velocity[d] = bc.vy;
-  if (prescribed.count(d)) dof_group[d] = reaction_group_of(condition, comp);
+  if (disc.prescribed.count(d)) return; // the first condition's (the particles' included)
+  const cases::BoundaryCondition& bc = input.spec.boundary_conditions[condition];
+  if (comp == 0 && bc.has_ux) disc.prescribed[d] = ux(x, y);
+  if (comp == 1 && bc.has_uy) disc.prescribed[d] = uy(x, y);
+  if (comp == 0 && bc.has_vx) disc.prescribed[d] = 0.0, disc.velocity[d] = bc.vx;
+  if (comp == 1 && bc.has_vy) disc.prescribed[d] = 0.0, disc.velocity[d] = bc.vy;
+  if (disc.prescribed.count(d)) disc.dof_group[d] = reaction_group_of(condition, comp);
 }
 
 int FemProblem::Impl::reaction_group_of(std::size_t condition, int component) const {
-  const cases::BoundaryCondition& bc = spec.boundary_conditions[condition];
+  const cases::BoundaryCondition& bc = input.spec.boundary_conditions[condition];
   const std::string name =
       bc.on.where == "point" ? "point-" + std::to_string(condition) : bc.on.where;
   const std::string key = "reaction_" + name + (component == 0 ? "_x" : "_y"); // as reaction_groups
-  for (std::size_t g = 0; g < reaction_groups.size(); ++g)
-    if (reaction_groups[g].key == key) return static_cast<int>(g);
+  for (std::size_t g = 0; g < disc.reaction_groups.size(); ++g)
+    if (disc.reaction_groups[g].key == key) return static_cast<int>(g);
   return -1;
 }
 
@@ -271,35 +274,40 @@ void FemProblem::Impl::finish_high_order(const dealii::SparseMatrix<double>& sti
                                          const std::map<global_dof_index, double>& values,
                                          const norms::DiscreteSolution& field) {
   // The residual K u - f on the free dofs against |K u| (the reactions included).
-  dealii::Vector<double> ku(solution.size());
-  stiffness.vmult(ku, solution);
+  dealii::Vector<double> ku(sys.solution.size());
+  stiffness.vmult(ku, sys.solution);
   double r2 = 0.0, f2 = 0.0;
-  high_order_reactions.assign(reaction_groups.size(), 0.0);
+  out.high_order_reactions.assign(disc.reaction_groups.size(), 0.0);
   for (std::size_t i = 0; i < ku.size(); ++i) {
     f2 += ku[i] * ku[i];
-    if (!values.count(i)) r2 += (ku[i] - f_ext[i]) * (ku[i] - f_ext[i]);
-    else if (dof_group[i] >= 0) high_order_reactions[dof_group[i]] += ku[i] - f_ext[i]; // f_int = f_ext + r
+    if (!values.count(i))
+      r2 += (ku[i] - sys.f_ext[i]) * (ku[i] - sys.f_ext[i]);
+    else if (disc.dof_group[i] >= 0)
+      out.high_order_reactions[disc.dof_group[i]] += ku[i] - sys.f_ext[i]; // f_int = f_ext + r
   }
-  summary.set("method", std::string("static"));
-  summary.set("static_relative_residual", f2 > 0 ? std::sqrt(r2 / f2) : 0.0);
+  out.summary.set("method", std::string("static"));
+  out.summary.set("static_relative_residual", f2 > 0 ? std::sqrt(r2 / f2) : 0.0);
 
-  cell_stress.assign(mesh.triangles.size(), Vec4{});
-  for (std::size_t c = 0; c < cell_stress.size(); ++c) { // at the centroid
+  out.cell_stress.assign(disc.mesh.triangles.size(), Vec4{});
+  for (std::size_t c = 0; c < out.cell_stress.size(); ++c) { // at the centroid
     const Eigen::Vector3d eps = field.strain(static_cast<int>(c), {1.0 / 3, 1.0 / 3, 1.0 / 3});
-    cell_stress[c] = stress_of(cell_d[c], Vec4{eps[0], eps[1], 0.0, eps[2]});
+    out.cell_stress[c] = stress_of(mat.cell_d[c], Vec4{eps[0], eps[1], 0.0, eps[2]});
   }
-  cell_state.assign(cell_stress.size(), 0.0);
-  nodal_from(solution);
-  if (spec.outputs.apparent_moduli) {
-    const cases::ApparentModuli a = cases::apparent_moduli(spec, mesh, u_node); // cases.md §2
-    for (const auto& [key, value] : cases::apparent_moduli_quantities(spec, a))
-      summary.set(key, value);
+  out.cell_state.assign(out.cell_stress.size(), 0.0);
+  nodal_from(sys.solution);
+  if (input.spec.outputs.apparent_moduli) {
+    const cases::ApparentModuli a =
+        cases::apparent_moduli(input.spec, disc.mesh, out.u_node); // cases.md §2
+    for (const auto& [key, value] : cases::apparent_moduli_quantities(input.spec, a))
+      out.summary.set(key, value);
   }
-  for (const auto& [key, value] : cases::probe_quantities(spec, mesh, u_node)) summary.set(key, value);
+  for (const auto& [key, value] : cases::probe_quantities(input.spec, disc.mesh, out.u_node))
+    out.summary.set(key, value);
 }
 
 std::vector<std::pair<std::string, double>> FemProblem::Impl::high_order_norms() const {
-  return cases::norm_quantities(spec, mesh, FemSolution(mesh, dof_handler, *fe_high, solution));
+  return cases::norm_quantities(
+      input.spec, disc.mesh, FemSolution(disc.mesh, disc.dof_handler, *disc.fe_high, sys.solution));
 }
 
 } // namespace psm::fem

@@ -67,44 +67,45 @@ private:
 } // namespace
 
 void FemProblem::Impl::setup_lagrange() {
-  own.emplace(static_cast<int>(spec.fem.degree));
-  const lagrange::LagrangeTriangle& e = *own;
-  own_nodes = lagrange::number_nodes(mesh, e);
-  const std::size_t n_dofs = 2 * static_cast<std::size_t>(own_nodes.n_nodes);
-  node_dof.resize(2 * mesh.points.size());
-  for (std::size_t i = 0; i < node_dof.size(); ++i) node_dof[i] = i; // particles first
+  disc.own.emplace(static_cast<int>(input.spec.fem.degree));
+  const lagrange::LagrangeTriangle& e = *disc.own;
+  disc.own_nodes = lagrange::number_nodes(disc.mesh, e);
+  const std::size_t n_dofs = 2 * static_cast<std::size_t>(disc.own_nodes.n_nodes);
+  disc.node_dof.resize(2 * disc.mesh.points.size());
+  for (std::size_t i = 0; i < disc.node_dof.size(); ++i)
+    disc.node_dof[i] = i; // particles first
   dealii::DynamicSparsityPattern dsp(n_dofs);
-  for (const std::vector<long>& cell : own_nodes.cell_nodes)
+  for (const std::vector<long>& cell : disc.own_nodes.cell_nodes)
     for (long a : cell)
       for (long b : cell)
         for (int ca = 0; ca < 2; ++ca)
           for (int cb = 0; cb < 2; ++cb) dsp.add(2 * a + ca, 2 * b + cb);
-  sparsity.copy_from(dsp);
-  system_matrix.reinit(sparsity);
-  solution.reinit(n_dofs);
-  system_rhs.reinit(n_dofs);
-  f_ext.reinit(n_dofs);
+  sys.sparsity.copy_from(dsp);
+  sys.matrix.reinit(sys.sparsity);
+  sys.solution.reinit(n_dofs);
+  sys.rhs.reinit(n_dofs);
+  sys.f_ext.reinit(n_dofs);
 
   // f_i = sum over the load samples of f . phi_i(x), the same samples as fem_elastic_high.cpp.
   const int k = e.degree();
-  for (const cases::LoadSample& s : cases::load_samples(spec, mesh, 6, 2 * k + 4)) {
+  for (const cases::LoadSample& s : cases::load_samples(input.spec, disc.mesh, 6, 2 * k + 4)) {
     const std::vector<double> v =
-        e.values(map_of(mesh, static_cast<std::size_t>(s.triangle)).barycentric(s.x, s.y));
-    const std::vector<long>& cell = own_nodes.cell_nodes[s.triangle];
+        e.values(map_of(disc.mesh, static_cast<std::size_t>(s.triangle)).barycentric(s.x, s.y));
+    const std::vector<long>& cell = disc.own_nodes.cell_nodes[s.triangle];
     for (int i = 0; i < e.n_nodes(); ++i)
-      f_ext[2 * cell[i]] += s.fx * v[i], f_ext[2 * cell[i] + 1] += s.fy * v[i];
+      sys.f_ext[2 * cell[i]] += s.fx * v[i], sys.f_ext[2 * cell[i] + 1] += s.fy * v[i];
   }
 
   // The particles' own conditions (conflicts checked by build_constraints), then the nodes of
   // every boundary edge whose two particles one condition selects.
   prescribe_particles(n_dofs);
-  const std::vector<mesh::BoundaryEdge> boundary = mesh::boundary_edges(mesh);
+  const std::vector<mesh::BoundaryEdge> boundary = mesh::boundary_edges(disc.mesh);
   for_each_condition([&](std::size_t b, const std::vector<char>& selected,
                          const cases::SpatialValue& ux, const cases::SpatialValue& uy) {
     for (const mesh::BoundaryEdge& edge : boundary) {
       if (!selected[edge.a] || !selected[edge.b]) continue;
-      for (long n : own_nodes.edge_nodes(edge.a, edge.b)) {
-        const mesh::Point& x = own_nodes.points[static_cast<std::size_t>(n)];
+      for (long n : disc.own_nodes.edge_nodes(edge.a, edge.b)) {
+        const mesh::Point& x = disc.own_nodes.points[static_cast<std::size_t>(n)];
         for (int comp = 0; comp < 2; ++comp) prescribe_edge_dof(b, 2 * n + comp, comp, x.x, x.y, ux, uy);
       }
     }
@@ -114,7 +115,7 @@ void FemProblem::Impl::setup_lagrange() {
 
 void FemProblem::Impl::run_elastic_lagrange() {
   const auto t0 = std::chrono::steady_clock::now();
-  const lagrange::LagrangeTriangle& e = *own;
+  const lagrange::LagrangeTriangle& e = *disc.own;
   const int n = e.n_nodes();
   // K = sum_cells int B^T D B t dA: B^T D B is of degree 2 (k - 1) <= 4 on an affine cell, and
   // the degree-6 rule integrates it exactly; the reference gradients are the same on every cell.
@@ -124,13 +125,13 @@ void FemProblem::Impl::run_elastic_lagrange() {
   dealii::FullMatrix<double> k(2 * n, 2 * n);
   std::vector<global_dof_index> local(2 * n);
   std::vector<std::array<double, 3>> b(2 * n); // the strain of each shape function (Voigt)
-  const double thickness = spec.geometry.thickness;
-  system_matrix = 0.0;
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const lagrange::AffineMap map = map_of(mesh, t);
+  const double thickness = input.spec.geometry.thickness;
+  sys.matrix = 0.0;
+  for (std::size_t t = 0; t < disc.mesh.triangles.size(); ++t) {
+    const lagrange::AffineMap map = map_of(disc.mesh, t);
     const double area = 0.5 * std::abs(map.det);
     for (int i = 0; i < n; ++i)
-      local[2 * i] = 2 * own_nodes.cell_nodes[t][i], local[2 * i + 1] = local[2 * i] + 1;
+      local[2 * i] = 2 * disc.own_nodes.cell_nodes[t][i], local[2 * i + 1] = local[2 * i] + 1;
     k = 0.0;
     for (std::size_t q = 0; q < rule.points.size(); ++q) {
       for (int i = 0; i < n; ++i) {
@@ -138,21 +139,23 @@ void FemProblem::Impl::run_elastic_lagrange() {
         b[2 * i] = {g[0], 0.0, g[1]};
         b[2 * i + 1] = {0.0, g[1], g[0]};
       }
-      add_btdb(b, cell_d[t], rule.weights[q] * area * thickness, k);
+      add_btdb(b, mat.cell_d[t], rule.weights[q] * area * thickness, k);
     }
-    system_matrix.add(local, k);
+    sys.matrix.add(local, k);
   }
-  timings.assemble += seconds_since(t0);
-  dealii::SparseMatrix<double> stiffness(sparsity); // K before the boundary values change it
-  stiffness.copy_from(system_matrix);
-  system_rhs = f_ext;
-  const std::map<global_dof_index, double> values = prescribed_at(spec.loading.duration);
-  solve(values, solution);
-  finish_high_order(stiffness, values, LagrangeSolution(mesh, e, own_nodes, solution));
+  sys.timings.assemble += seconds_since(t0);
+  dealii::SparseMatrix<double> stiffness(sys.sparsity); // K before the boundary values change it
+  stiffness.copy_from(sys.matrix);
+  sys.rhs = sys.f_ext;
+  const std::map<global_dof_index, double> values = prescribed_at(input.spec.loading.duration);
+  solve(values, sys.solution);
+  finish_high_order(stiffness, values,
+                    LagrangeSolution(disc.mesh, e, disc.own_nodes, sys.solution));
 }
 
 std::vector<std::pair<std::string, double>> FemProblem::Impl::lagrange_norms() const {
-  return cases::norm_quantities(spec, mesh, LagrangeSolution(mesh, *own, own_nodes, solution));
+  return cases::norm_quantities(
+      input.spec, disc.mesh, LagrangeSolution(disc.mesh, *disc.own, disc.own_nodes, sys.solution));
 }
 
 } // namespace psm::fem

@@ -41,78 +41,82 @@ FailureModel failure_model_of(const cases::CaseSpec& spec) {
 }
 
 FemProblem::FemProblem(cases::CaseSpec spec, std::string out_dir, std::string variant_id,
-                       std::optional<Scene> scene)
+                       std::optional<MeshWithLoads> given_mesh)
     : impl_(std::make_unique<Impl>()) {
-  impl_->spec = std::move(spec);
-  impl_->out_dir = std::move(out_dir);
-  impl_->variant_id = std::move(variant_id);
-  impl_->given_scene = std::move(scene);
+  impl_->input.spec = std::move(spec);
+  impl_->input.out_dir = std::move(out_dir);
+  impl_->input.variant_id = std::move(variant_id);
+  impl_->input.given_mesh = std::move(given_mesh);
 }
 FemProblem::~FemProblem() = default;
 
-const Summary& FemProblem::summary() const {
-  return impl_->summary;
+const io::Summary& FemProblem::summary() const {
+  return impl_->out.summary;
 }
 const mesh::Mesh& FemProblem::mesh() const {
-  return impl_->mesh;
+  return impl_->disc.mesh;
 }
 const std::vector<double>& FemProblem::displacement() const {
-  return impl_->u_node;
+  return impl_->out.u_node;
 }
-const std::vector<CurvePoint>& FemProblem::curve() const {
-  return impl_->curve;
+const std::vector<io::CurvePoint>& FemProblem::curve() const {
+  return impl_->out.curve;
 }
 
 void FemProblem::use_own_element() {
-  impl_->prefer_own = true;
+  impl_->input.prefer_own = true;
 }
 
 void FemProblem::distribute() {
   mpi::ensure_initialized();
-  impl_->distributed = true;
+  impl_->input.distributed = true;
 }
 
 void FemProblem::set_verbose(bool on) {
-  impl_->verbose = on;
+  impl_->input.verbose = on;
 }
 
 void FemProblem::run() {
   Impl& p = *impl_;
-  const FailureModel model = failure_model_of(p.spec);
-  if (p.distributed && model != FailureModel::none) {
+  const FailureModel model = failure_model_of(p.input.spec);
+  if (p.input.distributed && model != FailureModel::none) {
     const int n = mpi::n_ranks();
     if (n > 1)
       throw cases::CaseError(
-          p.spec.file, "fem.failure_model",
-          p.spec.fem.failure_model == "auto" ? "auto (mohr-coulomb: model.features is failure)"
-                                             : p.spec.fem.failure_model,
+          p.input.spec.file, "fem.failure_model",
+          p.input.spec.fem.failure_model == "auto"
+              ? "auto (mohr-coulomb: model.features is failure)"
+              : p.input.spec.fem.failure_model,
           "runs on one MPI rank only (the Newton iterations of Mohr-Coulomb and the sequentially "
           "linear analysis of Rankine are serial), and this run has " +
               std::to_string(n) +
               " ranks: run it without mpirun or with -np 1 (valid on several ranks: none, or "
               "auto with model.features: elastic)");
-    p.distributed = false; // one rank: the serial code
+    p.input.distributed = false; // one rank: the serial code
   }
-  if (p.distributed && p.spec.fem.degree > 1) {
+  if (p.input.distributed && p.input.spec.fem.degree > 1) {
     const int n = mpi::n_ranks();
     if (n > 1)
       throw cases::CaseError(
-          p.spec.file, "fem.degree", std::to_string(p.spec.fem.degree),
+          p.input.spec.file, "fem.degree", std::to_string(p.input.spec.fem.degree),
           "runs on one MPI rank only (degrees 2 and 3 are set up on the serial mesh, "
           "fem_elastic_high.cpp and fem_elastic_lagrange.cpp), and this run has " +
               std::to_string(n) +
               " ranks: run it without mpirun or with -np 1 (valid on several ranks: 1)");
-    p.distributed = false; // one rank: the serial code
+    p.input.distributed = false; // one rank: the serial code
   }
-  const auto t0 = p.started = std::chrono::steady_clock::now();
+  const auto t0 = p.input.started = std::chrono::steady_clock::now();
   p.setup_system();
-  p.summary.set("setup_seconds", seconds_since(t0));
+  p.out.summary.set("setup_seconds", seconds_since(t0));
   const auto t1 = std::chrono::steady_clock::now();
   switch (model) {
   case FailureModel::none:
-    if (p.fe_high) p.run_elastic_high_order();
-    else if (p.own) p.run_elastic_lagrange();
-    else if (p.distributed) p.run_elastic_distributed();
+    if (p.disc.fe_high)
+      p.run_elastic_high_order();
+    else if (p.disc.own)
+      p.run_elastic_lagrange();
+    else if (p.input.distributed)
+      p.run_elastic_distributed();
     else p.run_elastic();
     break;
   case FailureModel::mohr_coulomb:
@@ -123,26 +127,27 @@ void FemProblem::run() {
     break;
   }
   p.record_reactions();
-  p.summary.set("static_assemble_seconds", p.timings.assemble);
-  p.summary.set("static_solve_seconds", p.timings.solve);
-  p.summary.set("linear_solves", p.timings.solves);
-  p.summary.set("solve_seconds", seconds_since(t1));
-  if (p.spec.exact.given() && model == FailureModel::none) {
+  p.out.summary.set("static_assemble_seconds", p.sys.timings.assemble);
+  p.out.summary.set("static_solve_seconds", p.sys.timings.solve);
+  p.out.summary.set("linear_solves", p.sys.timings.solves);
+  p.out.summary.set("solve_seconds", seconds_since(t1));
+  if (p.input.spec.exact.given() && model == FailureModel::none) {
     // The error norms against the closed form, the particle solver's function (common/norms);
     // a distributed run has the field (u_node) on rank 0 only.
     const auto t2 = std::chrono::steady_clock::now();
     mpi::collectively([&] {
-      if (p.distributed && mpi::rank() != 0) return;
-      for (const auto& [key, value] : p.fe_high ? p.high_order_norms()
-                                      : p.own   ? p.lagrange_norms()
-                                                : cases::norm_quantities(p.spec, p.mesh, p.u_node))
-        p.summary.set(key, value);
+      if (p.input.distributed && mpi::rank() != 0) return;
+      for (const auto& [key, value] :
+           p.disc.fe_high ? p.high_order_norms()
+           : p.disc.own   ? p.lagrange_norms()
+                          : cases::norm_quantities(p.input.spec, p.disc.mesh, p.out.u_node))
+        p.out.summary.set(key, value);
     });
-    p.summary.set("norms_seconds", seconds_since(t2));
+    p.out.summary.set("norms_seconds", seconds_since(t2));
   }
-  p.summary.set("wall_seconds", seconds_since(t0));
-  p.summary.set("status", std::string("ok"));
-  p.summary.set("build", io::build_identity());
+  p.out.summary.set("wall_seconds", seconds_since(t0));
+  p.out.summary.set("status", std::string("ok"));
+  p.out.summary.set("build", io::build_identity());
   p.output_results();
 }
 
@@ -162,18 +167,18 @@ void element_stiffness(const CellData& c, const Mat4& d, dealii::FullMatrix<doub
 void FemProblem::Impl::assemble_system(const std::vector<Mat4>& tangents,
                                        const std::vector<Vec4>& stresses) {
   const auto t0 = std::chrono::steady_clock::now();
-  system_matrix = 0.0;
-  system_rhs = 0.0;
+  sys.matrix = 0.0;
+  sys.rhs = 0.0;
   dealii::FullMatrix<double> k(6, 6);
-  for (std::size_t ci = 0; ci < cells.size(); ++ci) {
-    const CellData& c = cells[ci];
+  for (std::size_t ci = 0; ci < disc.cells.size(); ++ci) {
+    const CellData& c = disc.cells[ci];
     element_stiffness(c, tangents[ci], k);
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < 6; ++j)
-        system_matrix.add(c.dofs[i], c.dofs[j], k(i, j));
-    add_element_forces(c, stresses[ci], system_rhs);
+        sys.matrix.add(c.dofs[i], c.dofs[j], k(i, j));
+    add_element_forces(c, stresses[ci], sys.rhs);
   }
-  timings.assemble += seconds_since(t0);
+  sys.timings.assemble += seconds_since(t0);
 }
 
 Vec4 FemProblem::Impl::cell_strain(const CellData& c, const dealii::Vector<double>& u) const {
@@ -182,9 +187,9 @@ Vec4 FemProblem::Impl::cell_strain(const CellData& c, const dealii::Vector<doubl
 
 void FemProblem::Impl::internal_forces(const std::vector<Vec4>& stresses,
                                        dealii::Vector<double>& f) const {
-  f.reinit(dof_handler.n_dofs());
-  for (std::size_t ci = 0; ci < cells.size(); ++ci)
-    add_element_forces(cells[ci], stresses[ci], f);
+  f.reinit(disc.dof_handler.n_dofs());
+  for (std::size_t ci = 0; ci < disc.cells.size(); ++ci)
+    add_element_forces(disc.cells[ci], stresses[ci], f);
 }
 
 // ---- solve ------------------------------------------------------------------------------------
@@ -213,54 +218,54 @@ void initialize_amg(dealii::TrilinosWrappers::PreconditionAMG& amg,
 void FemProblem::Impl::solve(const std::map<global_dof_index, double>& values,
                              dealii::Vector<double>& x) {
   const auto t0 = std::chrono::steady_clock::now();
-  x.reinit(system_rhs.size());
-  dealii::MatrixTools::apply_boundary_values(values, system_matrix, x, system_rhs, true);
-  if (linear_solver == "direct") {
+  x.reinit(sys.rhs.size());
+  dealii::MatrixTools::apply_boundary_values(values, sys.matrix, x, sys.rhs, true);
+  if (sys.solver == "direct") {
     // UMFPACK "solves" a numerically singular matrix too: its failure (a message of 30 lines)
     // and a solution that does not satisfy K x = b are both reported as a singular stiffness.
     const std::string singular =
-        spec.file + ": the stiffness is singular (a mechanism, a piece without support, or "
-                    "values beyond double precision: check E, the loads and the coordinates)";
+        input.spec.file + ": the stiffness is singular (a mechanism, a piece without support, or "
+                          "values beyond double precision: check E, the loads and the coordinates)";
     try {
       dealii::SparseDirectUMFPACK direct;
-      direct.initialize(system_matrix);
-      direct.vmult(x, system_rhs);
+      direct.initialize(sys.matrix);
+      direct.vmult(x, sys.rhs);
     } catch (const std::exception&) {
       throw std::runtime_error(singular + "; UMFPACK failed");
     }
     dealii::Vector<double> r(x.size());
-    const double residual = system_matrix.residual(r, x, system_rhs);
-    if (!(residual <= 1e-6 * system_rhs.l2_norm() + 1e-300))
+    const double residual = sys.matrix.residual(r, x, sys.rhs);
+    if (!(residual <= 1e-6 * sys.rhs.l2_norm() + 1e-300))
       throw std::runtime_error(singular + "; relative residual of the direct solve " +
-                               std::to_string(residual / system_rhs.l2_norm()));
+                               std::to_string(residual / sys.rhs.l2_norm()));
   } else {
     mpi::ensure_initialized(); // Trilinos needs MPI (a serial run: an isolated singleton)
     dealii::TrilinosWrappers::SparseMatrix k;
-    k.reinit(system_matrix);
+    k.reinit(sys.matrix);
     dealii::TrilinosWrappers::PreconditionAMG amg;
-    if (own) { // dof 2 node + component
+    if (disc.own) { // dof 2 node + component
       std::vector<std::vector<bool>> modes(2, std::vector<bool>(x.size(), false));
       for (std::size_t d = 0; d < x.size(); ++d) modes[d % 2][d] = true;
       initialize_amg(amg, k, modes);
     } else {
-      initialize_amg(amg, k, dof_handler);
+      initialize_amg(amg, k, disc.dof_handler);
     }
     for (const auto& [d, v] : values)
       x[d] = v;
-    dealii::SolverControl control(10000, spec.fem.solver_tolerance * system_rhs.l2_norm());
+    dealii::SolverControl control(10000, input.spec.fem.solver_tolerance * sys.rhs.l2_norm());
     dealii::SolverCG<dealii::Vector<double>> cg(control);
-    cg.solve(k, x, system_rhs, amg);
-    summary.set("cg_iterations", static_cast<long>(control.last_step()));
+    cg.solve(k, x, sys.rhs, amg);
+    out.summary.set("cg_iterations", static_cast<long>(control.last_step()));
   }
   for (const auto& [d, v] : values)
     x[d] = v;
   for (std::size_t i = 0; i < x.size(); ++i)
     if (!std::isfinite(x[i]))
-      throw std::runtime_error(spec.file +
+      throw std::runtime_error(input.spec.file +
                                ": the linear solve gave a non-finite displacement "
                                "(singular stiffness: a mechanism or a fully cracked section)");
-  timings.solve += seconds_since(t0);
-  ++timings.solves;
+  sys.timings.solve += seconds_since(t0);
+  ++sys.timings.solves;
 }
 
 } // namespace psm::fem

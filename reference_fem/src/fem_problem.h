@@ -6,8 +6,8 @@
 #include "common/case/case_spec.h"
 #include "common/case/scene.h"
 #include "common/io/curve.h"
+#include "common/io/summary.h"
 #include "common/mesh/mesh.h"
-#include "reference_fem/src/fem_summary.h"
 
 #include <memory>
 #include <optional>
@@ -17,18 +17,12 @@
 namespace psm::fem {
 
 /// A mesh with its constraints and nodal loads given directly (tests: patch test, manufactured
-/// solutions); without it the scene is built from the case.
-struct Scene {
+/// solutions); without it the mesh, constraints and loads are built from the case.
+struct MeshWithLoads {
   mesh::Mesh mesh;
   cases::Constraints constraints;
   std::vector<double> f_ext; ///< 2 per node, interleaved x, y [N]
 };
-
-/// One sample of the force-displacement curve (outputs.curve), in the format shared by both
-/// solvers (common/io/curve.h): the mean displacement of the side's nodes and the sum of the
-/// internal forces at them; `broken` counts the cracked (Rankine) or plastic (Mohr-Coulomb)
-/// triangles.
-using CurvePoint = io::CurvePoint;
 
 /// Which solution the run uses: elastic (one linear solve), Mohr-Coulomb (incremental Newton),
 /// Rankine (sequentially linear analysis).
@@ -38,7 +32,8 @@ FailureModel failure_model_of(const cases::CaseSpec& spec); ///< resolves fem.fa
 class FemProblem {
 public:
   explicit FemProblem(cases::CaseSpec spec, std::string out_dir = "",
-                      std::string variant_id = "base", std::optional<Scene> scene = {});
+                      std::string variant_id = "base",
+                      std::optional<MeshWithLoads> given_mesh = {});
   ~FemProblem();
   FemProblem(const FemProblem&) = delete;
   FemProblem& operator=(const FemProblem&) = delete;
@@ -65,11 +60,14 @@ public:
   /// distributed run every rank throws the same (fem_mpi.h).
   void run();
 
-  const Summary& summary() const;
+  /// The run's summary.json (common/io/summary.h: the particle solver's keys where the same).
+  const io::Summary& summary() const;
   const mesh::Mesh& mesh() const;
   /// Nodal displacements at the end, 2 per node of mesh(), interleaved x, y [m].
   const std::vector<double>& displacement() const;
-  const std::vector<CurvePoint>& curve() const;
+  /// The force-displacement curve (outputs.curve, common/io/curve.h); `broken` counts the
+  /// cracked (Rankine) or plastic (Mohr-Coulomb) triangles.
+  const std::vector<io::CurvePoint>& curve() const;
 
 private:
   struct Impl;

@@ -9,7 +9,6 @@
 
 #include <array>
 #include <chrono>
-#include <functional>
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_simplex_p.h>
@@ -20,6 +19,7 @@
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/vector.h>
+#include <functional>
 #include <map>
 #include <optional>
 
@@ -65,20 +65,24 @@ struct DistributedDeleter {
   void operator()(Distributed* d) const;
 };
 
-struct FemProblem::Impl {
+/// What the run was given: the case, where the results go, the options of the FemProblem.
+struct RunInput {
   cases::CaseSpec spec;
   std::string out_dir, variant_id;
-  std::optional<Scene> given_scene;
-  Summary summary;
-  bool distributed = false; ///< on the ranks of MPI_COMM_WORLD (elasticity only)
-  bool verbose = false;     ///< Newton iterations on stderr (set_verbose)
-  std::unique_ptr<Distributed, DistributedDeleter> dist;
+  std::optional<MeshWithLoads> given_mesh; ///< instead of the case's scene (tests)
+  bool distributed = false;                ///< on the ranks of MPI_COMM_WORLD (elasticity only)
+  bool verbose = false;                    ///< Newton iterations on stderr (set_verbose)
+  bool prefer_own = false;                 ///< FemProblem::use_own_element
+  std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now(); ///< run()
+};
 
-  // setup_system
+/// The mesh with its constraints and loads, the triangulation, the element and the dofs: what
+/// setup_system builds and every later stage reads.
+struct Discretization {
   mesh::Mesh mesh;
   cases::Constraints constraints;
   std::vector<double> f_node; ///< nodal loads [N], node order
-  /// The constrained selectors' node-order dofs: the curve's reactions (empty: a given scene).
+  /// The constrained selectors' node-order dofs: the curve's reactions (empty: a given mesh).
   std::vector<cases::ReactionGroup> reaction_groups;
   dealii::Triangulation<2> triangulation;
   dealii::FESystem<2> fe{dealii::FE_SimplexP<2>(1), 2};
@@ -90,32 +94,41 @@ struct FemProblem::Impl {
   /// the dof_handler has no dofs then.
   std::optional<lagrange::LagrangeTriangle> own;
   lagrange::Numbering own_nodes;
-  bool prefer_own = false; ///< FemProblem::use_own_element
   dealii::MappingFE<2> mapping{dealii::FE_SimplexP<2>(1)};
   dealii::QGaussSimplex<2> quadrature{1};
   dealii::DoFHandler<2> dof_handler;
   std::vector<dealii::types::global_dof_index> node_dof; ///< 2 node + c -> dof
   std::vector<CellData> cells;
-  dealii::SparsityPattern sparsity;
-  dealii::SparseMatrix<double> system_matrix;
-  dealii::Vector<double> solution, system_rhs, f_ext;
   std::map<dealii::types::global_dof_index, double> prescribed; ///< dof -> value at t = 0
   std::map<dealii::types::global_dof_index, double> velocity;   ///< dof -> v [m/s]
   /// Degree > 1: the reaction group (index into reaction_groups) of each dof that a condition
   /// prescribes, the particles' and the edge support points' (the first condition's), else -1.
   std::vector<int> dof_group;
-  /// Degree > 1: the reaction of each group, sum of K u - f over its dofs (record_reactions).
-  std::vector<double> high_order_reactions;
+};
+
+/// The serial linear system K x = b, its loads and its solver (assemble_system, solve).
+struct LinearSystem {
+  dealii::SparsityPattern sparsity;
+  dealii::SparseMatrix<double> matrix;
+  dealii::Vector<double> solution, rhs;
+  dealii::Vector<double> f_ext; ///< the loads in dof order
+  std::string solver;           ///< direct | cg-amg, fem.linear_solver resolved
+  Timings timings;
+};
+
+/// The elasticity of the materials; the failure runs keep their history (plastic strains,
+/// cracks) in their own files (fem_plasticity.cpp, fem_sla.cpp).
+struct Materials {
   Mat4 elastic_d{};           ///< plane strain or plane stress; row zz gives sigma_zz (matrix)
   std::vector<Mat4> region_d; ///< D of each region (0: the matrix, k + 1: inclusion k)
   std::vector<Mat4> cell_d;   ///< serial: D of each cell's material (inclusions: elastic only)
-  std::string linear_solver;  ///< direct | cg-amg, resolved
-  Timings timings;
-  std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now(); ///< run()
+};
 
-  // results
+/// What the run reports: the summary, the curve and the fields written by output_results.
+struct Outputs {
+  io::Summary summary;
   std::vector<double> u_node;
-  std::vector<CurvePoint> curve;
+  std::vector<io::CurvePoint> curve;
   std::vector<double> cell_state; ///< per cell: 0 elastic, 1 plastic / cracked (VTU)
   std::vector<Vec4> cell_stress;  ///< per cell [Pa]
   /// A distributed run, on rank 0: the rank that owned each triangle (mesh.vtu's `rank`).
@@ -123,6 +136,17 @@ struct FemProblem::Impl {
   /// Internal forces at the solution in node order (2 per node): elastic runs (rank 0 of a
   /// distributed one) and, from cell_stress, serial P1 failure runs; empty otherwise.
   std::vector<double> f_int_node;
+  /// Degree > 1: the reaction of each group, sum of K u - f over its dofs (record_reactions).
+  std::vector<double> high_order_reactions;
+};
+
+struct FemProblem::Impl {
+  RunInput input;
+  Discretization disc;
+  LinearSystem sys;
+  Materials mat;
+  Outputs out;
+  std::unique_ptr<Distributed, DistributedDeleter> dist; ///< a distributed run's own state
 
   void setup_system();
   /// The mesh, constraints, loads and materials (on every rank of a distributed run).
@@ -136,7 +160,7 @@ struct FemProblem::Impl {
   void setup_p1();
   /// K = sum B^T D_c B w and f_int = sum B^T sigma_c w with each cell's tangent and stress.
   void assemble_system(const std::vector<Mat4>& tangents, const std::vector<Vec4>& stresses);
-  /// Solves system_matrix x = system_rhs with x = values on the constrained dofs (modifies
+  /// Solves sys.matrix x = sys.rhs with x = values on the constrained dofs (modifies
   /// the matrix and right-hand side); direct or CG + AMG.
   void solve(const std::map<dealii::types::global_dof_index, double>& values,
              dealii::Vector<double>& x);
@@ -164,10 +188,9 @@ struct FemProblem::Impl {
                           const cases::SpatialValue& uy);
   /// Degree > 1: `body(b, selected, ux, uy)` for each boundary condition b in order, with the
   /// particles it selects (selected[node] != 0) and its ux, uy (values or expressions).
-  void for_each_condition(
-      const std::function<void(std::size_t b, const std::vector<char>& selected,
-                               const cases::SpatialValue& ux, const cases::SpatialValue& uy)>& body)
-      const;
+  void for_each_condition(const std::function<void(std::size_t b, const std::vector<char>& selected,
+                                                   const cases::SpatialValue& ux,
+                                                   const cases::SpatialValue& uy)>& body) const;
   /// The index in reaction_groups of the group of condition `condition`'s component, -1 for none.
   int reaction_group_of(std::size_t condition, int component) const;
   /// After a degree > 1 solve with the stiffness before the boundary values: the residual, the
@@ -175,7 +198,11 @@ struct FemProblem::Impl {
   void finish_high_order(const dealii::SparseMatrix<double>& stiffness,
                          const std::map<dealii::types::global_dof_index, double>& values,
                          const norms::DiscreteSolution& field);
+  /// Mohr-Coulomb: increments, Newton, line search, cutbacks (fem_plasticity.cpp).
+  class MohrCoulombRun;
   void run_mohr_coulomb();
+  /// Rankine: the sequentially linear analysis (fem_sla.cpp).
+  class RankineSlaRun;
   void run_rankine_sla();
 
   // distributed (fem_distributed.cpp): set-up and the elastic run (rank 0 gathers the field)
@@ -196,11 +223,14 @@ struct FemProblem::Impl {
   /// velocities sum below 0), else 1: the curve is positive in the loading direction.
   double curve_sign() const;
   /// broken: the triangles cracked (Rankine) or plastic (Mohr-Coulomb) at this point.
-  CurvePoint curve_point(long step, double time, const dealii::Vector<double>& u,
-                         const dealii::Vector<double>& f_int, long broken = 0) const;
+  io::CurvePoint curve_point(long step, double time, const dealii::Vector<double>& u,
+                             const dealii::Vector<double>& f_int, long broken = 0) const;
   /// The same from vectors in node order (2 per node), elastic (broken = 0).
-  CurvePoint curve_point_nodal(long step, double time, const std::vector<double>& u,
-                               const std::vector<double>& f_int) const;
+  io::CurvePoint curve_point_nodal(long step, double time, const std::vector<double>& u,
+                                   const std::vector<double>& f_int) const;
+  /// Appends p to the curve and raises `peak` to its |force|; true when the force has dropped
+  /// below loading.stop_after_drop times the peak (the incremental runs stop there).
+  bool add_curve_point(io::CurvePoint p, double& peak);
   void record_peak();
   /// The reactions of the supports (cases::reaction_quantities) into the summary, where the
   /// internal forces are known (P1).

@@ -50,7 +50,7 @@ boundary_constraints(const mesh::Mesh& m,
 void patch_test(const std::string& distribution, const std::string& solver, double tol) {
   cases::CaseSpec spec = load("five-distributions", {{"particles.distribution", distribution},
                                                      {"fem.linear_solver", solver}});
-  Scene scene;
+  MeshWithLoads scene;
   scene.mesh = cases::build_mesh(spec);
   const auto exact = [](double x, double y) {
     return std::array<double, 2>{1e-4 * x + 3e-5 * y + 1e-6, -2e-5 * x - 7e-5 * y};
@@ -166,7 +166,7 @@ std::array<double, 2> errors(int n) {
   spec.material.poissons_ratio = 0.3;
   const double e = 1.0, nu = 0.3;
   const Manufactured ms{e * nu / ((1 + nu) * (1 - 2 * nu)), e / (2 * (1 + nu))};
-  Scene scene;
+  MeshWithLoads scene;
   scene.mesh = unit_square(n);
   const mesh::Mesh& m = scene.mesh;
   scene.constraints = boundary_constraints(m, [&](double x, double y) { return ms.u(x, y); });

@@ -62,7 +62,7 @@ const Field kCubic = {"A * (x^3 + x^2 * y)",
                       "-2 * A * ((3 * lam + 6 * mu) * x + (2 * lam + 3 * mu) * y)",
                       "-2 * A * ((2 * lam + 3 * mu) * x - (3 * lam + 6 * mu) * y)"};
 
-Summary run(const Field& field, const std::vector<cases::Override>& o) {
+io::Summary run(const Field& field, const std::vector<cases::Override>& o) {
   FemProblem p(cases::load_case_from_string(square_case(field), "polynomial.yaml", o, {}));
   p.run();
   return p.summary();
@@ -72,13 +72,13 @@ Summary run(const Field& field, const std::vector<cases::Override>& o) {
 // at the stated point (the loads, the prescribed edge values and the norms all of degree 2),
 // where P1 on the same triangles has a visible error.
 TEST(FemHighOrder, P2ReproducesAQuadraticField) {
-  const Summary p2 = run(kQuadratic, {{"fem.degree", "2"}});
+  const io::Summary p2 = run(kQuadratic, {{"fem.degree", "2"}});
   EXPECT_LT(p2.number("l2_error_relative"), 1e-10);
   EXPECT_LT(p2.number("energy_error_relative"), 1e-9);
   EXPECT_LT(p2.number("point_stress_error"), 1e-9);
   EXPECT_LT(p2.number("static_relative_residual"), 1e-10);
   EXPECT_EQ(std::get<std::string>(*p2.find("element")), "FE_SimplexP<2>(2)^2, QGaussSimplex<2>(3)");
-  const Summary p1 = run(kQuadratic, {});
+  const io::Summary p1 = run(kQuadratic, {});
   EXPECT_GT(p1.number("l2_error_relative"), 1e-3);
   EXPECT_GT(p1.number("energy_error_relative"), 1e-2);
   // the same particles: P2 has the vertices' and the edges' dofs
@@ -89,14 +89,14 @@ TEST(FemHighOrder, P2ReproducesAQuadraticField) {
 // Requirement: P3 (our own element) shall reproduce a cubic displacement field to round-off in
 // both norms and at the stated point, where P2 on the same triangles has a visible error.
 TEST(FemHighOrder, P3ReproducesACubicField) {
-  const Summary p3 = run(kCubic, {{"fem.degree", "3"}});
+  const io::Summary p3 = run(kCubic, {{"fem.degree", "3"}});
   EXPECT_LT(p3.number("l2_error_relative"), 1e-10);
   EXPECT_LT(p3.number("energy_error_relative"), 1e-9);
   EXPECT_LT(p3.number("point_stress_error"), 1e-9);
   EXPECT_LT(p3.number("static_relative_residual"), 1e-10);
   EXPECT_EQ(std::get<std::string>(*p3.find("element")),
             "Lagrange P3^2 (lagrange_triangle.h), Dunavant degree 6");
-  const Summary p2 = run(kCubic, {{"fem.degree", "2"}});
+  const io::Summary p2 = run(kCubic, {{"fem.degree", "2"}});
   EXPECT_GT(p2.number("l2_error_relative"), 1e-5);
   EXPECT_GT(p2.number("energy_error_relative"), 1e-4);
   // vertices, two nodes per edge and one per triangle: n_dofs = 2 (V + 2 E + T)
@@ -172,7 +172,7 @@ TEST(FemHighOrder, ReactionsAtDegreeTwoAndThree) {
     FemProblem p(cases::load_case_from_string(kPlate, "plate.yaml", o, {}));
     if (own) p.use_own_element();
     p.run();
-    const Summary& s = p.summary();
+    const io::Summary& s = p.summary();
     EXPECT_NEAR(s.number("reaction_left_x"), -sigma * h * t, 1e-10 * sigma * h * t) << at;
     EXPECT_NEAR(s.number("reaction_bottom-left_y"), weight, 1e-10 * weight) << at;
     EXPECT_FALSE(s.find("reaction_left_y")) << "the left side holds x only";
@@ -180,7 +180,7 @@ TEST(FemHighOrder, ReactionsAtDegreeTwoAndThree) {
     FemProblem q(cases::load_case_from_string(kPulledPlate, "pulled-plate.yaml", o, {}));
     if (own) q.use_own_element();
     q.run();
-    const Summary& r = q.summary();
+    const io::Summary& r = q.summary();
     const double left = r.number("reaction_left_x"), right = r.number("reaction_right_x");
     EXPECT_LT(left, -1e5) << at; // it pulls: E A delta / W is 4.75e5 N without Poisson
     EXPECT_NEAR(left + right, 0.0, 1e-10 * right) << at;
