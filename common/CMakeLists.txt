@@ -19,7 +19,7 @@ target_include_directories(psm_model PUBLIC ${PROJECT_SOURCE_DIR})
 
 add_library(psm_mesh mesh/geometry.cpp mesh/geometry_check.cpp mesh/mesh.cpp mesh/mesh_check.cpp mesh/distributions.cpp
                      mesh/distributions_lattice.cpp mesh/distributions_random.cpp mesh/cdt.cpp
-                     mesh/io.cpp)
+                     mesh/io.cpp mesh/gmsh.cpp)
 target_include_directories(psm_mesh PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(psm_mesh PUBLIC psm_io PRIVATE CGAL::CGAL)
 

@@ -190,6 +190,70 @@ pid_t spawn(const std::string& exe, std::vector<std::string>& args, const std::s
   return pid;
 }
 
+/// How a solver's process ended: its wait status, or ended by the harness ("timeout",
+/// "interrupted"; empty: it ended by itself).
+struct Ended {
+  int status = 0;
+  std::string by_harness;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// Waits for the run; at the timeout or a signal to the harness ends its whole group: mpirun
+/// first by SIGTERM (its ranks are in groups of their own, and it ends them on SIGTERM, measured
+/// < 1 s), SIGKILL 2 s later if anything is left. Then kills anything the solver left behind in
+/// its group.
+Ended wait_for(pid_t pid, double timeout, int ranks, std::chrono::steady_clock::time_point t0) {
+  Ended e;
+  while (::waitpid(pid, &e.status, WNOHANG) != pid) {
+    if (e.by_harness.empty() && (g_signal || seconds_since(t0) > timeout)) {
+      e.by_harness = g_signal ? "interrupted" : "timeout";
+      ::kill(-pid, g_signal || ranks > 1 ? SIGTERM : SIGKILL);
+      const auto t_kill = std::chrono::steady_clock::now();
+      while (::waitpid(pid, &e.status, WNOHANG) != pid) {
+        if (std::chrono::steady_clock::now() - t_kill > std::chrono::seconds(2))
+          ::kill(-pid, SIGKILL);
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      }
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ::kill(-pid, SIGKILL);
+  return e;
+}
+
+/// The run's summary from how it ended: timeout, interrupted, crashed, failed (exit status or
+/// no summary.json), or its summary.json validated against the schema and the registry.
+void read_result(RunOutcome& r, const Ended& ended, double timeout, const std::string& log,
+                 const std::string& summary_path, const RunnerOptions& opt) {
+  const int status = ended.status;
+  if (ended.by_harness == "timeout") {
+    r.summary = {{"status", "timeout"},
+                 {"error", "killed after " + std::to_string(timeout) + " s"}};
+  } else if (ended.by_harness == "interrupted") {
+    r.summary = {{"status", "interrupted"},
+                 {"error", "ended by the harness on signal " + std::to_string(g_signal)}};
+  } else if (WIFSIGNALED(status)) {
+    r.summary = {
+        {"status", "crashed"},
+        {"error", "signal " + std::to_string(WTERMSIG(status)) + ": " + first_error_line(log)}};
+  } else if (WEXITSTATUS(status) != 0 || !fs::exists(summary_path)) {
+    r.summary = {
+        {"status", "failed"},
+        {"error", "exit " + std::to_string(WEXITSTATUS(status)) + ": " + first_error_line(log)}};
+  } else {
+    try {
+      r.summary = read_summary(summary_path);
+      validate(r, opt);
+    } catch (const std::exception& e) {
+      r.summary = {{"status", "failed"}, {"error", e.what()}};
+    }
+  }
+}
+
 RunOutcome run_one(const RunSpec& spec, const RunSpec& effective, double timeout,
                    const RunnerOptions& opt) {
   RunOutcome r{spec, effective, opt.runs_dir + "/" + effective.id(), {}, 0.0, false};
@@ -252,51 +316,9 @@ RunOutcome run_one(const RunSpec& spec, const RunSpec& effective, double timeout
     write_outcome(r);
     return r;
   }
-  int status = 0;
-  std::string ended; // "timeout" or "interrupted" when the harness ended the run
-  const auto elapsed = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  };
-  while (::waitpid(pid, &status, WNOHANG) != pid) {
-    if (ended.empty() && (g_signal || elapsed() > timeout)) {
-      ended = g_signal ? "interrupted" : "timeout";
-      // The whole group; mpirun first by SIGTERM: its ranks are in groups of their own, and it
-      // ends them on SIGTERM (measured < 1 s); SIGKILL 2 s later if anything is left.
-      ::kill(-pid, g_signal || effective.ranks > 1 ? SIGTERM : SIGKILL);
-      const auto t_kill = std::chrono::steady_clock::now();
-      while (::waitpid(pid, &status, WNOHANG) != pid) {
-        if (std::chrono::steady_clock::now() - t_kill > std::chrono::seconds(2))
-          ::kill(-pid, SIGKILL);
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      }
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  ::kill(-pid, SIGKILL); // anything the solver left behind in its group
-  r.seconds = elapsed();
-  if (ended == "timeout") {
-    r.summary = {{"status", "timeout"},
-                 {"error", "killed after " + std::to_string(timeout) + " s"}};
-  } else if (ended == "interrupted") {
-    r.summary = {{"status", "interrupted"},
-                 {"error", "ended by the harness on signal " + std::to_string(g_signal)}};
-  } else if (WIFSIGNALED(status)) {
-    r.summary = {
-        {"status", "crashed"},
-        {"error", "signal " + std::to_string(WTERMSIG(status)) + ": " + first_error_line(log)}};
-  } else if (WEXITSTATUS(status) != 0 || !fs::exists(summary_path)) {
-    r.summary = {
-        {"status", "failed"},
-        {"error", "exit " + std::to_string(WEXITSTATUS(status)) + ": " + first_error_line(log)}};
-  } else {
-    try {
-      r.summary = read_summary(summary_path);
-      validate(r, opt);
-    } catch (const std::exception& e) {
-      r.summary = {{"status", "failed"}, {"error", e.what()}};
-    }
-  }
+  const Ended ended = wait_for(pid, timeout, effective.ranks, t0);
+  r.seconds = seconds_since(t0);
+  read_result(r, ended, timeout, log, summary_path, opt);
   write_outcome(r);
   return r;
 }
