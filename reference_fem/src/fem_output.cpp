@@ -105,7 +105,7 @@ void FemProblem::Impl::record_peak() {
 
 void FemProblem::Impl::record_reactions() {
   // Degree > 1: sum of K u - f over each condition's dofs (finish_high_order). Not on another
-  // rank of a distributed run or for a given scene (whose constraints are not the case's).
+  // rank of a distributed run or for a MeshWithLoads (whose constraints are not the case's).
   if (!out.high_order_reactions.empty()) {
     for (std::size_t g = 0; g < disc.reaction_groups.size(); ++g)
       out.summary.set(disc.reaction_groups[g].key, out.high_order_reactions[g]);

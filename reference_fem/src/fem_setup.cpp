@@ -106,7 +106,7 @@ void FemProblem::Impl::setup_system() {
   make_triangulation(disc.triangulation);
   if (input.spec.fem.degree > 1) {
     if (input.given_mesh)
-      throw std::invalid_argument("FemProblem: a given scene has P1 nodal loads; fem.degree " +
+      throw std::invalid_argument("FemProblem: a MeshWithLoads has P1 nodal loads; fem.degree " +
                                   std::to_string(input.spec.fem.degree) +
                                   " needs the case's loads");
     // Degree 3 on our own element: deal.II 9.4.1's FE_SimplexP<2>(3) dies in its constructor
