@@ -12,9 +12,15 @@ add_library(psm_solver
   src/run_case.cpp
   src/run_case_failure.cpp
   src/failure_criteria.cpp
+  src/edge_topology.cpp
+  src/breakage_state.cpp
+  src/coulomb_pairs.cpp
+  src/failure_check.cpp
+  src/failure_output.cpp
   src/failure_model.cpp
   src/particle_stress.cpp
   src/contact.cpp
+  src/rate_control.cpp
   src/quasi_static.cpp
   src/event_driven.cpp
   src/updatable_cholesky.cpp
@@ -62,6 +68,7 @@ add_executable(psm_solver_tests
   tests/test_failure_model.cpp
   tests/test_failure_step.cpp
   tests/test_force_window.cpp
+  tests/test_rate_control.cpp
   tests/test_event_driven.cpp)
 target_link_libraries(psm_solver_tests PRIVATE psm_solver GTest::gtest_main)
 target_compile_definitions(psm_solver_tests PRIVATE PSM_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")

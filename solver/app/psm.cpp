@@ -44,8 +44,9 @@ Args parse(int argc, char** argv) {
   return a;
 }
 
-void print_summary(const spring::Summary& s) {
-  for (const auto& [k, v] : s.entries()) std::cout << "  " << k << ": " << spring::Summary::format(v) << "\n";
+void print_summary(const io::Summary& s) {
+  for (const auto& [k, v] : s.entries())
+    std::cout << "  " << k << ": " << io::Summary::format(v) << "\n";
 }
 
 int run(const Args& a) {
@@ -65,7 +66,7 @@ int run(const Args& a) {
     std::optional<spring::CaseRun> r;
     cases::run_into_folder(
         a.out, spec.name, [&](const std::string& dir) { r.emplace(spec, dir), r->run(); },
-        [&] { return r ? r->summary() : spring::Summary(); });
+        [&] { return r ? r->summary() : io::Summary(); });
     std::cout << spec.name << (a.out.empty() ? "" : " -> " + a.out) << "\n";
     print_summary(r->summary());
     return 0;

@@ -39,7 +39,7 @@ void BM_FailureStep(benchmark::State& state) {
   if (state.range(2) > 0) {
     const int every = static_cast<int>(std::lround(200.0 / state.range(2)));
     for (int t = 0; t < m.n_triangles(); t += every)
-      model.break_edge(model.find_edge(m.triangles[t][0], m.triangles[t][1]),
+      model.break_edge(model.topology().find_edge(m.triangles[t][0], m.triangles[t][1]),
                        spring::FailureMode::tension);
   }
   const std::vector<double> f_ext(model.n_dofs(), 1.0);
@@ -53,7 +53,7 @@ void BM_FailureStep(benchmark::State& state) {
   if (broke > 0) state.SkipWithError("springs broke while timed");
   state.counters["triangles"] = m.n_triangles();
   state.counters["damaged_fraction"] =
-      static_cast<double>(model.n_damaged_triangles()) / m.n_triangles();
+      static_cast<double>(model.state().n_damaged()) / m.n_triangles();
   state.counters["tri_updates_per_s"] = benchmark::Counter(
       static_cast<double>(m.n_triangles()), benchmark::Counter::kIsIterationInvariantRate);
 }

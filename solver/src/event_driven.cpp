@@ -67,6 +67,12 @@ private:
   /// The reactions of opt_.reaction_dofs at u_ (the reference state, load factor 1).
   std::vector<double> reactions() const;
   double curve_displacement() const;
+  /// The reference state of event `event` at curve displacement d_ref and force f_ref shows a
+  /// mechanism: the damage left the specimen carrying no load (a block sliding on a
+  /// through-going band steeper than psi, or a piece cut free). u_scale: the largest
+  /// displacement of the first (intact) reference state, set at event 1; throws there if the
+  /// intact system gives no finite, non-zero displacement.
+  bool collapsed(long event, double d_ref, double f_ref, double& u_scale) const;
   void break_edge(int e, FailureMode mode);
 
   FailureModel& model_;
@@ -100,7 +106,8 @@ void EventDriver::setup_system(const cases::Constraints& c) {
     throw std::invalid_argument("the event-driven driver needs loading.duration > 0");
   if (opt_.curve_dofs.empty())
     throw std::invalid_argument("the event-driven driver needs curve dofs");
-  if (model_.n_broken() > 0) throw std::invalid_argument("the model already has broken edges");
+  if (model_.state().n_broken() > 0)
+    throw std::invalid_argument("the model already has broken edges");
   n_ = model_.n_dofs();
   free_index_.assign(n_, 0);
   u0_.assign(n_, 0.0);
@@ -135,7 +142,7 @@ void EventDriver::assemble_system() {
   std::vector<Eigen::Triplet<double>> triplets;
   triplets.reserve(36 * static_cast<size_t>(m.n_triangles()));
   for (int t = 0; t < m.n_triangles(); ++t) {
-    const Matrix6 k = model_.triangle_stiffness(t);
+    const Matrix6 k = model_.state().triangle_stiffness(t);
     const std::array<int, 3>& tri = m.triangle(t);
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < 6; ++j)
@@ -194,12 +201,12 @@ void EventDriver::add_block(const std::vector<int>& dofs, const Eigen::MatrixXd&
 
 EventDriver::PairSprings EventDriver::pair_springs(int k, const std::vector<double>& u,
                                                    bool held) {
-  const FailureModel::PairView p = model_.broken_pair(k);
+  const CoulombPairs::PairView p = model_.pairs().view(k);
   double dn, ds;
-  model_.relative_displacement(p.edge, u.data(), dn, ds);
+  relative_displacement(model_.topology().edge(p.edge), u.data(), dn, ds);
   bool slid = p.has_slid;
   const TotalCoulomb c = coulomb_total(dn, ds, p.kn, p.ks, model_.settings().strength, slid);
-  if (slid != p.has_slid) model_.set_has_slid(k, slid);
+  if (slid != p.has_slid) model_.pairs().set_has_slid(k, slid);
   switch (c.state) {
   case PairState::open:
     return {};
@@ -213,7 +220,7 @@ EventDriver::PairSprings EventDriver::pair_springs(int k, const std::vector<doub
 }
 
 Eigen::Matrix4d EventDriver::pair_block(int k, const PairSprings& s, std::vector<int>& dofs) const {
-  const Edge& e = model_.edge(model_.broken_pair(k).edge);
+  const Edge& e = model_.topology().edge(model_.pairs().view(k).edge);
   dofs = {2 * e.a, 2 * e.a + 1, 2 * e.b, 2 * e.b + 1};
   const Eigen::Vector2d n(e.ex, e.ey), t(-e.ey, e.ex);
   const Eigen::Matrix2d rel = s.kn * n * n.transpose() + s.kt * t * t.transpose(); // on u_b - u_a
@@ -224,10 +231,10 @@ Eigen::Matrix4d EventDriver::pair_block(int k, const PairSprings& s, std::vector
 
 std::vector<double> EventDriver::friction_forces() const {
   std::vector<double> f(static_cast<size_t>(n_), 0.0);
-  for (int k = 0; k < model_.n_broken_pairs(); ++k) {
+  for (int k = 0; k < model_.pairs().size(); ++k) {
     const PairSprings& s = pair_springs_[k];
     if (!s.slip) continue;
-    const Edge& e = model_.edge(model_.broken_pair(k).edge);
+    const Edge& e = model_.topology().edge(model_.pairs().view(k).edge);
     const double tx = -e.ey, ty = e.ex;
     f[2 * e.b] += s.fs * tx, f[2 * e.b + 1] += s.fs * ty;
     f[2 * e.a] -= s.fs * tx, f[2 * e.a + 1] -= s.fs * ty;
@@ -275,8 +282,8 @@ long EventDriver::solve(long event) {
   const int n_free = static_cast<int>(free_dofs_.size());
   const Eigen::Map<const Eigen::VectorXd> u0(u0_.data(), n_);
   std::vector<double> u_prev;
-  std::vector<int> flips(static_cast<size_t>(model_.n_broken_pairs()), 0);
-  std::vector<bool> held(static_cast<size_t>(model_.n_broken_pairs()), false);
+  std::vector<int> flips(static_cast<size_t>(model_.pairs().size()), 0);
+  std::vector<bool> held(static_cast<size_t>(model_.pairs().size()), false);
   for (long it = 1; it <= opt_.max_pair_iterations; ++it) {
     // K_ff u_f = f - K_fp u_p - f_friction: u0_ holds the prescribed values only; the friction
     // of the sliding pairs is that of the previous solve (a fixed point on the friction forces).
@@ -299,7 +306,7 @@ long EventDriver::solve(long event) {
     // closing is held closed without friction (grazing).
     bool springs_changed = false;
     std::vector<std::pair<int, PairSprings>> changes;
-    for (int k = 0; k < model_.n_broken_pairs(); ++k) {
+    for (int k = 0; k < model_.pairs().size(); ++k) {
       PairSprings now = pair_springs(k, u_, held[k]);
       const PairSprings& was = pair_springs_[k];
       if (!held[k] && was.slip && now.slip && (now.fs > 0.0) != (was.fs > 0.0)) {
@@ -308,7 +315,7 @@ long EventDriver::solve(long event) {
       }
       if (!now.same_springs(was) && ++flips[k] > kMaxFlips) {
         if (now.kn == 0.0 || was.kn == 0.0)
-          now = {model_.broken_pair(k).kn, 0.0, 0.0, false}; // grazing: closed, no friction
+          now = {model_.pairs().view(k).kn, 0.0, 0.0, false}; // grazing: closed, no friction
         else if (!held[k])
           held[k] = true, now = pair_springs(k, u_, true);
       }
@@ -350,7 +357,7 @@ long EventDriver::solve(long event) {
 }
 
 void EventDriver::break_edge(int e, FailureMode mode) {
-  const Edge& ed = model_.edge(e);
+  const Edge& ed = model_.topology().edge(e);
   std::vector<int> dofs; // the dofs of the edge's triangles
   for (int t : ed.tri)
     if (t >= 0)
@@ -369,12 +376,12 @@ void EventDriver::break_edge(int e, FailureMode mode) {
         dk(position(2 * tri[i / 2] + i % 2), position(2 * tri[j / 2] + j % 2)) += sign * k(i, j);
   };
   for (int t : ed.tri)
-    if (t >= 0) scatter(t, model_.triangle_stiffness(t), -1.0);
+    if (t >= 0) scatter(t, model_.state().triangle_stiffness(t), -1.0);
   model_.break_edge(e, mode);
   for (int t : ed.tri)
-    if (t >= 0) scatter(t, model_.triangle_stiffness(t), 1.0);
+    if (t >= 0) scatter(t, model_.state().triangle_stiffness(t), 1.0);
   // The new broken pair starts with the springs the current (homogeneous) reference state gives.
-  const int k = model_.n_broken_pairs() - 1;
+  const int k = model_.pairs().size() - 1;
   pair_springs_.push_back(pair_springs(k, u_));
   std::vector<int> pdofs;
   const Eigen::Matrix4d pb = pair_block(k, pair_springs_.back(), pdofs);
@@ -382,6 +389,21 @@ void EventDriver::break_edge(int e, FailureMode mode) {
     for (int j = 0; j < 4; ++j)
       dk(position(pdofs[i]), position(pdofs[j])) += pb(i, j);
   add_block(dofs, dk);
+}
+
+bool EventDriver::collapsed(long event, double d_ref, double f_ref, double& u_scale) const {
+  double u_max = 0.0;
+  bool finite = std::isfinite(d_ref) && std::isfinite(f_ref);
+  for (double v : u_)
+    u_max = std::max(u_max, std::abs(v)), finite = finite && std::isfinite(v);
+  if (event == 1) {
+    if (!finite || !(u_max > 0.0))
+      throw std::runtime_error("event-driven driver: the intact system gives no finite, "
+                               "non-zero displacement (a mechanism, or no loading)");
+    u_scale = u_max;
+    return false;
+  }
+  return !finite || u_max > kCollapseGrowth * u_scale;
 }
 
 EventDrivenResult EventDriver::run() {
@@ -395,8 +417,8 @@ EventDrivenResult EventDriver::run() {
   long largest_event = 0;
   std::vector<double> r_ref; // the reference state's reactions, scaled like its force
   const auto point = [&](long step, double lambda, double d, double f) {
-    CurvePoint p{step, lambda * opt_.duration, lambda * d, lambda * f,
-                 static_cast<long>(model_.n_broken()), r_ref};
+    io::CurvePoint p{step, lambda * opt_.duration, lambda * d, lambda * f,
+                 static_cast<long>(model_.state().n_broken()), r_ref};
     for (double& x : p.reactions) x *= lambda;
     return p;
   };
@@ -405,26 +427,15 @@ EventDrivenResult EventDriver::run() {
     r.max_pair_iterations = std::max(r.max_pair_iterations, solve(event));
     const double d_ref = curve_displacement(), f_ref = curve_force();
     r_ref = reactions();
-    double u_max = 0.0;
-    bool finite = std::isfinite(d_ref) && std::isfinite(f_ref);
-    for (double v : u_)
-      u_max = std::max(u_max, std::abs(v)), finite = finite && std::isfinite(v);
-    if (event == 1) {
-      if (!finite || !(u_max > 0.0))
-        throw std::runtime_error("event-driven driver: the intact system gives no finite, "
-                                 "non-zero displacement (a mechanism, or no loading)");
-      u_scale = u_max;
-    } else if (!finite || u_max > kCollapseGrowth * u_scale) {
-      // The damage left a mechanism: the specimen carries no load at the last event's
-      // displacement (a block sliding on a through-going band steeper than psi, or a piece cut
-      // free). The curve ends with force 0 there.
-      const CurvePoint& last = r.curve.back();
+    if (collapsed(event, d_ref, f_ref, u_scale)) {
+      // The curve ends with force 0 at the last event's displacement.
+      const io::CurvePoint& last = r.curve.back();
       r.curve.push_back({event, last.time, last.displacement, 0.0,
-                         static_cast<long>(model_.n_broken()), no_reactions});
+                         static_cast<long>(model_.state().n_broken()), no_reactions});
       r.stop_reason = "collapse";
       break;
     }
-    const std::vector<CriticalFactor> factors = model_.edge_factors(u_.data());
+    const std::vector<CriticalFactor> factors = model_.check().edge_factors(u_.data());
     std::vector<double> lambda(factors.size());
     for (size_t e = 0; e < factors.size(); ++e)
       lambda[e] = factors[e].factor;
@@ -436,7 +447,7 @@ EventDrivenResult EventDriver::run() {
       break;
     }
     const double lam = lambda[e];
-    const CurvePoint p = point(event, lam, d_ref, f_ref);
+    const io::CurvePoint p = point(event, lam, d_ref, f_ref);
     r.curve.push_back(p);
     r.events.push_back(
         {event, p.time, lam, p.displacement, p.force, static_cast<int>(e), factors[e].mode});

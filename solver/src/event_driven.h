@@ -42,7 +42,7 @@ struct EventDrivenOptions {
 
 struct EventDrivenResult {
   std::vector<double> u;          ///< at the last event's load factor (before its break)
-  std::vector<CurvePoint> curve;  ///< the origin, one point per event, the end of loading
+  std::vector<io::CurvePoint> curve;  ///< the origin, one point per event, the end of loading
   std::vector<BreakEvent> events; ///< one per event: the break, its load factor and point
   /// The first peak (io::FirstPeak: the largest force up to the first drop), its event 1-based;
   /// 0 before any event.

@@ -47,13 +47,9 @@ struct QuasiStaticOptions {
   std::vector<std::vector<int>> reaction_dofs;
 };
 
-/// A curve sample (common/io/curve.h): the mean displacement of the curve dofs, loading direction
-/// positive, and the sum of the internal forces on them, same sign; step = the time step.
-using CurvePoint = io::CurvePoint;
-
 struct QuasiStaticResult {
   std::vector<double> u;
-  std::vector<CurvePoint> curve;
+  std::vector<io::CurvePoint> curve;
   std::vector<BreakEvent> breaks;  ///< every break, in order, with the step it happened in
   double peak_force = 0.0;        ///< the largest measured force (the stopping rule's reference)
   double peak_force_raw = 0.0;    ///< the largest per-step reaction (the dynamic spike)

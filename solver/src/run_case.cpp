@@ -67,7 +67,7 @@ void CaseRun::assemble_system() {
     summary_.set("criterion", fs.enabled ? spec_.model.criterion : std::string("none (elastic)"));
     if (fs.enabled && fs.criterion == Criterion::particle_stress)
       summary_.set("particle_stress", spec_.model.particle_stress);
-    summary_.set("n_edges", static_cast<long>(failure_->n_edges()));
+    summary_.set("n_edges", static_cast<long>(failure_->topology().n_edges()));
     summary_.set("n_indefinite_triangles",
                  static_cast<long>(failure_->elastic().n_indefinite_triangles()));
     return;

@@ -19,8 +19,6 @@
 
 namespace psm::spring {
 
-using Summary = io::Summary;
-
 /// The calibration registry as the case loader wants it.
 cases::Registries solver_registries();
 
@@ -35,7 +33,7 @@ public:
   void output_results();   ///< params.yaml, summary.json, field.csv, mesh.vtu
   void run();              ///< all four, timed
 
-  const Summary& summary() const { return summary_; }
+  const io::Summary& summary() const { return summary_; }
   const mesh::Mesh& mesh() const { return mesh_; }
   const std::vector<double>& displacement() const { return u_; }
   const SpringModel& model() const { return failure_ ? failure_->elastic() : *model_; }
@@ -58,14 +56,14 @@ private:
   std::unique_ptr<FailureModel> failure_;  ///< failure or displacement-controlled scenes
   QuasiStaticResult qs_;
   EventDrivenResult ev_;
-  std::vector<CurvePoint> curve_;   ///< the failure drivers' curve and breaks, for the outputs
+  std::vector<io::CurvePoint> curve_;   ///< the failure drivers' curve and breaks, for the outputs
   std::vector<BreakEvent> breaks_;
   /// The curve side's dofs (outputs.curve, else the moving dofs) and the side's length [m].
   std::vector<int> curve_dofs(double& side_length) const;
   void solve_quasi_static();
   double wave_round_trip() const;              ///< 2 L / c_p along the curve's direction [s]
   void solve_event_driven();
-  void set_failure_summary(const std::vector<CurvePoint>& curve);
+  void set_failure_summary(const std::vector<io::CurvePoint>& curve);
   void output_failure_results();
   /// The reactions of every run and the one-point curve of a static run (outputs.curve).
   void set_results_summary();
@@ -81,13 +79,13 @@ private:
   std::vector<double> u_;
   std::vector<double> f_int_;  ///< internal forces at u_ (K u; f_int - f_ext: the reactions)
   std::vector<double> u_cst_;  ///< CST oracle on the same mesh (cst_comparison)
-  Summary summary_;
+  io::Summary summary_;
 };
 
 /// Runs every variant of the case's sweeps into out_dir/<variant id>/ and writes
 /// out_dir/table.csv and out_dir/table.md (one row per variant). Returns the summaries.
 /// A variant that fails is recorded (status = failed, error = message) and the others go on.
-std::vector<Summary> run_sweep(const std::string& case_file,
+std::vector<io::Summary> run_sweep(const std::string& case_file,
                                const std::vector<cases::Override>& overrides,
                                const std::string& out_dir, bool verbose);
 

@@ -23,21 +23,21 @@ std::vector<int> CaseRun::curve_dofs(double& side_length) const {
   return dofs;
 }
 
-void CaseRun::set_failure_summary(const std::vector<CurvePoint>& curve) {
+void CaseRun::set_failure_summary(const std::vector<io::CurvePoint>& curve) {
   long tension = 0, shear = 0;
-  for (int e = 0; e < failure_->n_edges(); ++e) {
-    tension += failure_->broken_mode(e) == FailureMode::tension;
-    shear += failure_->broken_mode(e) == FailureMode::shear;
+  for (int e = 0; e < failure_->topology().n_edges(); ++e) {
+    tension += failure_->state().mode(e) == FailureMode::tension;
+    shear += failure_->state().mode(e) == FailureMode::shear;
   }
   for (const auto& [key, value] : cases::curve_quantities(spec_, mesh_, curve))
     summary_.set(key, value);  // the keys and definitions of both solvers
-  summary_.set("broken_springs", static_cast<long>(failure_->n_broken()));
+  summary_.set("broken_springs", static_cast<long>(failure_->state().n_broken()));
   summary_.set("broken_tension", tension);
   summary_.set("broken_shear", shear);
-  summary_.set("damaged_triangles", static_cast<long>(failure_->n_damaged_triangles()));
-  summary_.set("free_particles", static_cast<long>(failure_->n_free_particles()));
+  summary_.set("damaged_triangles", static_cast<long>(failure_->state().n_damaged()));
+  summary_.set("free_particles", static_cast<long>(failure_->contacts().n_particles()));
   if (!breaks_.empty()) {  // where and when the first spring broke
-    const Edge& e = failure_->edge(breaks_.front().edge);
+    const Edge& e = failure_->topology().edge(breaks_.front().edge);
     summary_.set("first_break_force", breaks_.front().force);
     summary_.set("first_break_displacement", breaks_.front().displacement);
     summary_.set("first_break_x", 0.5 * (mesh_.points[e.a].x + mesh_.points[e.b].x));
@@ -94,7 +94,7 @@ void CaseRun::solve_quasi_static() {
   breaks_ = qs_.breaks;
   summary_.set("method", std::string("quasi-static explicit"));
   set_failure_summary(curve_);
-  summary_.set("contacts", failure_->n_contacts());
+  summary_.set("contacts", failure_->contacts().n_contacts());
   summary_.set("stopped_after_drop", qs_.stopped_after_drop);
   summary_.set("boundary_work", qs_.boundary_work);
   summary_.set("max_energy_ratio", qs_.max_energy_ratio);
@@ -161,7 +161,7 @@ void CaseRun::output_failure_results() {
   broken.stream() << "order,step,time,load_factor,displacement,force,mode,edge,a,b,x,y\n";
   for (size_t k = 0; k < breaks_.size(); ++k) {
     const BreakEvent& b = breaks_[k];
-    const Edge& ed = failure_->edge(b.edge);
+    const Edge& ed = failure_->topology().edge(b.edge);
     broken.stream() << k + 1 << ',' << b.step << ',' << b.time << ',' << b.load_factor << ','
                     << b.displacement << ',' << b.force << ',' << name_of(b.mode) << ',' << b.edge
                     << ',' << ed.a << ',' << ed.b << ','
@@ -171,16 +171,17 @@ void CaseRun::output_failure_results() {
   broken.commit();
   if (spec_.outputs.fields) {
     std::vector<double> stress;
-    failure_->particle_stresses(u_.data(), stress);
+    failure_->stresses().particle_stresses(u_.data(), stress);
     std::vector<double> damaged(mesh_.n_triangles());
     for (int t = 0; t < mesh_.n_triangles(); ++t)
-      damaged[t] = failure_->is_damaged(t) ? 1.0 : 0.0;
-    const std::vector<double> damage = failure_->particle_damage();
-    const std::vector<double> shear = failure_->equivalent_shear_strain(u_.data());  // Eq. 36
+      damaged[t] = failure_->state().is_damaged(t) ? 1.0 : 0.0;
+    const std::vector<double> damage = particle_damage(failure_->topology(), failure_->state());
+    const std::vector<double> shear =
+        equivalent_shear_strain(failure_->topology(), u_.data());  // Eq. 36
     // The stresses both solvers write (docs/results.md): per triangle what it carries (D B u
     // while intact, the virial of its springs once damaged), per particle the criterion's.
     std::vector<double> ts3;
-    failure_->triangle_stresses(u_.data(), ts3);
+    failure_->stresses().triangle_stresses(u_.data(), ts3);
     std::vector<cases::StressState> ts(mesh_.triangles.size()), ps(mesh_.points.size());
     for (size_t t = 0; t < ts.size(); ++t)
       ts[t] = cases::stress_state(spec_.material, ts3[3 * t], ts3[3 * t + 1], ts3[3 * t + 2]);

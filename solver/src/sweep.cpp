@@ -7,12 +7,12 @@
 
 namespace psm::spring {
 
-std::vector<Summary> run_sweep(const std::string& case_file,
+std::vector<io::Summary> run_sweep(const std::string& case_file,
                                const std::vector<cases::Override>& overrides,
                                const std::string& out_dir, bool verbose) {
   const cases::Registries reg = solver_registries();
   const auto one = [&](const std::vector<cases::Override>& all, const std::string& dir,
-                       const std::string& variant_id, Summary& partial) {
+                       const std::string& variant_id, io::Summary& partial) {
     const cases::CaseSpec spec = cases::load_case(case_file, all, reg);
     std::optional<CaseRun> run;
     try {
@@ -20,7 +20,7 @@ std::vector<Summary> run_sweep(const std::string& case_file,
           dir, spec.name,
           [&](const std::string& d) { run.emplace(spec, d, variant_id), run->run(); },
           [&] {
-            Summary f = run ? run->summary() : Summary();
+            io::Summary f = run ? run->summary() : io::Summary();
             f.set("variant", variant_id);
             return f;
           });

@@ -122,11 +122,13 @@ TEST(EventDriven, TwoSpringsOfASquareFirstEventByHand) {
   ASSERT_EQ(r.events.size(), 1u);
   EXPECT_NEAR(r.events[0].load_factor, lambda, 1e-9 * lambda);
   EXPECT_EQ(r.events[0].mode, FailureMode::tension);
-  const Edge& e = model->edge(r.events[0].edge);
+  const Edge& e = model->topology().edge(r.events[0].edge);
   EXPECT_EQ(m.points[e.a].x, m.points[e.b].x) << "a vertical edge";
   // the two vertical edges tie: the lower index breaks (docs/failure.md)
-  for (int k = 0; k < r.events[0].edge; ++k)
-    EXPECT_NE(m.points[model->edge(k).a].x, m.points[model->edge(k).b].x) << k;
+  for (int k = 0; k < r.events[0].edge; ++k) {
+    const Edge& ek = model->topology().edge(k);
+    EXPECT_NE(m.points[ek.a].x, m.points[ek.b].x) << k;
+  }
 }
 
 /// The reduced stiffness (free dofs) of a jittered block with its bottom fixed.
@@ -406,15 +408,15 @@ TEST(EventDriven, SettledPairsAreInEquilibriumWithCoulomb) {
     Vector6 ue;
     for (int c = 0; c < 3; ++c)
       ue[2 * c] = u[2 * tri[c]], ue[2 * c + 1] = u[2 * tri[c] + 1];
-    const Vector6 fe = fm.triangle_stiffness(t) * ue;
+    const Vector6 fe = fm.state().triangle_stiffness(t) * ue;
     for (int c = 0; c < 3; ++c)
       f[2 * tri[c]] += fe[2 * c], f[2 * tri[c] + 1] += fe[2 * c + 1];
   }
   const double tan_psi = std::tan(10.0 * std::numbers::pi / 180.0);
   int n_sliding = 0;
-  for (int k = 0; k < fm.n_broken_pairs(); ++k) {
-    const Edge& e = fm.edge(fm.broken_pair(k).edge);
-    const CoulombForces c = fm.pair_forces(k, u.data());
+  for (int k = 0; k < fm.pairs().size(); ++k) {
+    const Edge& e = fm.topology().edge(fm.pairs().view(k).edge);
+    const CoulombForces c = fm.pairs().forces(k, u.data());
     EXPECT_LE(std::abs(c.fs), c.fn * std::max(tan_psi, std::tan(30.0 * std::numbers::pi / 180.0)) *
                                   (1 + 1e-12) + 1e-300) << k;
     n_sliding += c.sliding;
@@ -444,7 +446,7 @@ TEST(EventDriven, ACollapseEndsTheRunWithForceZeroNeverNaN) {
   ASSERT_GT(ev.curve.size(), 3u);
   EXPECT_EQ(ev.curve.back().force, 0.0);
   EXPECT_EQ(ev.curve.back().displacement, ev.curve[ev.curve.size() - 2].displacement);
-  for (const CurvePoint& p : ev.curve)
+  for (const io::CurvePoint& p : ev.curve)
     EXPECT_TRUE(std::isfinite(p.force) && std::isfinite(p.displacement)) << p.step;
   EXPECT_EQ(r.summary().number("final_force_ratio"), 0.0);
   EXPECT_NEAR(r.summary().number("peak_stress"), 10.392304845e6, 1e-6 * 10.392304845e6);

@@ -54,7 +54,8 @@ TEST(FailureModel, ParticleStressSpringsBreakAtTheThresholdNotBelow) {
   auto below = make(m, Criterion::particle_stress, Calibration::exact);
   EXPECT_EQ(below->update_failure(uniaxial(m, (1 - 1e-9) * 3e6).data()), 0);
   auto above = make(m, Criterion::particle_stress, Calibration::exact);
-  EXPECT_EQ(above->update_failure(uniaxial(m, (1 + 1e-9) * 3e6).data()), above->n_edges());
+  EXPECT_EQ(above->update_failure(uniaxial(m, (1 + 1e-9) * 3e6).data()),
+            above->topology().n_edges());
 }
 
 // Requirement: a single spring under the conventional criterion shall break when its normal
@@ -66,12 +67,12 @@ TEST(FailureModel, ConventionalSingleSpringBreaksAtItsThreshold) {
   const std::vector<double> u1 = uniaxial(m, 1e6);
   double worst = 0.0;
   int e_worst = -1;
-  for (int e = 0; e < probe->n_edges(); ++e) {
+  for (int e = 0; e < probe->topology().n_edges(); ++e) {
     double fn, fs;
-    probe->conventional_forces(e, u1.data(), fn, fs);
-    const double shear = std::abs(fs) / (3e6 * probe->edge(e).contact_area +
+    probe->check().conventional_forces(e, u1.data(), fn, fs);
+    const double shear = std::abs(fs) / (3e6 * probe->topology().edge(e).contact_area +
                                          std::max(-fn, 0.0) * std::tan(std::numbers::pi / 6));
-    const double r = std::max(fn / (3e6 * probe->edge(e).contact_area), shear);
+    const double r = std::max(fn / (3e6 * probe->topology().edge(e).contact_area), shear);
     if (r > worst) worst = r, e_worst = e;
   }
   ASSERT_GE(e_worst, 0);
@@ -83,7 +84,7 @@ TEST(FailureModel, ConventionalSingleSpringBreaksAtItsThreshold) {
     const int n = model->update_failure(u.data());
     EXPECT_EQ(n, f < 1 ? 0 : 1);
     if (f > 1) {
-      EXPECT_TRUE(model->is_broken(e_worst));
+      EXPECT_TRUE(model->state().is_broken(e_worst));
     }
   }
 }
@@ -94,8 +95,8 @@ TEST(FailureModel, ContactAreaIsTheBarycentricDualLength) {
   const mesh::Mesh m = block(mesh::Distribution::hex, 0.004, 0.02, 0.004 * std::sqrt(3.0) / 2 * 8);
   auto model = make(m, Criterion::conventional, Calibration::exact);
   int checked = 0;
-  for (int e = 0; e < model->n_edges(); ++e) {
-    const Edge& ed = model->edge(e);
+  for (int e = 0; e < model->topology().n_edges(); ++e) {
+    const Edge& ed = model->topology().edge(e);
     bool equilateral = true; // skip edges of the half triangles at the sides
     for (int t : ed.tri)
       if (t >= 0)
@@ -117,30 +118,30 @@ TEST(FailureModel, BreakingAnEdgeRemovesTheUnconventionalSpringsOfItsTriangles) 
   const mesh::Mesh m = block(mesh::Distribution::jitter, 0.004);
   auto model = make(m, Criterion::particle_stress, Calibration::exact);
   int interior = -1, boundary = -1;
-  for (int e = 0; e < model->n_edges() && interior < 0; ++e)
-    if (model->edge(e).tri[1] >= 0) interior = e;
-  const Edge& in = model->edge(interior);
-  for (int e = 0; e < model->n_edges() && boundary < 0; ++e)
-    if (model->edge(e).tri[1] < 0 && model->edge(e).tri[0] != in.tri[0] &&
-        model->edge(e).tri[0] != in.tri[1])
+  for (int e = 0; e < model->topology().n_edges() && interior < 0; ++e)
+    if (model->topology().edge(e).tri[1] >= 0) interior = e;
+  const Edge& in = model->topology().edge(interior);
+  for (int e = 0; e < model->topology().n_edges() && boundary < 0; ++e)
+    if (model->topology().edge(e).tri[1] < 0 && model->topology().edge(e).tri[0] != in.tri[0] &&
+        model->topology().edge(e).tri[0] != in.tri[1])
       boundary = e;
   model->break_edge(interior, FailureMode::tension);
   model->break_edge(boundary, FailureMode::tension);
-  const Edge& a = model->edge(interior);
-  const Edge& b = model->edge(boundary);
+  const Edge& a = model->topology().edge(interior);
+  const Edge& b = model->topology().edge(boundary);
   for (int t = 0; t < m.n_triangles(); ++t) {
     const bool expect_removed = t == a.tri[0] || t == a.tri[1] || t == b.tri[0];
     const std::array<int, 3>& tri = m.triangles[t];
     const TriangleSprings want = calibrate_exact(
         {m.points[tri[0]], m.points[tri[1]], m.points[tri[2]]}, make_elasticity(rock()), 1.0);
-    const TriangleSprings now = model->current_springs(t);
+    const TriangleSprings now = model->state().current_springs(t);
     for (int i = 0; i < 3; ++i) {
       EXPECT_EQ(now.pair[i].kp, expect_removed ? 0.0 : want.pair[i].kp) << "triangle " << t;
       EXPECT_EQ(now.pair[i].ksh, expect_removed ? 0.0 : want.pair[i].ksh) << "triangle " << t;
     }
-    EXPECT_EQ(model->is_damaged(t), expect_removed);
+    EXPECT_EQ(model->state().is_damaged(t), expect_removed);
   }
-  EXPECT_EQ(model->n_damaged_triangles(), 3);
+  EXPECT_EQ(model->state().n_damaged(), 3);
   // Forces: a field that opens every edge (dilation, plus a perturbation 400x smaller than the
   // opening), so the broken pairs carry nothing (Eq. 33, no tension).
   std::vector<double> u(2 * m.n_points());
@@ -154,7 +155,7 @@ TEST(FailureModel, BreakingAnEdgeRemovesTheUnconventionalSpringsOfItsTriangles) 
     Vector6 ue;
     for (int c = 0; c < 3; ++c)
       ue[2 * c] = u[2 * tri[c]], ue[2 * c + 1] = u[2 * tri[c] + 1];
-    const Vector6 ge = energy_gradient(model->current_springs(t), ue);
+    const Vector6 ge = energy_gradient(model->state().current_springs(t), ue);
     for (int c = 0; c < 3; ++c)
       g[2 * tri[c]] += ge[2 * c], g[2 * tri[c] + 1] += ge[2 * c + 1];
   }
@@ -216,7 +217,7 @@ TEST(FailureModel, DamageNeverDecreases) {
   for (size_t i = 1; i < r.curve.size(); ++i)
     EXPECT_GE(r.curve[i].broken, r.curve[i - 1].broken);
   EXPECT_TRUE(r.stopped_after_drop);
-  EXPECT_GT(run.failure_model()->n_broken(), 0);
+  EXPECT_GT(run.failure_model()->state().n_broken(), 0);
 }
 
 // Requirement: the stability guard shall stop a displacement-controlled run whose step is above

@@ -88,8 +88,8 @@ Run pull(Criterion criterion, bool fused, int threads, double vy, double duratio
     if (c.velocities[k] != 0.0) opt.curve_dofs.push_back(c.dofs[k]);
   Run run;
   run.r = run_quasi_static(*model, c, std::vector<double>(model->n_dofs(), 0.0), opt);
-  run.breaks = model->breaks();
-  run.n_damaged = model->n_damaged_triangles();
+  run.breaks = model->state().breaks();
+  run.n_damaged = model->state().n_damaged();
   omp_set_num_threads(saved);
   return run;
 }
@@ -159,7 +159,8 @@ TEST(FailureStep, CheckAfterForcesEqualsTheFullCheck) {
   const mesh::Mesh& m = block();
   std::unique_ptr<FailureModel> a = make(m, Criterion::particle_stress, true);
   std::unique_ptr<FailureModel> b = make(m, Criterion::particle_stress, true);
-  for (int e = 0; e < a->n_edges(); e += 37) a->break_edge(e, FailureMode::tension), b->break_edge(e, FailureMode::tension);
+  for (int e = 0; e < a->topology().n_edges(); e += 37)
+    a->break_edge(e, FailureMode::tension), b->break_edge(e, FailureMode::tension);
   std::vector<double> u(a->n_dofs()), f(a->n_dofs());
   for (int p = 0; p < m.n_points(); ++p) {  // graded compression, a shear ripple
     u[2 * p] = 5e-9 * std::sin(900.0 * m.points[p].y);
@@ -169,12 +170,12 @@ TEST(FailureStep, CheckAfterForcesEqualsTheFullCheck) {
   b->internal_forces(u.data(), f.data());
   const int n_a = a->update_failure_after_forces(u.data());
   const int n_b = b->update_failure(u.data());
-  EXPECT_GT(n_a, 10) << "of " << a->n_edges();
-  EXPECT_LT(n_a, a->n_edges() / 2);
+  EXPECT_GT(n_a, 10) << "of " << a->topology().n_edges();
+  EXPECT_LT(n_a, a->topology().n_edges() / 2);
   ASSERT_EQ(n_a, n_b);
-  for (size_t i = 0; i < a->breaks().size(); ++i) {
-    EXPECT_EQ(a->breaks()[i].edge, b->breaks()[i].edge);
-    EXPECT_EQ(a->breaks()[i].mode, b->breaks()[i].mode);
+  for (size_t i = 0; i < a->state().breaks().size(); ++i) {
+    EXPECT_EQ(a->state().breaks()[i].edge, b->state().breaks()[i].edge);
+    EXPECT_EQ(a->state().breaks()[i].mode, b->state().breaks()[i].mode);
   }
 }
 
@@ -197,28 +198,29 @@ TEST(FailureStep, DamageNeverDecreases) {
     for (size_t k = 0; k < c.dofs.size(); ++k) pv[c.dofs[k]] = c.velocities[k];
     return pv;
   }());
-  std::vector<char> broken(model->n_edges(), 0), damaged(m.n_triangles(), 0);
+  std::vector<char> broken(model->topology().n_edges(), 0), damaged(m.n_triangles(), 0);
   std::vector<double> damage(m.n_points(), 0.0);
   long checks = 0;
-  for (long step = 1; step <= 4000 && model->n_broken() < model->n_edges() / 20; ++step) {
+  const int n_edges = model->topology().n_edges();
+  for (long step = 1; step <= 4000 && model->state().n_broken() < n_edges / 20; ++step) {
     cd.step(false);
     model->update_failure_after_forces(cd.u().data());
     if (step % 50 != 0) continue;
     ++checks;
-    for (int e = 0; e < model->n_edges(); ++e) {
-      ASSERT_TRUE(model->is_broken(e) || !broken[e]) << "edge " << e << " healed";
-      broken[e] = model->is_broken(e);
+    for (int e = 0; e < model->topology().n_edges(); ++e) {
+      ASSERT_TRUE(model->state().is_broken(e) || !broken[e]) << "edge " << e << " healed";
+      broken[e] = model->state().is_broken(e);
     }
     for (int t = 0; t < m.n_triangles(); ++t) {
-      ASSERT_TRUE(model->is_damaged(t) || !damaged[t]) << "triangle " << t;
-      damaged[t] = model->is_damaged(t);
+      ASSERT_TRUE(model->state().is_damaged(t) || !damaged[t]) << "triangle " << t;
+      damaged[t] = model->state().is_damaged(t);
     }
-    const std::vector<double> now = model->particle_damage();
+    const std::vector<double> now = particle_damage(model->topology(), model->state());
     for (int p = 0; p < m.n_points(); ++p) ASSERT_GE(now[p], damage[p]);
     damage = now;
   }
   omp_set_num_threads(saved);
-  EXPECT_GT(model->n_broken(), 50);  // the run reached damage
+  EXPECT_GT(model->state().n_broken(), 50);  // the run reached damage
   EXPECT_GT(checks, 5);
 }
 

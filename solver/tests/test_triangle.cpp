@@ -232,12 +232,12 @@ TEST(Triangle, Fit8IsExactOnIsoscelesAndBetterThanEq16) {
   }
 }
 
-// The README once said paper-fit8 was positive semi-definite on every triangle tried; at
-// nu = 0.45 it is not (issue 13: 4 to 255 indefinite triangles on the mesh, packed and jitter
-// distributions). Requirement: of 2000 random triangles (every angle above 1 degree) none shall
-// give an indefinite fit (lowest eigenvalue below -1e-10 of the largest diagonal entry, the
-// spring model's own test) at nu = 0.23 and more than 100 at nu = 0.45 (plane strain), as the
-// README now states; no isosceles one at any nu; the rotation free of energy on every one.
+// paper-fit8 is not positive semi-definite on every triangle: at nu = 0.45 the mesh, packed and
+// jitter distributions have 4 to 255 indefinite triangles. Requirement: of 2000 random triangles
+// (every angle above 1 degree) none shall give an indefinite fit (lowest eigenvalue below -1e-10
+// of the largest diagonal entry, the spring model's own test) at nu = 0.23 and more than 100 at
+// nu = 0.45 (plane strain), as the README states; no isosceles one at any nu; the rotation free
+// of energy on every one.
 int indefinite_fits(double nu, int n, std::uint64_t seed, int& checked) {
   const Elasticity d = make_elasticity(38e9, nu, PlaneState::plane_strain);
   Rng rng{seed};
