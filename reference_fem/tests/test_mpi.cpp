@@ -25,8 +25,11 @@ int run_fem(int n, const std::string& args, const std::string& err = "/dev/null"
                      err);
 }
 
+/// PSM_WORK_DIR/NAME, removed; PSM_WORK_DIR itself created (a test run alone, the first to
+/// write there, wrote NAME.err into a folder that did not exist).
 std::string fresh_dir(const std::string& name) {
   const std::string dir = std::string(PSM_WORK_DIR) + "/" + name;
+  std::filesystem::create_directories(PSM_WORK_DIR);
   std::filesystem::remove_all(dir);
   return dir;
 }
