@@ -353,7 +353,7 @@ std::pair<int, int> run_checks(const std::vector<Check>& checks, const Args& a) 
       detail = na_reason[ci];
       std::cout << "N/A  " << c.id << ": " << detail << "\n";
     } else {
-      std::vector<Summary> runs, refs;
+      std::vector<RunSummary> runs, refs;
       for (size_t i = 0; i < c.runs.size(); ++i)
         runs.push_back(outcomes[k++].summary);
       for (size_t i = 0; i < c.references.size(); ++i)

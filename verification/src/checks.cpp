@@ -315,7 +315,7 @@ std::vector<Check> load_checks(const std::string& path) {
   return checks;
 }
 
-Summary read_summary(const std::string& path) {
+RunSummary read_summary(const std::string& path) {
   YAML::Node n;
   try {
     n = YAML::LoadFile(path); // JSON is YAML
@@ -323,20 +323,20 @@ Summary read_summary(const std::string& path) {
     throw std::runtime_error(path + ": " + e.what());
   }
   if (!n.IsMap()) throw std::runtime_error(path + ": not a flat JSON object");
-  Summary s;
+  RunSummary s;
   for (const auto& kv : n)
     s[kv.first.Scalar()] = kv.second.IsScalar() ? kv.second.Scalar() : "";
   return s;
 }
 
-std::optional<double> number(const Summary& s, const std::string& key) {
+std::optional<double> number(const RunSummary& s, const std::string& key) {
   const auto it = s.find(key);
   if (it == s.end()) return std::nullopt;
   return parse_number(it->second);
 }
 
 namespace {
-std::string field(const Summary& s, const std::string& key) {
+std::string field(const RunSummary& s, const std::string& key) {
   const auto it = s.find(key);
   return it == s.end() ? "?" : it->second;
 }
@@ -345,8 +345,8 @@ std::string field(const Summary& s, const std::string& key) {
 namespace {
 /// The observed orders p_i = ln(e_i-1 / e_i) / ln(h_i-1 / h_i) of the errors e (the quantity, or
 /// its relative gap to the reference run) over the axis values h.
-void judge_rate(const Check& check, const std::vector<Summary>& runs,
-                const std::vector<Summary>& references, Verdict& v, std::ostringstream& out) {
+void judge_rate(const Check& check, const std::vector<RunSummary>& runs,
+                const std::vector<RunSummary>& references, Verdict& v, std::ostringstream& out) {
   const Expectation& x = check.expect;
   std::vector<double> e(runs.size(), NAN);
   for (size_t i = 0; i < runs.size(); ++i) {
@@ -378,8 +378,8 @@ void judge_rate(const Check& check, const std::vector<Summary>& runs,
 }
 } // namespace
 
-Verdict judge(const Check& check, const std::vector<Summary>& runs,
-              const std::vector<Summary>& references) {
+Verdict judge(const Check& check, const std::vector<RunSummary>& runs,
+              const std::vector<RunSummary>& references) {
   Verdict v;
   v.passed = !runs.empty() && runs.size() == check.runs.size();
   std::ostringstream out;

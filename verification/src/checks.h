@@ -77,9 +77,9 @@ struct Check {
 std::vector<Check> load_checks(const std::string& path);
 
 /// The flat summary of a run (summary.json read as YAML, a superset of JSON).
-using Summary = std::map<std::string, std::string>;
-Summary read_summary(const std::string& path); ///< throws if missing or malformed
-std::optional<double> number(const Summary& s, const std::string& key);
+using RunSummary = std::map<std::string, std::string>;
+RunSummary read_summary(const std::string& path); ///< throws if missing or malformed
+std::optional<double> number(const RunSummary& s, const std::string& key);
 /// A number written as text, parsed whole ("1e-3" yes, "1e-3x" or "banana" no).
 std::optional<double> parse_number(const std::string& text);
 /// The first of `keys` that is not in `valid` (empty if none), and in *message "unknown key
@@ -94,7 +94,7 @@ struct Verdict {
 /// Judges one check given the summaries of its runs (same order as check.runs) and of their
 /// reference runs (check.references; empty if none). A missing quantity or a failed run fails,
 /// and so does a check with no run to judge.
-Verdict judge(const Check& check, const std::vector<Summary>& runs,
-              const std::vector<Summary>& references);
+Verdict judge(const Check& check, const std::vector<RunSummary>& runs,
+              const std::vector<RunSummary>& references);
 
 } // namespace psm::verify

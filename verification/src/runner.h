@@ -35,7 +35,7 @@ struct RunOutcome {
   RunSpec spec;      ///< as asked (a baseline or check names this one)
   RunSpec effective; ///< spec plus the extra overrides and the ranks: what was run
   std::string dir;
-  Summary summary; ///< summary.json, or status/error when the run failed
+  RunSummary summary; ///< summary.json, or status/error when the run failed
   double seconds = 0.0;
   bool reused = false; ///< taken from the store, not run now
 };

@@ -456,7 +456,7 @@ std::string study_csv(const Study& study, const std::vector<RunOutcome>& outcome
   out << '\n';
   for (size_t i = 0; i < study.runs.size() && i < outcomes.size(); ++i) {
     const RunSpec& r = study.runs[i];
-    const Summary& s = outcomes[i].summary;
+    const RunSummary& s = outcomes[i].summary;
     out << r.solver << ',' << cell(r.case_name);
     if (lines) out << ',' << cell(i < study.run_lines.size() ? study.run_lines[i] : "");
     for (const std::string& k : keys) {

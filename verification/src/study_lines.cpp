@@ -54,7 +54,7 @@ std::vector<Line> study_lines(const Study& study, const std::vector<RunOutcome>&
     const std::string along = override_of(study.runs[i], spec.along);
     std::vector<std::string>& seen = order[name];
     if (std::find(seen.begin(), seen.end(), along) == seen.end()) seen.push_back(along);
-    const Summary& s = outcomes[i].summary;
+    const RunSummary& s = outcomes[i].summary;
     const std::string status = s.count("status") ? s.at("status") : "?";
     const std::optional<double> x = number(s, spec.x), q = number(s, spec.y);
     if (status != "ok" || !x || !q) {

@@ -61,7 +61,7 @@ Grid grid_of(const Study& s, const TableSpec& t, const std::vector<RunOutcome>& 
                    [&](size_t a, size_t b) { return s.runs[a].repetition < s.runs[b].repetition; });
   for (size_t i : order) {
     if (i >= outcomes.size() || row_of[i] == none || !ok(outcomes[i])) continue;
-    const Summary& sum = outcomes[i].summary;
+    const RunSummary& sum = outcomes[i].summary;
     for (size_t q = 0; q < nc; ++q) {
       const CellSpec& cs = t.cells[q];
       if (!cs.line.empty() && s.run_lines[i] != cs.line) continue;

@@ -68,17 +68,17 @@ TEST(Checks, MalformedChecksAreRejected) {
 TEST(Checks, JudgeComparesAndFailsMissingValues) {
   std::vector<Check> c = load_checks(write_temp("c.yaml", kValid));
   ASSERT_EQ(c.size(), 1u);
-  EXPECT_TRUE(judge(c[0], {{{"E2_error", "1e-7"}}}, std::vector<Summary>{}).passed);
-  EXPECT_FALSE(judge(c[0], {{{"E2_error", "2e-6"}}}, std::vector<Summary>{}).passed);
-  const Verdict missing = judge(c[0], {{{"status", "failed"}, {"error", "boom"}}}, std::vector<Summary>{});
+  EXPECT_TRUE(judge(c[0], {{{"E2_error", "1e-7"}}}, std::vector<RunSummary>{}).passed);
+  EXPECT_FALSE(judge(c[0], {{{"E2_error", "2e-6"}}}, std::vector<RunSummary>{}).passed);
+  const Verdict missing = judge(c[0], {{{"status", "failed"}, {"error", "boom"}}}, std::vector<RunSummary>{});
   EXPECT_FALSE(missing.passed);
   EXPECT_NE(missing.detail.find("boom"), std::string::npos);
 
   const std::string near = std::regex_replace(std::string(kValid), std::regex("\\{at_most: 1.0e-6\\}"),
                                               "{near: 10.392e6, rel_tol: 0.005}");
   c = load_checks(write_temp("n.yaml", near));
-  EXPECT_TRUE(judge(c[0], {{{"E2_error", "10.40e6"}}}, std::vector<Summary>{}).passed);
-  EXPECT_FALSE(judge(c[0], {{{"E2_error", "10.50e6"}}}, std::vector<Summary>{}).passed);
+  EXPECT_TRUE(judge(c[0], {{{"E2_error", "10.40e6"}}}, std::vector<RunSummary>{}).passed);
+  EXPECT_FALSE(judge(c[0], {{{"E2_error", "10.50e6"}}}, std::vector<RunSummary>{}).passed);
 }
 
 // Requirement: a check that expects a guard to fire shall pass only when the run failed with
@@ -88,9 +88,9 @@ TEST(Checks, ExpectedFailures) {
                                               "{fails_with: unstable at step}");
   const std::vector<Check> c = load_checks(write_temp("f.yaml", text));
   EXPECT_TRUE(judge(c[0], {{{"status", "failed"}, {"error", "psm: x: unstable at step 100"}}},
-                    std::vector<Summary>{}).passed);
-  EXPECT_FALSE(judge(c[0], {{{"status", "failed"}, {"error", "psm: x: other"}}}, std::vector<Summary>{}).passed);
-  EXPECT_FALSE(judge(c[0], {{{"status", "ok"}, {"E2_error", "0"}}}, std::vector<Summary>{}).passed);
+                    std::vector<RunSummary>{}).passed);
+  EXPECT_FALSE(judge(c[0], {{{"status", "failed"}, {"error", "psm: x: other"}}}, std::vector<RunSummary>{}).passed);
+  EXPECT_FALSE(judge(c[0], {{{"status", "ok"}, {"E2_error", "0"}}}, std::vector<RunSummary>{}).passed);
 }
 
 // Requirement: an ordering check shall compare against its reference run.
@@ -101,9 +101,9 @@ TEST(Checks, OrderingAgainstAReference) {
   const std::vector<Check> c = load_checks(write_temp("o.yaml", text));
   ASSERT_TRUE(c[0].expect.reference);
   EXPECT_EQ(c[0].expect.reference->solver, "psm_fem");
-  EXPECT_TRUE(judge(c[0], {{{"E2_error", "3"}}}, {Summary{{"peak", "2"}}}).passed);
-  EXPECT_FALSE(judge(c[0], {{{"E2_error", "1"}}}, {Summary{{"peak", "2"}}}).passed);
-  EXPECT_FALSE(judge(c[0], {{{"E2_error", "3"}}}, {Summary{}}).passed);
+  EXPECT_TRUE(judge(c[0], {{{"E2_error", "3"}}}, {RunSummary{{"peak", "2"}}}).passed);
+  EXPECT_FALSE(judge(c[0], {{{"E2_error", "1"}}}, {RunSummary{{"peak", "2"}}}).passed);
+  EXPECT_FALSE(judge(c[0], {{{"E2_error", "3"}}}, {RunSummary{}}).passed);
   // With for_each, each run is compared with the reference of the same variant.
   const std::string each = std::regex_replace(text, std::regex("quantity: E2_error"),
                                               "for_each: {particles.distribution: [hex, grid]}\n    quantity: E2_error");

@@ -241,13 +241,13 @@ TEST(Integrity, TheCataloguesChecksHaveTeeth) {
   EXPECT_FALSE(judge(paper, {{{"ux_max_diff_rel", "1e-5"}}}, {}).passed);
   EXPECT_FALSE(judge(paper, {{{"ux_max_diff_rel", "0.2"}}}, {}).passed);
   const Check& four = find(checks, "table1.paper.within-4-percent");
-  std::vector<Summary> exact(four.runs.size(), Summary{{"E2_error", "1e-13"}});
+  std::vector<RunSummary> exact(four.runs.size(), RunSummary{{"E2_error", "1e-13"}});
   EXPECT_FALSE(judge(four, exact, {}).passed);
   // E2 on 2 ranks with a wrong cell-to-triangle map (14 % off), or with CG stopped early
   const Check& np2 = find(checks, "fem.mpi.contrast.2-ranks");
-  EXPECT_TRUE(judge(np2, {{{"E2", "4.66636e10"}}}, {Summary{{"E2", "4.66636e10"}}}).passed);
-  EXPECT_FALSE(judge(np2, {{{"E2", "5.32e10"}}}, {Summary{{"E2", "4.66636e10"}}}).passed);
-  EXPECT_FALSE(judge(np2, {{{"E2", "4.66637e10"}}}, {Summary{{"E2", "4.66636e10"}}}).passed);
+  EXPECT_TRUE(judge(np2, {{{"E2", "4.66636e10"}}}, {RunSummary{{"E2", "4.66636e10"}}}).passed);
+  EXPECT_FALSE(judge(np2, {{{"E2", "5.32e10"}}}, {RunSummary{{"E2", "4.66636e10"}}}).passed);
+  EXPECT_FALSE(judge(np2, {{{"E2", "4.66637e10"}}}, {RunSummary{{"E2", "4.66636e10"}}}).passed);
   const Check& refused = find(checks, "fem.mpi.failure-refused");
   EXPECT_FALSE(judge(refused, {{{"status", "ok"}, {"peak_force", "75000"}}}, {}).passed);
 }
