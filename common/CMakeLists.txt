@@ -13,8 +13,9 @@ string(TOUPPER "${CMAKE_BUILD_TYPE}" _psm_bt)
 set_source_files_properties(io/build_info.cpp PROPERTIES COMPILE_DEFINITIONS
   "PSM_CXX_FLAGS=\"${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_psm_bt}}\";PSM_COMPILER=\"${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\"")
 
-# Model-level rules shared by both solvers (no input parsing, no mesh generation).
-add_library(psm_model model/events.cpp)
+# The model both solvers and the case code share: materials, the boundary data of a scene, the
+# model's choices with their name tables, event ordering (no input parsing, no mesh generation).
+add_library(psm_model model/events.cpp model/material.cpp)
 target_include_directories(psm_model PUBLIC ${PROJECT_SOURCE_DIR})
 
 add_library(psm_mesh mesh/geometry.cpp mesh/geometry_check.cpp mesh/mesh.cpp mesh/mesh_check.cpp mesh/distributions.cpp
@@ -35,13 +36,25 @@ add_library(psm_norms norms/quadrature.cpp norms/error_norms.cpp)
 target_include_directories(psm_norms PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(psm_norms PUBLIC psm_mesh Eigen3::Eigen)
 
-add_library(psm_case case/case_spec.cpp case/cli.cpp case/schema.cpp case/schema_check.cpp case/schema_scene.cpp
+add_library(psm_case case/case_spec.cpp case/case_text.cpp case/case_overrides.cpp
+                     case/case_cross_checks.cpp case/case_readers.cpp case/case_variants.cpp case/schema.cpp case/schema_check.cpp case/schema_scene.cpp
                      case/scene_select.cpp case/scene_loads.cpp case/scene_memory.cpp
                      case/scene.cpp case/case_expressions.cpp case/scene_norms.cpp
                      case/scene_load_samples.cpp case/results.cpp case/results_vtu.cpp case/sweep.cpp
                      case/scene_summary.cpp)
 target_include_directories(psm_case PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(psm_case PUBLIC psm_mesh psm_expr psm_norms PRIVATE yaml-cpp Eigen3::Eigen)
+target_link_libraries(psm_case PUBLIC psm_mesh psm_expr psm_norms psm_model PRIVATE yaml-cpp Eigen3::Eigen)
+
+# The command-line protocol of the programs (psm, psm_fem, psm_lammps): arguments, exit codes,
+# the run folder.
+add_library(psm_cli cli/cli.cpp)
+target_include_directories(psm_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(psm_cli PUBLIC psm_case psm_io)
+
+# Quantities both solvers measure on a displacement field the same way (the apparent moduli).
+add_library(psm_measure measure/apparent_moduli.cpp)
+target_include_directories(psm_measure PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(psm_measure PUBLIC psm_case)
 
 if(NOT BUILD_TESTING)
   return()
@@ -61,9 +74,9 @@ add_executable(psm_model_tests tests/test_events.cpp)
 target_link_libraries(psm_model_tests PRIVATE psm_model GTest::gtest_main)
 gtest_discover_tests(psm_model_tests PROPERTIES LABELS "unit")
 
-add_executable(psm_case_tests tests/test_case_loader.cpp tests/test_case_expressions.cpp tests/test_scene.cpp
+add_executable(psm_case_tests tests/test_case_loader.cpp tests/test_case_names.cpp tests/test_case_expressions.cpp tests/test_scene.cpp
                               tests/test_scene_geometry.cpp tests/test_scene_gmsh.cpp tests/test_results.cpp)
-target_link_libraries(psm_case_tests PRIVATE psm_case GTest::gtest_main)
+target_link_libraries(psm_case_tests PRIVATE psm_case psm_measure GTest::gtest_main)
 target_compile_definitions(psm_case_tests PRIVATE PSM_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"
                                                   PSM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data")
 gtest_discover_tests(psm_case_tests PROPERTIES LABELS "unit")

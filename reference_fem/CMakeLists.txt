@@ -22,7 +22,7 @@ add_library(psm_fem src/fem_problem.cpp src/fem_setup.cpp src/fem_elastic.cpp sr
                     src/fem_plasticity.cpp src/fem_sla.cpp src/fem_output.cpp src/fem_distributed.cpp
                     src/fem_mpi.cpp)
 target_include_directories(psm_fem PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(psm_fem PUBLIC psm_fem_material psm_fem_lagrange psm_case psm_mesh psm_io psm_model PRIVATE psm_dealii)
+target_link_libraries(psm_fem PUBLIC psm_fem_material psm_fem_lagrange psm_case psm_cli psm_measure psm_mesh psm_io psm_model PRIVATE psm_dealii)
 
 add_executable(psm_fem_app app/psm_fem.cpp)
 set_target_properties(psm_fem_app PROPERTIES OUTPUT_NAME psm_fem)

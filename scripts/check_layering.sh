@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The dependency direction, enforced (docs/architecture.md): every project include of a source
 # file must name a layer its own layer may depend on; deal.II only in reference_fem/ (not in its
-# deal.II-free constitutive model), CGAL only in common/mesh. Prints each violation as
+# deal.II-free constitutive model), CGAL only in common/mesh, and the solver's numerical core
+# headers include common/model, not common/case. Prints each violation as
 # file:line: the include and what that layer may include; exit 1 if there is any.
 # Usage: scripts/check_layering.sh [ROOT] (default: the checkout).
 set -euo pipefail
@@ -16,11 +17,16 @@ declare -A allowed=(
   [common/mesh]="common/io"
   [common/norms]="common/io common/mesh"
   [common/case]="common/io common/mesh common/expr common/norms common/model"
-  [solver]="common/io common/mesh common/expr common/norms common/model common/case"
-  [reference_fem]="common/io common/mesh common/expr common/norms common/model common/case"
-  [adapters/lammps]="common/io common/mesh common/expr common/norms common/model common/case solver"
-  [verification]="common/io common/case"
+  [common/measure]="common/io common/mesh common/model common/case"
+  [common/cli]="common/io common/mesh common/model common/case"
+  [solver]="common/io common/mesh common/expr common/norms common/model common/case common/measure common/cli"
+  [reference_fem]="common/io common/mesh common/expr common/norms common/model common/case common/measure common/cli"
+  [adapters/lammps]="common/io common/mesh common/expr common/norms common/model common/case common/measure common/cli solver"
+  [verification]="common/io common/model common/case"
 )
+
+# The solver's numerical core: it takes the model (common/model), never the case input.
+core='^solver/src/(spring_model|elasticity|failure_criteria|explicit_solver|static_solver|quasi_static|event_driven)\.h$'
 
 status=0
 report() { echo "$1"; status=1; }
@@ -49,6 +55,10 @@ for layer in "${!allowed[@]}"; do
       [[ $path == common/tests/* ]] && target=common/tests
       [[ -z $target || $target == "$layer" ]] && continue
       if [[ $target == common/tests && $rel == */tests/* ]]; then continue; fi
+      if [[ $target == common/case && $rel =~ $core ]]; then
+        report "$rel:$n: \"$path\": the numerical core includes common/model, not the input (common/case)"
+        continue
+      fi
       ok=0
       for dep in ${allowed[$layer]}; do [[ $dep == "$target" ]] && ok=1; done
       ((ok)) || report "$rel:$n: \"$path\": $layer may include ${allowed[$layer]:-only its own headers}"

@@ -10,16 +10,19 @@ printf '#include "common/io/curve.h"\n#include "solver/src/spring_model.h"\n' > 
 printf '#include <deal.II/grid/tria.h>\n' > "$tree"/solver/src/b.cpp
 printf '#include <deal.II/base/point.h>\n' > "$tree"/reference_fem/src/mohr_coulomb.cpp
 printf '#include "reference_fem/src/fem_problem.h"\n' > "$tree"/verification/src/c.cpp
+printf '#include "common/case/scene.h"\n' > "$tree"/solver/src/static_solver.h
 if out=$(bash "$here"/check_layering.sh "$tree"); then
-  echo "check_layering.sh passed a tree with four violations"; exit 1
+  echo "check_layering.sh passed a tree with five violations"; exit 1
 fi
 for expected in 'common/mesh/a.cpp:2: "solver/src/spring_model.h"' 'solver/src/b.cpp:1: <deal.II' \
-                'reference_fem/src/mohr_coulomb.cpp:1: <deal.II' 'verification/src/c.cpp:1:'; do
+                'reference_fem/src/mohr_coulomb.cpp:1: <deal.II' 'verification/src/c.cpp:1:' \
+                'solver/src/static_solver.h:1: "common/case/scene.h": the numerical core'; do
   grep -qF "$expected" <<< "$out" || { echo "missing: $expected"; echo "$out"; exit 1; }
 done
-[[ $(wc -l <<< "$out") -eq 4 ]] || { echo "expected 4 violations:"; echo "$out"; exit 1; }
+[[ $(wc -l <<< "$out") -eq 5 ]] || { echo "expected 5 violations:"; echo "$out"; exit 1; }
 rm "$tree"/common/mesh/a.cpp "$tree"/solver/src/b.cpp "$tree"/reference_fem/src/mohr_coulomb.cpp \
-   "$tree"/verification/src/c.cpp
+   "$tree"/verification/src/c.cpp "$tree"/solver/src/static_solver.h
 printf '#include "common/io/curve.h"\n' > "$tree"/common/mesh/a.cpp
+printf '#include "common/model/boundary.h"\n' > "$tree"/solver/src/static_solver.h
 bash "$here"/check_layering.sh "$tree" || { echo "check_layering.sh failed a clean tree"; exit 1; }
 echo "ok"

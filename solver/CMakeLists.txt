@@ -33,7 +33,7 @@ find_path(CHOLMOD_INCLUDE_DIR suitesparse/cholmod.h REQUIRED)
 add_library(SuiteSparse::CHOLMOD UNKNOWN IMPORTED)
 set_target_properties(SuiteSparse::CHOLMOD PROPERTIES IMPORTED_LOCATION ${CHOLMOD_LIBRARY}
                                                       INTERFACE_INCLUDE_DIRECTORIES ${CHOLMOD_INCLUDE_DIR})
-target_link_libraries(psm_solver PUBLIC psm_case psm_mesh psm_model Eigen3::Eigen OpenMP::OpenMP_CXX
+target_link_libraries(psm_solver PUBLIC psm_case psm_cli psm_measure psm_mesh psm_model Eigen3::Eigen OpenMP::OpenMP_CXX
                       PRIVATE METIS::METIS SuiteSparse::CHOLMOD)
 
 # sqrt without the errno branch (the same bits): the failure screen's loops vectorize.

@@ -2,9 +2,15 @@
 // A case: one YAML file under cases/, read by both solvers through load_case().
 // The schema (every key with its default, range and help) is declared once, in schema.cpp;
 // `psm describe` prints it as a table; cases/README.md documents the schema with that table.
+#include "common/mesh/mesh.h"
+#include "common/model/material.h"
+#include "common/model/options.h"
+
+#include <array>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -28,13 +34,12 @@ private:
   std::string file_, key_, value_, problem_;
 };
 
-enum class PlaneState { plane_stress, plane_strain };
-
 /// One curve of a general domain's loop (geometry.type: domain): a segment from -> to, or an arc
 /// of a circle from polar angle angles[0] to angles[1] (degrees; counter-clockwise when the
 /// second is larger).
 struct CurveSpec {
-  std::string type = "segment";                      ///< segment | arc
+  enum class Kind { segment, arc };
+  Kind kind = Kind::segment;
   double from_x = 0, from_y = 0, to_x = 0, to_y = 0; ///< segment [m]
   double center_x = 0, center_y = 0, radius = 0;     ///< arc [m]
   double angle_begin = 0, angle_end = 0;             ///< arc [degrees]
@@ -42,10 +47,14 @@ struct CurveSpec {
 
   bool operator==(const CurveSpec&) const = default;
 };
+constexpr std::array<std::pair<CurveSpec::Kind, std::string_view>, 2> names_of(CurveSpec::Kind) {
+  return {{{CurveSpec::Kind::segment, "segment"}, {CurveSpec::Kind::arc, "arc"}}};
+}
 
 /// A hole of a general domain: a circle, a polygon, or a loop of curves.
 struct HoleSpec {
-  std::string type = "circle";                   ///< circle | polygon | curves
+  enum class Kind { circle, polygon, curves };
+  Kind kind = Kind::circle;
   double center_x = 0, center_y = 0, radius = 0; ///< circle [m]
   std::vector<std::pair<double, double>> points; ///< polygon [m]
   std::vector<CurveSpec> curves;                 ///< curves
@@ -53,6 +62,11 @@ struct HoleSpec {
 
   bool operator==(const HoleSpec&) const = default;
 };
+constexpr std::array<std::pair<HoleSpec::Kind, std::string_view>, 3> names_of(HoleSpec::Kind) {
+  return {{{HoleSpec::Kind::circle, "circle"},
+           {HoleSpec::Kind::polygon, "polygon"},
+           {HoleSpec::Kind::curves, "curves"}}};
+}
 
 struct Geometry {
   enum class Kind { rectangle, dogbone, gmsh, domain, disc };
@@ -74,32 +88,21 @@ struct Geometry {
 
   bool operator==(const Geometry&) const = default;
 };
+constexpr std::array<std::pair<Geometry::Kind, std::string_view>, 5> names_of(Geometry::Kind) {
+  return {{{Geometry::Kind::rectangle, "rectangle"},
+           {Geometry::Kind::dogbone, "dogbone"},
+           {Geometry::Kind::gmsh, "gmsh"},
+           {Geometry::Kind::domain, "domain"},
+           {Geometry::Kind::disc, "disc"}}};
+}
 
 struct Particles {
   std::string distribution = "hex"; ///< a name of mesh::distribution_registry()
   double spacing = 0.005;           ///< h [m]
   std::uint64_t seed = 1;
-  std::string renumbering = "hilbert"; ///< hilbert | none
+  mesh::Renumbering renumbering = mesh::Renumbering::hilbert;
 
   bool operator==(const Particles&) const = default;
-};
-
-struct Material {
-  double density = 2500.0;      ///< rho [kg/m^3]
-  double youngs_modulus = 38e9; ///< E [Pa]
-  double poissons_ratio = 0.23; ///< nu [-]
-  PlaneState plane_state = PlaneState::plane_strain;
-  // Strength (read where model.features is failure; defaults: rock-38, docs/cases.md).
-  double tensile_strength = 3e6;        ///< sigma_t [Pa]
-  double cohesion = 3e6;                ///< c [Pa]
-  double friction_angle = 30.0;         ///< phi [degrees], static / internal friction
-  std::string flow_rule = "associated"; ///< associated | non-associated (FEM plasticity)
-  double dilation_angle = 30.0;         ///< [degrees], non-associated flow only
-  double sliding_friction_angle = 30.0; ///< psi [degrees], sliding after failure (Eq. 33)
-  double tensile_fracture_energy = 0.0; ///< G_ft [J/m^2]
-  double shear_fracture_energy = 0.0;   ///< G_fc [J/m^2]
-
-  bool operator==(const Material&) const = default;
 };
 
 /// A circular inclusion of another linear elastic material (the stiffness-contrast hard case).
@@ -132,9 +135,9 @@ struct RegionMaterial {
 
 struct Model {
   std::string calibration = "exact"; ///< a name of the solver's calibration registry
-  std::string features = "elastic";  ///< elastic | failure (contact follows failure)
-  std::string criterion = "particle-stress";    ///< particle-stress (Eq. 28-32) | conventional
-  std::string particle_stress = "cst-average";  ///< cst-average | intact-average | element | eq28
+  model::Features features = model::Features::elastic; ///< contact follows failure
+  model::Criterion criterion = model::Criterion::particle_stress;
+  model::ParticleStress particle_stress = model::ParticleStress::cst_average;
 
   bool operator==(const Model&) const = default;
 };
@@ -176,7 +179,7 @@ struct Loading {
                                 ///< unbalanced-force ratio is below this (0: never hold)
   double force_window = 0.0;    ///< particle-spring explicit: the force measure's window in wave
                                 ///< round trips 2 L / c_p (0: the per-step reaction)
-  std::string rate_control = "fixed"; ///< particle-spring explicit: fixed | servo
+  model::RateControl rate_control = model::RateControl::fixed; ///< particle-spring explicit
   double servo_tolerance = 3e-3;      ///< servo: the unbalanced-force ratio it keeps below
 
   bool operator==(const Loading&) const = default;
@@ -208,11 +211,17 @@ struct Load {
 struct Probe {
   std::string name;
   Selector on;
-  std::string component = "uy"; ///< ux | uy | radial
+  enum class Component { ux, uy, radial };
+  Component component = Component::uy;
   double center_x = 0.0, center_y = 0.0;
 
   bool operator==(const Probe&) const = default;
 };
+constexpr std::array<std::pair<Probe::Component, std::string_view>, 3> names_of(Probe::Component) {
+  return {{{Probe::Component::ux, "ux"},
+           {Probe::Component::uy, "uy"},
+           {Probe::Component::radial, "radial"}}};
+}
 
 /// The closed-form solution of an elastic scene (`exact:`): displacement and stress as
 /// expressions of x, y and the case's constants; given, both solvers report the error norms
@@ -221,14 +230,21 @@ struct Exact {
   std::string ux, uy, sxx, syy, sxy;
   bool has_stress_point = false;
   double point_x = 0.0, point_y = 0.0; ///< the point stress error at the particle nearest to it
-  std::string stress_component = "sxx"; ///< sxx | syy | sxy
+  enum class StressComponent { sxx, syy, sxy };
+  StressComponent stress_component = StressComponent::sxx;
   bool given() const { return !ux.empty(); }
 
   bool operator==(const Exact&) const = default;
 };
+constexpr std::array<std::pair<Exact::StressComponent, std::string_view>, 3>
+names_of(Exact::StressComponent) {
+  return {{{Exact::StressComponent::sxx, "sxx"},
+           {Exact::StressComponent::syy, "syy"},
+           {Exact::StressComponent::sxy, "sxy"}}};
+}
 
 struct ExplicitSettings {
-  std::string damping = "local";    ///< local (Cundall non-viscous) | viscous | none
+  model::Damping damping = model::Damping::local; ///< local is Cundall's non-viscous damping
   double damping_coefficient = 0.7; ///< local: alpha in [0, 1); viscous: ratio of critical
   double time_step_safety = 0.9;    ///< dt = safety * dt_crit(estimated), (0, 2]
   double time_step = 0.0;           ///< [s]; 0 = from the eigenvalue estimate
@@ -250,9 +266,8 @@ struct EventDrivenSettings {
 };
 
 struct Solver {
-  /// auto | static | explicit | event-driven (auto: static for an elastic scene, explicit with
-  /// failure or displacement control)
-  std::string method = "auto";
+  /// auto: static for an elastic scene, explicit with failure or displacement control
+  model::SolverMethod method = model::SolverMethod::automatic;
   std::string force_kernel = "auto"; ///< a name of the solver's force-kernel registry
   int threads = 0;                   ///< 0 = OpenMP default
   double memory_limit = 0.0;         ///< [bytes]; 0 = half of the physical memory
@@ -264,8 +279,8 @@ struct Solver {
 
 /// Settings of the deal.II FEM reference (reference_fem/); the particle solver ignores them.
 struct FemSettings {
-  std::string failure_model = "auto"; ///< auto | none | mohr-coulomb | rankine
-  std::string linear_solver = "auto"; ///< auto | direct | cg-amg
+  model::FailureLaw failure_model = model::FailureLaw::automatic;
+  model::LinearSolver linear_solver = model::LinearSolver::automatic;
   long direct_max_dofs = 50000;       ///< auto: direct (UMFPACK) up to this many dofs
   double solver_tolerance = 1e-12;    ///< cg-amg: relative residual
   double newton_tolerance = 1e-10;    ///< relative residual of a Newton iteration
@@ -306,7 +321,7 @@ struct CaseSpec {
   std::string expected; ///< the expected answer with derivation and units (header text)
   Geometry geometry;
   Particles particles;
-  Material material;
+  model::Material material;
   /// The named constants of the expressions (`constants:`), resolved in order; the material's E
   /// and nu come before them (expression_constants() in case_expressions.h).
   std::vector<std::pair<std::string, double>> constants;
@@ -368,12 +383,8 @@ std::string describe_schema(const Registries& registries);
 
 /// The material of mesh region r: 0 the matrix (`material`), k + 1 inclusion k, then the
 /// `regions`. Throws CaseError (key `inclusions`) for a region the case does not define.
-Material material_of_region(const CaseSpec& spec, int region);
+model::Material material_of_region(const CaseSpec& spec, int region);
 /// One material per region 0 ... inclusions.size().
-std::vector<Material> region_materials(const CaseSpec& spec);
-
-double apparent_youngs_modulus(const Material& m); ///< E2 = E/(1-nu^2) plane strain, else E
-double apparent_poissons_ratio(const Material& m); ///< nu2 = nu/(1-nu) plane strain, else nu
-std::string to_string(PlaneState s);
+std::vector<model::Material> region_materials(const CaseSpec& spec);
 
 } // namespace psm::cases

@@ -27,7 +27,7 @@ private:
 /// The plane elasticity matrix D (Voigt, engineering shear) of a material: plane stress
 /// E/(1-nu^2) [[1, nu, 0], [nu, 1, 0], [0, 0, (1-nu)/2]]; plane strain
 /// E/((1+nu)(1-2nu)) [[1-nu, nu, 0], [nu, 1-nu, 0], [0, 0, (1-2nu)/2]].
-Eigen::Matrix3d elasticity_matrix(const Material& m);
+Eigen::Matrix3d elasticity_matrix(const model::Material& m);
 /// D of each mesh region (region_materials).
 std::vector<Eigen::Matrix3d> region_elasticity(const CaseSpec& spec);
 

@@ -15,9 +15,9 @@ const std::vector<std::string>& stress_names() {
   return names;
 }
 
-double out_of_plane_stress(const Material& m, double sxx, double syy) {
+double out_of_plane_stress(const model::Material& m, double sxx, double syy) {
   // Plane strain: eps_zz = 0 gives sigma_zz = nu (sxx + syy); plane stress: sigma_zz = 0.
-  return m.plane_state == PlaneState::plane_strain ? m.poissons_ratio * (sxx + syy) : 0.0;
+  return m.plane_state == model::PlaneState::plane_strain ? m.poissons_ratio * (sxx + syy) : 0.0;
 }
 
 StressState stress_state(double sxx, double syy, double sxy, double szz) {
@@ -28,13 +28,13 @@ StressState stress_state(double sxx, double syy, double sxy, double szz) {
   return s;
 }
 
-StressState stress_state(const Material& m, double sxx, double syy, double sxy) {
+StressState stress_state(const model::Material& m, double sxx, double syy, double sxy) {
   return stress_state(sxx, syy, sxy, out_of_plane_stress(m, sxx, syy));
 }
 
 std::vector<StressState> cst_stresses(const CaseSpec& spec, const mesh::Mesh& mesh,
                                       const std::vector<double>& u) {
-  const std::vector<Material> materials = region_materials(spec);
+  const std::vector<model::Material> materials = region_materials(spec);
   std::vector<StressState> out(mesh.triangles.size());
   for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
     const std::array<int, 3>& tri = mesh.triangles[t];
@@ -49,11 +49,11 @@ std::vector<StressState> cst_stresses(const CaseSpec& spec, const mesh::Mesh& me
       const double ux = u[2 * tri[c]], uy = u[2 * tri[c] + 1];
       exx += bx[c] * ux, eyy += by[c] * uy, gxy += by[c] * ux + bx[c] * uy;
     }
-    const Material& m =
+    const model::Material& m =
         materials.at(mesh.region.empty() ? 0 : static_cast<std::size_t>(mesh.region[t]));
     const double e = m.youngs_modulus, nu = m.poissons_ratio;
     double d11, d12;
-    if (m.plane_state == PlaneState::plane_strain) {
+    if (m.plane_state == model::PlaneState::plane_strain) {
       const double f = e / ((1 + nu) * (1 - 2 * nu)); // plane strain D (docs/results.md)
       d11 = f * (1 - nu), d12 = f * nu;
     } else {
@@ -142,7 +142,7 @@ reaction_quantities(const CaseSpec& spec, const mesh::Mesh& mesh,
 
 io::CurvePoint static_curve_point(const CaseSpec& spec, const mesh::Mesh& mesh,
                                   const std::vector<double>& u, const std::vector<double>& f_int) {
-  const CurveSide side = curve_side(spec, mesh);
+  const model::CurveSide side = curve_side(spec, mesh);
   io::CurvePoint p;
   p.step = 1;
   p.time = spec.loading.duration;

@@ -24,11 +24,11 @@ inline constexpr const char* kStressColumns = "sxx,syy,sxy,szz,s1,s2";
 const std::vector<std::string>& stress_names();
 
 /// sigma_zz of the plane state: plane strain nu (sxx + syy) (eps_zz = 0), plane stress 0.
-double out_of_plane_stress(const Material& m, double sxx, double syy);
+double out_of_plane_stress(const model::Material& m, double sxx, double syy);
 /// The state of in-plane stresses and sigma_zz, with its principal values (Mohr's circle).
 StressState stress_state(double sxx, double syy, double sxy, double szz);
 /// The state of in-plane stresses, sigma_zz from the material's plane state.
-StressState stress_state(const Material& m, double sxx, double syy, double sxy);
+StressState stress_state(const model::Material& m, double sxx, double syy, double sxy);
 
 /// The CST stress sigma = D B u of every triangle (each triangle's region material), u: 2 per
 /// particle. Exact for the linear element; the particle-spring solver's exact calibration.

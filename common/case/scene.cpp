@@ -26,7 +26,7 @@ mesh::Domain build_domain(const Geometry& g) {
     const auto loop = [](const std::vector<CurveSpec>& curves, const std::string& name) {
       mesh::BoundaryLoop l{{}, name};
       for (const CurveSpec& c : curves) {
-        if (c.type == "segment")
+        if (c.kind == CurveSpec::Kind::segment)
           l.curves.push_back({mesh::Segment{{c.from_x, c.from_y}, {c.to_x, c.to_y}}, c.name});
         else
           l.curves.push_back({mesh::Arc{{c.center_x, c.center_y},
@@ -39,10 +39,10 @@ mesh::Domain build_domain(const Geometry& g) {
     };
     std::vector<mesh::BoundaryLoop> holes;
     for (const HoleSpec& h : g.holes) {
-      if (h.type == "circle") {
+      if (h.kind == HoleSpec::Kind::circle) {
         holes.push_back(
             {{{mesh::Arc{{h.center_x, h.center_y}, h.radius, 0.0, 2 * M_PI}, ""}}, h.name});
-      } else if (h.type == "polygon") {
+      } else if (h.kind == HoleSpec::Kind::polygon) {
         mesh::BoundaryLoop l{{}, h.name};
         for (std::size_t i = 0; i < h.points.size(); ++i) {
           const auto& [x0, y0] = h.points[i];
@@ -131,7 +131,8 @@ mesh::Mesh build_mesh_geometry(const CaseSpec& spec) {
   if (spec.geometry.kind == Geometry::Kind::gmsh) {
     mesh::Mesh m = mesh::read_gmsh(spec.geometry.mesh_file, {spec.geometry.split_quads});
     check_memory(spec, m.n_points());
-    if (spec.particles.renumbering == "hilbert") mesh::renumber(m, mesh::Renumbering::hilbert);
+    if (spec.particles.renumbering == mesh::Renumbering::hilbert)
+      mesh::renumber(m, mesh::Renumbering::hilbert);
     return m;
   }
   mesh::ParticleOptions opt;
@@ -143,8 +144,7 @@ mesh::Mesh build_mesh_geometry(const CaseSpec& spec) {
   opt.distribution = *d;
   opt.spacing = spec.particles.spacing;
   opt.seed = spec.particles.seed;
-  opt.renumbering =
-      spec.particles.renumbering == "none" ? mesh::Renumbering::none : mesh::Renumbering::hilbert;
+  opt.renumbering = spec.particles.renumbering;
   const mesh::Domain domain = build_domain(spec.geometry);
   check_memory(spec, estimated_particles(domain, spec.particles.spacing));
   mesh::Mesh m;
@@ -161,7 +161,7 @@ mesh::Mesh build_mesh_geometry(const CaseSpec& spec) {
   return m;
 }
 
-Constraints build_constraints(const CaseSpec& spec, const mesh::Mesh& m) {
+model::Constraints build_constraints(const CaseSpec& spec, const mesh::Mesh& m) {
   struct Prescribed {
     int dof;
     double value, velocity;
@@ -192,7 +192,7 @@ Constraints build_constraints(const CaseSpec& spec, const mesh::Mesh& m) {
     return std::string(velocity ? "v" : "u") + c + " = " +
            schema::format_double(velocity ? p.velocity : p.value);
   };
-  Constraints c;
+  model::Constraints c;
   for (size_t i = 0; i < dofs.size(); ++i) {
     if (i > 0 && dofs[i].dof == dofs[i - 1].dof) {
       const Prescribed &a = dofs[i - 1], &b = dofs[i];
@@ -240,7 +240,7 @@ std::vector<int> connected_pieces(const mesh::Mesh& m, int& n_pieces) {
   return piece;
 }
 
-void check_rigid_modes(const CaseSpec& spec, const mesh::Mesh& m, const Constraints& c) {
+void check_rigid_modes(const CaseSpec& spec, const mesh::Mesh& m, const model::Constraints& c) {
   // Per connected piece: rows are its constrained dofs; columns translation x, translation y,
   // rotation about the piece's centre.
   int n_pieces = 0;
@@ -302,84 +302,8 @@ void check_rigid_modes(const CaseSpec& spec, const mesh::Mesh& m, const Constrai
   }
 }
 
-namespace {
-double mean_component(const std::vector<int>& nodes, const std::vector<double>& u, int comp) {
-  double s = 0.0;
-  for (int n : nodes)
-    s += u[2 * n + comp];
-  return s / static_cast<double>(nodes.size());
-}
-} // namespace
-
-ApparentModuli apparent_moduli(const CaseSpec& spec, const mesh::Mesh& mesh,
-                               const std::vector<double>& u) {
-  const std::vector<int> top = select_nodes(mesh, {"top"}, spec.file, "outputs");
-  const std::vector<int> left = select_nodes(mesh, {"left"}, spec.file, "outputs");
-  const std::vector<int> right = select_nodes(mesh, {"right"}, spec.file, "outputs");
-  double sigma_c = 0.0;
-  for (const Load& l : spec.loads)
-    if (l.on.where == "top" && l.kind == Load::Kind::traction && !l.has_expressions())
-      sigma_c = std::abs(l.traction_y);
-  if (sigma_c == 0.0)
-    throw CaseError(spec.file, "outputs.apparent_moduli", "true",
-                    "needs a uniform vertical traction (numbers) on the top side (loads: on: top)");
-  double x_min = mesh.points[0].x, x_max = x_min, y_min = mesh.points[0].y, y_max = y_min;
-  for (const mesh::Point& p : mesh.points) {
-    x_min = std::min(x_min, p.x), x_max = std::max(x_max, p.x);
-    y_min = std::min(y_min, p.y), y_max = std::max(y_max, p.y);
-  }
-  const double w = x_max - x_min, h = y_max - y_min;
-  const double v_top = mean_component(top, u, 1);
-  const double u_spread = mean_component(right, u, 0) - mean_component(left, u, 0);
-  ApparentModuli a;
-  a.e2 = sigma_c / std::abs(v_top / h);                 // Eq. 34 with H (docs/cases.md)
-  a.nu2 = std::abs(u_spread / w) / std::abs(v_top / h); // Eq. 34 with W, H (docs/cases.md)
-  a.e2_exact = apparent_youngs_modulus(spec.material);
-  a.nu2_exact = apparent_poissons_ratio(spec.material);
-  a.e2_error = std::abs(a.e2 - a.e2_exact) / a.e2_exact;
-  a.nu2_error = std::abs(a.nu2 - a.nu2_exact) / a.nu2_exact;
-  // Reuss bound: the uniform stress sigma_yy = -sigma_c is statically admissible (bottom on
-  // rollers, sides free), so by the complementary-energy principle the work-conjugate apparent
-  // modulus is at least 1 / sum_t (A_t / A) / E2_t (E2_t = E2 of triangle t's material).
-  const std::vector<Material> materials = region_materials(spec);
-  double area = 0.0, compliance = 0.0;
-  for (std::size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const std::array<int, 3>& tri = mesh.triangles[t];
-    const mesh::Point &p = mesh.points[tri[0]], &q = mesh.points[tri[1]], &r = mesh.points[tri[2]];
-    const double a_t = 0.5 * std::abs((q.x - p.x) * (r.y - p.y) - (r.x - p.x) * (q.y - p.y));
-    const int region = mesh.region.empty() ? 0 : mesh.region[t];
-    area += a_t;
-    compliance += a_t / apparent_youngs_modulus(materials.at(region));
-    if (region != 0) a.inclusion_area_fraction += a_t;
-  }
-  a.e2_reuss = area / compliance;
-  a.inclusion_area_fraction /= area;
-  return a;
-}
-
-} // namespace psm::cases
-
-namespace psm::cases {
-
-std::vector<std::pair<std::string, double>> apparent_moduli_quantities(const CaseSpec& spec,
-                                                                       const ApparentModuli& a) {
-  if (!spec.inclusions.empty())
-    return {{"E2", a.e2},
-            {"nu2", a.nu2},
-            {"E2_reuss", a.e2_reuss},
-            {"E2_over_reuss", a.e2 / a.e2_reuss},
-            {"inclusion_area_fraction", a.inclusion_area_fraction}};
-  return {{"E2", a.e2},
-          {"E2_exact", a.e2_exact},
-          {"E2_error", a.e2_error},
-          {"nu2", a.nu2},
-          {"nu2_exact", a.nu2_exact},
-          {"nu2_error", a.nu2_error},
-          {"E2_reuss", a.e2_reuss}};
-}
-
-CurveSide curve_side(const CaseSpec& spec, const mesh::Mesh& mesh) {
-  CurveSide c;
+model::CurveSide curve_side(const CaseSpec& spec, const mesh::Mesh& mesh) {
+  model::CurveSide c;
   if (spec.outputs.curve == "none") return c;
   Selector sel;
   sel.where = spec.outputs.curve;

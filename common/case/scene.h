@@ -3,6 +3,7 @@
 // and load acts on, and the check that the conditions leave no rigid-body mode.
 #include "common/case/case_spec.h"
 #include "common/mesh/mesh.h"
+#include "common/model/boundary.h"
 
 #include <string>
 #include <utility>
@@ -40,29 +41,17 @@ std::vector<int> select_nodes(const mesh::Mesh& mesh, const Selector& s, const s
 std::vector<mesh::BoundaryEdge> select_edges(const mesh::Mesh& mesh, const Selector& s,
                                              const std::string& file, const std::string& key);
 
-/// The side a force-displacement curve is measured on (outputs.curve): its particles, the
-/// displacement component of the curve (1 for top and bottom, 0 for left and right) and its
-/// length [m], the extent of its particles along it (peak_stress = peak force / (length t)).
-/// Empty for outputs.curve = none. Both solvers measure with it.
-struct CurveSide {
-  std::vector<int> nodes;
-  int component = 1;
-  double length = 0.0;
-};
-CurveSide curve_side(const CaseSpec& spec, const mesh::Mesh& mesh);
+/// The side a force-displacement curve is measured on (outputs.curve; model::CurveSide): its
+/// particles, the curve's displacement component and the side's length. Empty for none.
+model::CurveSide curve_side(const CaseSpec& spec, const mesh::Mesh& mesh);
 
-/// Constrained degrees of freedom (2*node + component) with their prescribed values.
-struct Constraints {
-  std::vector<int> dofs;          ///< sorted, unique
-  std::vector<double> values;     ///< prescribed displacement of each at t = 0 [m]
-  std::vector<double> velocities; ///< displacement control (vx/vy): u = value + v t [m/s]
-};
-Constraints build_constraints(const CaseSpec& spec, const mesh::Mesh& mesh);
+/// The constrained degrees of freedom of the boundary conditions, with their prescribed values.
+model::Constraints build_constraints(const CaseSpec& spec, const mesh::Mesh& mesh);
 
 /// Throws CaseError (key `boundary_conditions`) when the constraints leave a rigid-body mode
 /// (translation in x, in y, or the rotation) free: checked by the rank of the three rigid modes
 /// restricted to the constrained degrees of freedom.
-void check_rigid_modes(const CaseSpec& spec, const mesh::Mesh& mesh, const Constraints& c);
+void check_rigid_modes(const CaseSpec& spec, const mesh::Mesh& mesh, const model::Constraints& c);
 
 /// Connected pieces (particles joined through triangles): piece[i] for each particle.
 std::vector<int> connected_pieces(const mesh::Mesh& mesh, int& n_pieces);
@@ -79,13 +68,8 @@ std::vector<double> build_load_vector(const CaseSpec& spec, const mesh::Mesh& me
 /// sample at its particle. The consistent nodal forces of an element are sum f N_i(x, y) over
 /// the samples; with N_i the P1 hat functions they are build_load_vector's (test). Tractions:
 /// `line_points` Gauss-Legendre points per edge; body forces: triangle_rule(triangle_degree).
-struct LoadSample {
-  int triangle = -1;
-  double x = 0.0, y = 0.0;   ///< [m]
-  double fx = 0.0, fy = 0.0; ///< [N]
-};
-std::vector<LoadSample> load_samples(const CaseSpec& spec, const mesh::Mesh& mesh, int line_points,
-                                     int triangle_degree);
+std::vector<model::LoadSample> load_samples(const CaseSpec& spec, const mesh::Mesh& mesh,
+                                            int line_points, int triangle_degree);
 
 /// Summary quantities of the scene, the same for both solvers: `spacing` (generated meshes) or
 /// `mean_edge_length` (a Gmsh mesh, which has no spacing), and `point_load_distance` (the
@@ -104,27 +88,5 @@ double estimated_particles(const mesh::Domain& domain, double spacing);
 double estimated_bytes(double n_particles);
 double memory_limit(const CaseSpec& spec);
 void check_memory(const CaseSpec& spec, double n_particles);
-
-/// docs/cases.md, "The apparent moduli": E2 = sigma_c / (|v_t| / H), nu2 = |(u_r - u_l) / W| / |v_t / H| with v_t the
-/// mean vertical displacement of the top particles, u_r and u_l the mean horizontal displacements
-/// of the right and left side particles, W and H the bounding box (the printed Eq. 34 drops W, H)
-/// and sigma_c the magnitude of the vertical traction on the top side. u: 2 per particle. Both
-/// solvers measure with this one function.
-struct ApparentModuli {
-  double e2 = 0.0, nu2 = 0.0;             ///< measured
-  double e2_exact = 0.0, nu2_exact = 0.0; ///< Eq. 17
-  double e2_error = 0.0, nu2_error = 0.0; ///< |sim - exact| / exact (homogeneous material)
-  /// Lower bound of e2 (Reuss, area-weighted compliance of the triangles' materials): exact
-  /// for one material, a bound with inclusions.
-  double e2_reuss = 0.0;
-  double inclusion_area_fraction = 0.0; ///< area of the inclusions' triangles / total
-};
-ApparentModuli apparent_moduli(const CaseSpec& spec, const mesh::Mesh& mesh,
-                               const std::vector<double>& u);
-/// The summary quantities of a measurement, the same for both solvers: E2, nu2, their exact
-/// values and errors (one material), or E2, nu2, the Reuss bound, E2 / bound and the inclusions'
-/// area fraction (with inclusions, where the one-material values mean nothing).
-std::vector<std::pair<std::string, double>> apparent_moduli_quantities(const CaseSpec& spec,
-                                                                       const ApparentModuli& a);
 
 } // namespace psm::cases

@@ -10,9 +10,9 @@
 
 namespace psm::cases {
 
-std::vector<LoadSample> load_samples(const CaseSpec& spec, const mesh::Mesh& m, int line_points,
+std::vector<model::LoadSample> load_samples(const CaseSpec& spec, const mesh::Mesh& m, int line_points,
                                      int triangle_degree) {
-  std::vector<LoadSample> out;
+  std::vector<model::LoadSample> out;
   const double t = spec.geometry.thickness;
   const norms::LineRule line = norms::gauss_legendre(line_points);
   const norms::TriangleRule area_rule = norms::triangle_rule(triangle_degree);
@@ -32,7 +32,7 @@ std::vector<LoadSample> load_samples(const CaseSpec& spec, const mesh::Mesh& m, 
         for (std::size_t q = 0; q < line.points.size(); ++q) {
           const double s = line.points[q], x = a.x + s * dx, y = a.y + s * dy;
           const double w = line.weights[q] * len * t;
-          LoadSample p{e.triangle, x, y, 0.0, 0.0};
+          model::LoadSample p{e.triangle, x, y, 0.0, 0.0};
           if (pressure) { // -p n, n = (dy, -dx) / L the outward normal of a -> b
             const double v = first(x, y);
             p.fx = -w * v * dy / len, p.fy = w * v * dx / len;

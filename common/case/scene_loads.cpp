@@ -185,9 +185,9 @@ probe_quantities(const CaseSpec& spec, const mesh::Mesh& m, const std::vector<do
         select_nodes(m, p.on, spec.file, "outputs.probes." + std::to_string(k));
     double sum = 0.0;
     for (int n : nodes) {
-      if (p.component == "ux")
+      if (p.component == Probe::Component::ux)
         sum += u[2 * n];
-      else if (p.component == "uy")
+      else if (p.component == Probe::Component::uy)
         sum += u[2 * n + 1];
       else {
         const double rx = m.points[n].x - p.center_x, ry = m.points[n].y - p.center_y;

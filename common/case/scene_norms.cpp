@@ -25,10 +25,10 @@ Eigen::Vector3d ExactField::stress(double x, double y) const {
   return {sxx_(x, y), syy_(x, y), sxy_(x, y)};
 }
 
-Eigen::Matrix3d elasticity_matrix(const Material& m) {
+Eigen::Matrix3d elasticity_matrix(const model::Material& m) {
   const double e = m.youngs_modulus, nu = m.poissons_ratio;
   Eigen::Matrix3d d = Eigen::Matrix3d::Zero();
-  if (m.plane_state == PlaneState::plane_stress) {
+  if (m.plane_state == model::PlaneState::plane_stress) {
     const double f = e / (1.0 - nu * nu);
     d << f, f * nu, 0.0, f * nu, f, 0.0, 0.0, 0.0, f * (1.0 - nu) / 2.0;
   } else {
@@ -41,7 +41,7 @@ Eigen::Matrix3d elasticity_matrix(const Material& m) {
 
 std::vector<Eigen::Matrix3d> region_elasticity(const CaseSpec& spec) {
   std::vector<Eigen::Matrix3d> d;
-  for (const Material& m : region_materials(spec))
+  for (const model::Material& m : region_materials(spec))
     d.push_back(elasticity_matrix(m));
   return d;
 }
@@ -138,7 +138,7 @@ void check_exact_solution(const CaseSpec& spec, const mesh::Mesh& mesh) {
                             fmt(sigma_max) + " Pa over a size of " + fmt(size) + " m)");
   }
   // The prescribed displacements are the exact solution's (symmetry conditions included).
-  const Constraints constraints = build_constraints(spec, mesh);
+  const model::Constraints constraints = build_constraints(spec, mesh);
   double u_max = 0.0;
   for (const mesh::Point& p : mesh.points)
     u_max = std::max({u_max, std::abs(ux(p.x, p.y)), std::abs(uy(p.x, p.y))});
@@ -172,8 +172,8 @@ norm_quantities(const CaseSpec& spec, const mesh::Mesh& mesh, const norms::Discr
   if (spec.exact.has_stress_point) {
     const norms::PointStress p = norms::point_stress(mesh, uh, region_d, exact, spec.exact.point_x,
                                                      spec.exact.point_y);
-    const std::string& name = spec.exact.stress_component;
-    const int c = name == "sxx" ? 0 : name == "syy" ? 1 : 2;
+    const std::string name(model::name_of(spec.exact.stress_component));
+    const int c = static_cast<int>(spec.exact.stress_component); // sxx, syy, sxy: 0, 1, 2
     if (p.exact[c] == 0.0)
       throw CaseError(spec.file, "exact.stress_component", name,
                       "is 0 at the particle nearest to exact.stress_point, " +

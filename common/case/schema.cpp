@@ -118,19 +118,16 @@ Key real_pair(std::string name, std::string help) {
 
 namespace {
 
-// The model features: one registry, the one place a feature's name is declared.
-const std::vector<std::string> feature_registry = {"elastic", "failure"};
-
 // The deal.II FEM reference's own settings (reference_fem/); the particle solver ignores them.
 Key build_fem() {
   const FemSettings f;
   const auto positive = above(0.0);
   return map_key(
       "fem", "the deal.II FEM reference (psm_fem); ignored by the particle solver",
-      {enum_key("failure_model", f.failure_model, {"auto", "none", "mohr-coulomb", "rankine"},
+      {enum_key("failure_model", f.failure_model,
                 "auto (none for model.features elastic, else mohr-coulomb) | none | mohr-coulomb "
                 "(with the tension cut-off sigma_t) | rankine (brittle, sequentially linear)"),
-       enum_key("linear_solver", f.linear_solver, {"auto", "direct", "cg-amg"},
+       enum_key("linear_solver", f.linear_solver,
                 "auto (direct for failure runs and up to direct_max_dofs) | direct (UMFPACK) | "
                 "cg-amg (CG + Trilinos ML AMG; symmetric tangents only)"),
        int_key("direct_max_dofs", f.direct_max_dofs,
@@ -169,7 +166,7 @@ Key build_fem() {
 Key build_root() {
   const Geometry g;
   const Particles p;
-  const Material m;
+  const model::Material m;
   const Model model;
   const Solver s;
   const ExplicitSettings& x = s.explicit_settings;
@@ -186,7 +183,7 @@ Key build_root() {
                int_key("seed", static_cast<long long>(p.seed),
                        "seed of the random distributions (same seed, same particles everywhere)",
                        at_least(0)),
-               enum_key("renumbering", p.renumbering, {"hilbert", "none"},
+               enum_key("renumbering", p.renumbering,
                         "particle order in memory: along a Hilbert curve, or as generated")});
 
   Key nu = real_key("poissons_ratio", m.poissons_ratio, "Poisson's ratio nu [-]");
@@ -197,13 +194,13 @@ Key build_root() {
        real_key("youngs_modulus", m.youngs_modulus, "Young's modulus E [Pa]", positive,
                 at_most(1e15)),
        nu,
-       enum_key("plane_state", to_string(m.plane_state), {"plane-strain", "plane-stress"},
+       enum_key("plane_state", m.plane_state,
                 "the 2D idealisation"),
        real_key("tensile_strength", m.tensile_strength, "sigma_t [Pa] (failure)", at_least(0)),
        real_key("cohesion", m.cohesion, "c [Pa] (failure)", at_least(0)),
        real_key("friction_angle", m.friction_angle,
                 "phi [degrees], static / internal friction (failure)", at_least(0), below(90)),
-       enum_key("flow_rule", m.flow_rule, {"associated", "non-associated"},
+       enum_key("flow_rule", m.flow_rule,
                 "FEM plasticity: dilation angle = friction angle, or dilation_angle"),
        real_key("dilation_angle", m.dilation_angle,
                 "[degrees], used with flow_rule: non-associated", at_least(0), below(90)),
@@ -250,14 +247,12 @@ Key build_root() {
       map_key("model", "the particle-spring model",
               {enum_key("calibration", model.calibration, {},
                         "how the nine springs of a triangle are calibrated", Names::calibrations),
-               enum_key("features", model.features, {},
+               enum_key("features", model.features,
                         "which physics: elastic | failure (springs break; freed particles are "
-                        "searched for contact)",
-                        Names::features),
-               enum_key("criterion", model.criterion, {"particle-stress", "conventional"},
+                        "searched for contact)"),
+               enum_key("criterion", model.criterion,
                         "failure: particle-stress (Eq. 28-32) | conventional (Eq. 18)"),
                enum_key("particle_stress", model.particle_stress,
-                        {"cst-average", "intact-average", "element", "eq28"},
                         "the stress the particle-stress criterion reads: cst-average (area-"
                         "weighted triangle stresses around each particle, exact for uniform "
                         "strain) | intact-average (the intact triangles only) | element (per "
@@ -287,7 +282,7 @@ Key build_root() {
                 "peak_force_raw and peak_force_window (one round trip) are always reported; "
                 "docs/failure.md",
                 at_least(0), at_most(100)),
-       enum_key("rate_control", l.rate_control, {"fixed", "servo"},
+       enum_key("rate_control", l.rate_control,
                 "particle-spring explicit: fixed (the prescribed velocities throughout) | servo "
                 "(the velocities scaled down while the unbalanced-force ratio is above "
                 "servo_tolerance, held from each break until it is below; docs/failure.md)"),
@@ -299,7 +294,7 @@ Key build_root() {
 
   Key explicit_settings = map_key(
       "explicit", "the explicit (dynamic relaxation) solver",
-      {enum_key("damping", x.damping, {"local", "viscous", "none"},
+      {enum_key("damping", x.damping,
                 "local (Cundall non-viscous) | viscous | none"),
        real_key("damping_coefficient", x.damping_coefficient,
                 "local: alpha; viscous: ratio of critical damping", at_least(0), below(1)),
@@ -334,7 +329,7 @@ Key build_root() {
   threads.range_note = ">= 0 (and fits an int)";
   Key solver =
       map_key("solver", "how the equilibrium is found",
-              {enum_key("method", s.method, {"auto", "static", "explicit", "event-driven"},
+              {enum_key("method", s.method,
                         "auto (static for an elastic scene, explicit with failure or "
                         "displacement control) | static | explicit | event-driven (failure "
                         "scenes under displacement control: the rate-free sequentially linear "
@@ -393,8 +388,6 @@ std::vector<std::string> valid_names(const Key& key, const Registries* registrie
     return registries ? registries->force_kernels : std::vector<std::string>{};
   case Names::distributions:
     return mesh::distribution_names();
-  case Names::features:
-    return feature_registry;
   }
   return {};
 }

@@ -2,6 +2,7 @@
 // Private to psm_case: the declaration of every case key (schema.cpp, in the style of deal.II's
 // ParameterHandler) and the generic walk that checks a YAML tree against it.
 #include "common/case/case_spec.h"
+#include "common/model/names.h"
 
 #include <optional>
 #include <string>
@@ -29,7 +30,7 @@ enum class Type {
 };
 
 /// Where an enumeration's valid names come from: the registry itself, never a copy.
-enum class Names { fixed, calibrations, force_kernels, distributions, features };
+enum class Names { fixed, calibrations, force_kernels, distributions };
 
 struct Bound {
   double value = 0.0;
@@ -79,6 +80,11 @@ Key bool_key(std::string name, bool def, std::string help);
 Key string_key(std::string name, std::string def, std::string help);
 Key enum_key(std::string name, std::string def, std::vector<std::string> names, std::string help,
              Names from = Names::fixed);
+/// An enumeration whose names are E's name table (common/model/names.h), default `def`.
+template <class E> Key enum_key(std::string name, E def, std::string help) {
+  return enum_key(std::move(name), std::string(model::name_of(def)), model::all_names<E>(),
+                  std::move(help));
+}
 Key map_key(std::string name, std::string help, std::vector<Key> children);
 Key required(Key k);
 /// Required when the sibling `sibling` has one of `values`; with only, also forbidden otherwise.

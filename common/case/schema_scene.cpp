@@ -12,11 +12,6 @@ constexpr double kMaxLength = 1e6;
 constexpr double kMinLength = 1e-6;
 constexpr double kMaxStress = 1e15;
 
-const std::vector<std::string> geometry_kinds = {"rectangle", "dogbone", "gmsh", "domain", "disc"};
-
-std::string kind_name(Geometry::Kind kind) {
-  return geometry_kinds[static_cast<int>(kind)];
-}
 
 Key allowed_when(Key k, std::string sibling, std::vector<std::string> values) {
   k = when(std::move(k), std::move(sibling), std::move(values), true);
@@ -76,7 +71,7 @@ Key point_key() {
 /// The keys of one curve of a loop.
 std::vector<Key> curve_keys() {
   const CurveSpec c;
-  Key type = required(enum_key("type", c.type, {"segment", "arc"},
+  Key type = required(enum_key("type", c.kind,
                                "segment (from, to) | arc (center, radius, angles)"));
   Key radius = radius_key("arc: radius [m]");
   return {type,
@@ -111,7 +106,7 @@ Key geometry_key() {
   points.children = {point_pair("point", "a corner [x, y] [m]")};
   const HoleSpec h;
   holes.children = {
-      required(enum_key("type", h.type, {"circle", "polygon", "curves"},
+      required(enum_key("type", h.kind,
                         "circle (center, radius) | polygon (points) | curves (a loop of curves)")),
       when(point_pair("center", "circle: centre [x, y] [m]"), "type", {"circle"}, true),
       when(radius_key("circle: radius [m]"), "type", {"circle"}, true),
@@ -122,7 +117,7 @@ Key geometry_key() {
                  "<name>-<i>")};
   return map_key(
       "geometry", "the domain",
-      {enum_key("type", kind_name(g.kind), geometry_kinds,
+      {enum_key("type", g.kind,
                 "rectangle (width x height) | dogbone (the dog-bone keys) | gmsh (mesh_file) | "
                 "domain (outer, holes) | disc (center, radius)"),
        when(length("width", g.width, "rectangle width [m]"), "type", {"rectangle"}),
@@ -203,7 +198,7 @@ Key probes_key() {
   probes.children = {
       name, required(selector_key("which particles (any selector, as in boundary_conditions)")),
       point_key(),
-      required(enum_key("component", p.component, {"ux", "uy", "radial"},
+      required(enum_key("component", p.component,
                         "ux | uy | radial (u . (x - center) / |x - center|)")),
       when(point_pair("center", "radial: the centre [x, y] [m]"), "component", {"radial"}, true)};
   return probes;
@@ -235,7 +230,7 @@ Key exact_key() {
        field("syy", "exact stress s_yy [Pa]"), field("sxy", "exact shear stress s_xy [Pa]"),
        point_pair("stress_point",
                   "[x, y] [m]: the point stress error at the particle nearest to it (optional)"),
-       enum_key("stress_component", x.stress_component, {"sxx", "syy", "sxy"},
+       enum_key("stress_component", x.stress_component,
                 "the component the point stress error measures")});
 }
 

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -70,6 +71,10 @@ MeshQuality quality(const Mesh& mesh);
 std::string to_string(const MeshQuality& q); ///< one line for logs and summaries
 
 enum class Renumbering { none, hilbert };
+/// The names of particles.renumbering (common/model/names.h reads the table).
+constexpr std::array<std::pair<Renumbering, std::string_view>, 2> names_of(Renumbering) {
+  return {{{Renumbering::hilbert, "hilbert"}, {Renumbering::none, "none"}}};
+}
 /// Reorders particles along a Hilbert curve and triangles by their centroid's Hilbert index,
 /// so that neighbours in space are neighbours in memory. Returns new_index[old_index] of points.
 std::vector<int> renumber(Mesh& mesh, Renumbering kind);

@@ -175,7 +175,7 @@ TEST(CaseExpressions, LoadSamplesGiveTheP1NodalForces) {
   const mesh::Mesh m = build_mesh(s);
   const std::vector<double> f = build_load_vector(s, m);
   std::vector<double> g(f.size(), 0.0);
-  for (const LoadSample& p : load_samples(s, m, 5, 6)) {
+  for (const model::LoadSample& p : load_samples(s, m, 5, 6)) {
     ASSERT_GE(p.triangle, 0);
     const std::array<int, 3>& n = m.triangles[p.triangle];
     const mesh::Point &a = m.points[n[0]], &b = m.points[n[1]], &c = m.points[n[2]];
@@ -198,7 +198,7 @@ TEST(CaseExpressions, LoadSamplesGiveTheP1NodalForces) {
 TEST(CaseExpressions, PrescribedDisplacementExpression) {
   const CaseSpec s = load("loads: []\n", {{"boundary_conditions.0.ux", "\"1e-3 * y\""}});
   const mesh::Mesh m = build_mesh(s);
-  const Constraints c = build_constraints(s, m);
+  const model::Constraints c = build_constraints(s, m);
   int n_left = 0;
   for (std::size_t k = 0; k < c.dofs.size(); ++k)
     if (c.dofs[k] % 2 == 0) {

@@ -486,7 +486,7 @@ TEST(CaseLoaderOverrides, CreateADeclaredAbsentKey) {
                                     {"outputs.cst_comparison", "true"},
                                     {"boundary_conditions.0.on", "point"},
                                     {"boundary_conditions.0.point", "[1, 2]"}});
-  EXPECT_EQ(s.solver.explicit_settings.damping, "none");
+  EXPECT_EQ(model::name_of(s.solver.explicit_settings.damping), "none");
   EXPECT_TRUE(s.outputs.cst_comparison);
   EXPECT_EQ(s.boundary_conditions[0].on.x, 1.0);
   EXPECT_EQ(s.boundary_conditions[0].on.y, 2.0);
@@ -542,7 +542,7 @@ TEST(CaseLoaderEffective, DefaultsAreFilled) {
   const CaseSpec s = load(
       "case: m\ngeometry: {width: 1, height: 2}\nboundary_conditions: [{on: bottom, uy: 0}]\n");
   EXPECT_EQ(s.particles, Particles{});
-  EXPECT_EQ(s.material, Material{});
+  EXPECT_EQ(s.material, model::Material{});
   EXPECT_EQ(s.model, Model{});
   EXPECT_EQ(s.solver, Solver{});
   EXPECT_EQ(s.outputs, Outputs{});
@@ -586,7 +586,7 @@ TEST(CaseFiles, FiveDistributions) {
   EXPECT_EQ(s.particles.distribution, "hex");
   EXPECT_EQ(s.particles.spacing, 0.005);
   EXPECT_EQ(s.particles.seed, 1u);
-  EXPECT_EQ(s.material, Material{}); // rock-38
+  EXPECT_EQ(s.material, model::Material{}); // rock-38
   ASSERT_EQ(s.boundary_conditions.size(), 2u);
   EXPECT_EQ(s.boundary_conditions[0].on.where, "bottom");
   EXPECT_TRUE(s.boundary_conditions[0].has_uy && !s.boundary_conditions[0].has_ux);
@@ -620,7 +620,7 @@ TEST(CaseFiles, ElasticBlock) {
   EXPECT_EQ(s.geometry.height, 0.17320508075688773);
   EXPECT_EQ(s.particles.distribution, "hex");
   EXPECT_EQ(s.particles.spacing, 0.02);
-  EXPECT_EQ(s.particles.renumbering, "hilbert");
+  EXPECT_EQ(model::name_of(s.particles.renumbering), "hilbert");
   ASSERT_EQ(s.boundary_conditions.size(), 1u);
   EXPECT_TRUE(s.boundary_conditions[0].has_ux && s.boundary_conditions[0].has_uy);
   EXPECT_EQ(s.boundary_conditions[0].ux, 0.0);
@@ -648,7 +648,7 @@ TEST(CaseFiles, EveryVariantLoadsWithItsOverrides) {
         } else if (o.key == "particles.spacing") {
           EXPECT_EQ(variant.particles.spacing, std::stod(o.value));
         } else if (o.key == "solver.method") {
-          EXPECT_EQ(variant.solver.method, o.value);
+          EXPECT_EQ(model::name_of(variant.solver.method), o.value);
         } else {
           ADD_FAILURE() << "unexpected sweep key " << o.key;
         }
@@ -674,7 +674,7 @@ TEST(CaseFiles, ReadmeWorkedExampleLoads) {
   const auto end = text.find("```", begin + 8);
   const CaseSpec s = load(text.substr(begin + 8, end - begin - 8));
   EXPECT_EQ(s.name, "plate-tension");
-  EXPECT_EQ(s.material.plane_state, PlaneState::plane_stress);
+  EXPECT_EQ(s.material.plane_state, model::PlaneState::plane_stress);
   const auto variants = expand_sweeps(s);
   ASSERT_EQ(variants.size(), 2u);
   EXPECT_EQ(variants[1].id, "spacing=0.0025");
@@ -741,16 +741,16 @@ TEST(CaseLoaderSchema, DescribeListsEveryKey) {
 }
 
 TEST(CaseLoaderSchema, ApparentModuli) {
-  Material m; // rock-38, plane strain
-  EXPECT_DOUBLE_EQ(apparent_youngs_modulus(m), 38e9 / (1 - 0.23 * 0.23));
-  EXPECT_NEAR(apparent_youngs_modulus(m), 40.1225e9, 1e5);
-  EXPECT_DOUBLE_EQ(apparent_poissons_ratio(m), 0.23 / 0.77);
-  EXPECT_NEAR(apparent_poissons_ratio(m), 0.29870, 1e-5);
-  m.plane_state = PlaneState::plane_stress;
-  EXPECT_EQ(apparent_youngs_modulus(m), 38e9);
-  EXPECT_EQ(apparent_poissons_ratio(m), 0.23);
-  EXPECT_EQ(to_string(PlaneState::plane_strain), "plane-strain");
-  EXPECT_EQ(to_string(PlaneState::plane_stress), "plane-stress");
+  model::Material m; // rock-38, plane strain
+  EXPECT_DOUBLE_EQ(model::apparent_youngs_modulus(m), 38e9 / (1 - 0.23 * 0.23));
+  EXPECT_NEAR(model::apparent_youngs_modulus(m), 40.1225e9, 1e5);
+  EXPECT_DOUBLE_EQ(model::apparent_poissons_ratio(m), 0.23 / 0.77);
+  EXPECT_NEAR(model::apparent_poissons_ratio(m), 0.29870, 1e-5);
+  m.plane_state = model::PlaneState::plane_stress;
+  EXPECT_EQ(model::apparent_youngs_modulus(m), 38e9);
+  EXPECT_EQ(model::apparent_poissons_ratio(m), 0.23);
+  EXPECT_EQ(model::to_string(model::PlaneState::plane_strain), "plane-strain");
+  EXPECT_EQ(model::to_string(model::PlaneState::plane_stress), "plane-stress");
 }
 
 TEST(CaseLoaderSchema, ErrorMessageFormat) {
@@ -814,7 +814,7 @@ TEST(CaseLoaderFem, DefaultsAndValues) {
   EXPECT_EQ(d.fem, FemSettings{}); // shall default every fem key
   const CaseSpec s = load(base + "fem:\n  failure_model: none\n  linear_solver: cg-amg\n"
                                  "  newton_tolerance: 1e-8\n  max_cutbacks: 3\n  sla_teeth: 4\n");
-  EXPECT_EQ(s.fem.linear_solver, "cg-amg");
+  EXPECT_EQ(model::name_of(s.fem.linear_solver), "cg-amg");
   EXPECT_EQ(s.fem.newton_tolerance, 1e-8);
   EXPECT_EQ(s.fem.max_cutbacks, 3);
   EXPECT_EQ(s.fem.sla_teeth, 4);
@@ -843,8 +843,8 @@ TEST(CaseLoaderFem, BadValuesNameTheKey) {
 
 TEST(CaseFiles, UcsCompressionAndTensionBar) {
   const CaseSpec u = load_real("ucs-compression");
-  EXPECT_EQ(u.model.features, "failure");
-  EXPECT_EQ(u.fem.failure_model, "mohr-coulomb");
+  EXPECT_EQ(model::name_of(u.model.features), "failure");
+  EXPECT_EQ(model::name_of(u.fem.failure_model), "mohr-coulomb");
   EXPECT_EQ(u.particles.distribution, "mesh");
   EXPECT_EQ(u.geometry.width, 0.05);
   EXPECT_EQ(u.material.cohesion, 3e6);
@@ -856,7 +856,7 @@ TEST(CaseFiles, UcsCompressionAndTensionBar) {
   EXPECT_EQ(load_real("ucs-compression", variants[4].overrides).material.sliding_friction_angle,
             30.0);
   const CaseSpec t = load_real("tension-bar");
-  EXPECT_EQ(t.fem.failure_model, "rankine");
+  EXPECT_EQ(model::name_of(t.fem.failure_model), "rankine");
   EXPECT_NE(t.expected.find("75 kN"), std::string::npos);
   for (const std::string name : {"ucs-compression", "tension-bar"}) {
     std::ifstream in(std::string(PSM_CASES_DIR) + "/" + name + ".yaml");
@@ -951,7 +951,7 @@ TEST(CaseLoaderInclusions, ReadWithDefaultsFromTheMatrix) {
   ASSERT_EQ(s.inclusions.size(), 1u);
   EXPECT_EQ(s.inclusions[0].center_x, 0.05);
   EXPECT_EQ(s.inclusions[0].radius, 0.02);
-  const Material m = material_of_region(s, 1);
+  const model::Material m = material_of_region(s, 1);
   EXPECT_EQ(m.youngs_modulus, 3.8e13);
   EXPECT_EQ(m.poissons_ratio, 0.23);
   EXPECT_EQ(m.density, 2500.0);

@@ -35,7 +35,7 @@ TEST(Results, OneTriangleUnderUniformStress) {
   const mesh::Mesh m = one_triangle();
 
   // Plane stress: eps = C sigma with C the plane-stress compliance (by hand).
-  spec.material.plane_state = PlaneState::plane_stress;
+  spec.material.plane_state = model::PlaneState::plane_stress;
   std::vector<StressState> s =
       cst_stresses(spec, m, uniform_strain(m, (sxx - nu * syy) / e, (syy - nu * sxx) / e,
                                            2 * (1 + nu) * sxy / e));
@@ -50,7 +50,7 @@ TEST(Results, OneTriangleUnderUniformStress) {
   EXPECT_NEAR(s[0].s2, 0.5e6 - r, 1e-12 * sxx);
 
   // Plane strain: eps_zz = 0, szz = nu (sxx + syy); in-plane strains of the 3-D compliance.
-  spec.material.plane_state = PlaneState::plane_strain;
+  spec.material.plane_state = model::PlaneState::plane_strain;
   const double szz = nu * (sxx + syy);
   s = cst_stresses(spec, m,
                    uniform_strain(m, (sxx - nu * (syy + szz)) / e, (syy - nu * (sxx + szz)) / e,

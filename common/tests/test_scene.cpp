@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "common/case/scene.h"
+#include "common/measure/apparent_moduli.h"
 
 namespace psm::cases {
 namespace {
@@ -70,7 +71,7 @@ TEST(Scene, SelectorsPickSidesAndCorners) {
   } catch (const CaseError& e) {
     EXPECT_EQ(e.key(), "loads.0.on");
   }
-  const Constraints c = build_constraints(spec, m);
+  const model::Constraints c = build_constraints(spec, m);
   EXPECT_TRUE(std::is_sorted(c.dofs.begin(), c.dofs.end()));
   EXPECT_EQ(c.dofs.size(), select_nodes(m, {"bottom"}, spec.file, "x").size() + 1);
 }
@@ -106,7 +107,7 @@ TEST(Scene, InclusionRegionsByCentroid) {
   // The Reuss bound of the measurement uses the same area fraction.
   std::vector<double> u(2 * m.n_points(), 0.0);
   for (int i = 0; i < m.n_points(); ++i) u[2 * i + 1] = -1e-6 * m.points[i].y / 0.2;
-  const ApparentModuli a = apparent_moduli(spec, m, u);
+  const measure::ApparentModuli a = measure::apparent_moduli(spec, m, u);
   EXPECT_NEAR(a.inclusion_area_fraction, inside / area, 1e-12);
   const double e2m = 38e9 / (1 - 0.23 * 0.23), e2i = 1000 * e2m;
   EXPECT_NEAR(a.e2_reuss, 1.0 / ((1 - a.inclusion_area_fraction) / e2m + a.inclusion_area_fraction / e2i),

@@ -143,7 +143,7 @@ TEST(SceneGmsh, SurfaceGroupsAreRegions) {
   const CaseSpec spec =
       load(dir, case_text("grid.msh") + "regions:\n  - {group: hard, youngs_modulus: 1.0e11}\n");
   const mesh::Mesh m = build_mesh(spec);
-  const std::vector<Material> mat = region_materials(spec);
+  const std::vector<model::Material> mat = region_materials(spec);
   ASSERT_EQ(mat.size(), 2u);
   EXPECT_EQ(mat[1].youngs_modulus, 1e11);
   for (int t = 0; t < m.n_triangles(); ++t) {

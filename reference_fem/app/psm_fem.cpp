@@ -5,7 +5,7 @@
 // Exit status (as psm): 0 success, 1 a run failed (Newton after all cutbacks, solver), 2 bad
 // input or usage; under mpirun every rank exits with the same status and only rank 0 prints.
 #include "common/case/case_spec.h"
-#include "common/case/cli.h"
+#include "common/cli/cli.h"
 #include "common/case/sweep.h"
 #include "common/mesh/mesh.h"
 #include "reference_fem/src/fem_mpi.h"
@@ -30,10 +30,10 @@ constexpr const char* kUsage =
     "  mpirun -np N psm_fem run CASE.yaml ...\n"
     "      the same on N MPI ranks (elasticity; a failure model runs on one rank only)\n";
 
-using Args = cases::CommandLine;
+using Args = cli::CommandLine;
 
 Args parse(int argc, char** argv) {
-  Args a = cases::parse_command_line(argc, argv, false, true);
+  Args a = cli::parse_command_line(argc, argv, false, true);
   if (a.command != "run" && a.command != "sweep")
     throw std::invalid_argument("unknown command '" + a.command + "'");
   if (a.command == "sweep" && fem::mpi::launched())
@@ -50,7 +50,7 @@ int sweep(const Args& a) {
     const cases::CaseSpec spec = cases::load_case(a.case_file, all, none);
     std::optional<fem::FemProblem> problem;
     try {
-      cases::run_into_folder(
+      cli::run_into_folder(
           dir, spec.name,
           [&](const std::string& d) {
             problem.emplace(spec, d, variant_id);
@@ -85,7 +85,7 @@ int run(const Args& a) {
   if (fem::mpi::launched())
     fem::mpi::run_into_folder(a.out, spec.name, one_run, summary);
   else
-    cases::run_into_folder(a.out, spec.name, one_run, summary);
+    cli::run_into_folder(a.out, spec.name, one_run, summary);
   if (fem::mpi::rank() != 0) return 0;
   std::cout << spec.name << (a.out.empty() ? "" : " -> " + a.out) << "\n";
   for (const auto& [k, v] : problem->summary().entries())
@@ -101,7 +101,7 @@ int main(int argc, char** argv) {
   std::streambuf* const cerr = std::cerr.rdbuf();
   if (fem::mpi::rank() != 0) std::cerr.rdbuf(silent.rdbuf()); // rank 0 reports for all
   const int status =
-      cases::run_command_line("psm_fem", kUsage, [&] { return run(parse(argc, argv)); });
+      cli::run_command_line("psm_fem", kUsage, [&] { return run(parse(argc, argv)); });
   std::cerr.rdbuf(cerr);
   return status;
 }

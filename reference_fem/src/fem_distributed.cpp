@@ -182,7 +182,7 @@ void FemProblem::Impl::run_elastic_distributed() {
   mpi::collectively([&] { // solve
     const auto t0 = std::chrono::steady_clock::now();
     d.solution.reinit(d.owned, d.comm);
-    if (linear_solver == "direct") { // the matrix gathered to one rank: for checks, not for size
+    if (linear_solver == model::LinearSolver::direct) { // the matrix gathered to one rank: for checks, not for size
       dealii::SolverControl control(1, 0.0);
       dealii::TrilinosWrappers::SolverDirect direct(
           control, dealii::TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Klu"));

@@ -1,5 +1,6 @@
 // The elastic run: one linear solve, and the apparent moduli of five-distributions.
 #include "reference_fem/src/fem_problem_impl.h"
+#include "common/measure/apparent_moduli.h"
 
 #include <algorithm>
 #include <cmath>
@@ -42,8 +43,8 @@ void FemProblem::Impl::finish_elastic(const std::vector<double>& f_int) {
     curve = {curve_point_nodal(1, spec.loading.duration, u_node, f_int_node)};
   record_peak();
   if (spec.outputs.apparent_moduli) {
-    const cases::ApparentModuli a = cases::apparent_moduli(spec, mesh, u_node);  // Eq. 34 (docs/cases.md)
-    for (const auto& [key, value] : cases::apparent_moduli_quantities(spec, a))
+    const measure::ApparentModuli a = measure::apparent_moduli(spec, mesh, u_node);  // Eq. 34 (docs/cases.md)
+    for (const auto& [key, value] : measure::apparent_moduli_quantities(spec, a))
       summary.set(key, value);
   }
   for (const auto& [key, value] : cases::probe_quantities(spec, mesh, u_node)) summary.set(key, value);

@@ -8,6 +8,7 @@
 // from the solve to the reactions, is finish_high_order.
 #include "common/case/case_expressions.h"
 #include "common/case/exact.h"
+#include "common/measure/apparent_moduli.h"
 #include "reference_fem/src/fem_problem_impl.h"
 
 #include <algorithm>
@@ -127,7 +128,7 @@ void FemProblem::Impl::setup_high_order() {
   // rule of degree 2 k + 4.
   f_ext = 0.0;
   const int k = static_cast<int>(spec.fem.degree);
-  for (const cases::LoadSample& s : cases::load_samples(spec, mesh, 6, 2 * k + 4)) {
+  for (const model::LoadSample& s : cases::load_samples(spec, mesh, 6, 2 * k + 4)) {
     const dealii::Point<2> xi = maps[s.triangle].reference(s.x, s.y);
     const std::vector<global_dof_index>& local = cell_dofs[s.triangle];
     for (unsigned int i = 0; i < n; ++i) {
@@ -291,8 +292,8 @@ void FemProblem::Impl::finish_high_order(const dealii::SparseMatrix<double>& sti
   cell_state.assign(cell_stress.size(), 0.0);
   nodal_from(solution);
   if (spec.outputs.apparent_moduli) {
-    const cases::ApparentModuli a = cases::apparent_moduli(spec, mesh, u_node); // cases.md §2
-    for (const auto& [key, value] : cases::apparent_moduli_quantities(spec, a))
+    const measure::ApparentModuli a = measure::apparent_moduli(spec, mesh, u_node); // cases.md §2
+    for (const auto& [key, value] : measure::apparent_moduli_quantities(spec, a))
       summary.set(key, value);
   }
   for (const auto& [key, value] : cases::probe_quantities(spec, mesh, u_node)) summary.set(key, value);

@@ -87,7 +87,7 @@ void FemProblem::Impl::setup_lagrange() {
 
   // f_i = sum over the load samples of f . phi_i(x), the same samples as fem_elastic_high.cpp.
   const int k = e.degree();
-  for (const cases::LoadSample& s : cases::load_samples(spec, mesh, 6, 2 * k + 4)) {
+  for (const model::LoadSample& s : cases::load_samples(spec, mesh, 6, 2 * k + 4)) {
     const std::vector<double> v =
         e.values(map_of(mesh, static_cast<std::size_t>(s.triangle)).barycentric(s.x, s.y));
     const std::vector<long>& cell = own_nodes.cell_nodes[s.triangle];

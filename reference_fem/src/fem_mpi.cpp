@@ -1,7 +1,7 @@
 #include "reference_fem/src/fem_mpi.h"
 
 #include "common/case/case_spec.h"
-#include "common/case/cli.h"
+#include "common/cli/cli.h"
 #include "common/io/run_folder.h"
 #include "common/mesh/mesh.h"
 
@@ -132,7 +132,7 @@ void run_into_folder(const std::string& out, const std::string& case_name,
                      const std::function<void(const std::string& dir)>& run,
                      const std::function<io::Summary()>& summary) {
   if (n_ranks() == 1 || out.empty()) {
-    cases::run_into_folder(out, case_name, run, summary);
+    cli::run_into_folder(out, case_name, run, summary);
     return;
   }
   std::optional<io::RunFolder> folder; // rank 0 only

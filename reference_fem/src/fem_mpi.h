@@ -42,12 +42,12 @@ void collectively(const std::function<void()>& stage);
 /// `text` of rank `root` on every rank (MPI_Bcast; `text` itself where MPI is not initialised).
 std::string broadcast(const std::string& text, int root = 0);
 
-/// cases::run_into_folder (common/case/cli.h) for the ranks of one run: rank 0 checks and locks
+/// cli::run_into_folder (common/cli/cli.h) for the ranks of one run: rank 0 checks and locks
 /// `out` and makes its temporary folder (an io::OutputError there is every rank's), every rank
 /// runs `run` with that folder (each writes its part: rank 0 the result files, all of them
 /// mesh.vtu through MPI I/O), and rank 0 puts it in place, or writes the failed summary when
 /// `run` threw (on every rank: its stages are collective), the exception going on. On one rank
-/// and without MPI, cases::run_into_folder itself.
+/// and without MPI, cli::run_into_folder itself.
 void run_into_folder(const std::string& out, const std::string& case_name,
                      const std::function<void(const std::string& dir)>& run,
                      const std::function<io::Summary()>& summary);

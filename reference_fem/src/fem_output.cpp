@@ -23,7 +23,7 @@ std::map<global_dof_index, double> FemProblem::Impl::prescribed_at(double t) con
 }
 
 std::vector<int> FemProblem::Impl::curve_nodes() const {
-  const cases::CurveSide side = cases::curve_side(spec, mesh);
+  const model::CurveSide side = cases::curve_side(spec, mesh);
   std::vector<int> at;
   for (int n : side.nodes) at.push_back(2 * n + side.component);
   return at;

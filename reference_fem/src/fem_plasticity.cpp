@@ -17,9 +17,9 @@ using dealii::types::global_dof_index;
 namespace {
 
 MohrCoulombParameters parameters_of(const cases::CaseSpec& spec) {
-  const cases::Material& m = spec.material;
-  if (m.plane_state != cases::PlaneState::plane_strain)
-    throw cases::CaseError(spec.file, "material.plane_state", cases::to_string(m.plane_state),
+  const model::Material& m = spec.material;
+  if (m.plane_state != model::PlaneState::plane_strain)
+    throw cases::CaseError(spec.file, "material.plane_state", model::to_string(m.plane_state),
                            "the FEM Mohr-Coulomb model is plane strain only (valid: plane-strain)");
   if (!(m.cohesion > 0.0))
     throw cases::CaseError(spec.file, "material.cohesion", std::to_string(m.cohesion),
@@ -29,7 +29,8 @@ MohrCoulombParameters parameters_of(const cases::CaseSpec& spec) {
   p.poissons_ratio = m.poissons_ratio;
   p.cohesion = m.cohesion;
   p.friction_angle = m.friction_angle;
-  p.dilation_angle = m.flow_rule == "associated" ? m.friction_angle : m.dilation_angle;
+  p.dilation_angle =
+      m.flow_rule == model::FlowRule::associated ? m.friction_angle : m.dilation_angle;
   if (p.dilation_angle > p.friction_angle)
     throw cases::CaseError(spec.file, "material.dilation_angle", std::to_string(m.dilation_angle),
                            "must be <= material.friction_angle = " +

@@ -32,12 +32,10 @@ Vec4 stress_of(const Mat4& d, const Vec4& e) {
   return s;
 }
 
-FailureModel failure_model_of(const cases::CaseSpec& spec) {
-  const std::string& f = spec.fem.failure_model;
-  if (f == "mohr-coulomb") return FailureModel::mohr_coulomb;
-  if (f == "rankine") return FailureModel::rankine;
-  if (f == "none") return FailureModel::none;
-  return spec.model.features == "failure" ? FailureModel::mohr_coulomb : FailureModel::none;
+model::FailureLaw failure_law_of(const cases::CaseSpec& spec) {
+  if (spec.fem.failure_model != model::FailureLaw::automatic) return spec.fem.failure_model;
+  return spec.model.features == model::Features::failure ? model::FailureLaw::mohr_coulomb
+                                                         : model::FailureLaw::none;
 }
 
 FemProblem::FemProblem(cases::CaseSpec spec, std::string out_dir, std::string variant_id,
@@ -78,14 +76,15 @@ void FemProblem::set_verbose(bool on) {
 
 void FemProblem::run() {
   Impl& p = *impl_;
-  const FailureModel model = failure_model_of(p.spec);
-  if (p.distributed && model != FailureModel::none) {
+  const model::FailureLaw law = failure_law_of(p.spec);
+  if (p.distributed && law != model::FailureLaw::none) {
     const int n = mpi::n_ranks();
     if (n > 1)
       throw cases::CaseError(
           p.spec.file, "fem.failure_model",
-          p.spec.fem.failure_model == "auto" ? "auto (mohr-coulomb: model.features is failure)"
-                                             : p.spec.fem.failure_model,
+          p.spec.fem.failure_model == model::FailureLaw::automatic
+              ? "auto (mohr-coulomb: model.features is failure)"
+              : std::string(model::name_of(p.spec.fem.failure_model)),
           "runs on one MPI rank only (the Newton iterations of Mohr-Coulomb and the sequentially "
           "linear analysis of Rankine are serial), and this run has " +
               std::to_string(n) +
@@ -108,17 +107,19 @@ void FemProblem::run() {
   p.setup_system();
   p.summary.set("setup_seconds", seconds_since(t0));
   const auto t1 = std::chrono::steady_clock::now();
-  switch (model) {
-  case FailureModel::none:
+  switch (law) {
+  case model::FailureLaw::automatic: // failure_law_of resolves it
+    throw std::logic_error("fem.failure_model auto was not resolved");
+  case model::FailureLaw::none:
     if (p.fe_high) p.run_elastic_high_order();
     else if (p.own) p.run_elastic_lagrange();
     else if (p.distributed) p.run_elastic_distributed();
     else p.run_elastic();
     break;
-  case FailureModel::mohr_coulomb:
+  case model::FailureLaw::mohr_coulomb:
     p.run_mohr_coulomb();
     break;
-  case FailureModel::rankine:
+  case model::FailureLaw::rankine:
     p.run_rankine_sla();
     break;
   }
@@ -127,7 +128,7 @@ void FemProblem::run() {
   p.summary.set("static_solve_seconds", p.timings.solve);
   p.summary.set("linear_solves", p.timings.solves);
   p.summary.set("solve_seconds", seconds_since(t1));
-  if (p.spec.exact.given() && model == FailureModel::none) {
+  if (p.spec.exact.given() && law == model::FailureLaw::none) {
     // The error norms against the closed form, the particle solver's function (common/norms);
     // a distributed run has the field (u_node) on rank 0 only.
     const auto t2 = std::chrono::steady_clock::now();
@@ -215,7 +216,7 @@ void FemProblem::Impl::solve(const std::map<global_dof_index, double>& values,
   const auto t0 = std::chrono::steady_clock::now();
   x.reinit(system_rhs.size());
   dealii::MatrixTools::apply_boundary_values(values, system_matrix, x, system_rhs, true);
-  if (linear_solver == "direct") {
+  if (linear_solver == model::LinearSolver::direct) {
     // UMFPACK "solves" a numerically singular matrix too: its failure (a message of 30 lines)
     // and a solution that does not satisfy K x = b are both reported as a singular stiffness.
     const std::string singular =

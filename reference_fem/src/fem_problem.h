@@ -20,7 +20,7 @@ namespace psm::fem {
 /// solutions); without it the scene is built from the case.
 struct Scene {
   mesh::Mesh mesh;
-  cases::Constraints constraints;
+  model::Constraints constraints;
   std::vector<double> f_ext; ///< 2 per node, interleaved x, y [N]
 };
 
@@ -30,10 +30,9 @@ struct Scene {
 /// triangles.
 using CurvePoint = io::CurvePoint;
 
-/// Which solution the run uses: elastic (one linear solve), Mohr-Coulomb (incremental Newton),
-/// Rankine (sequentially linear analysis).
-enum class FailureModel { none, mohr_coulomb, rankine };
-FailureModel failure_model_of(const cases::CaseSpec& spec); ///< resolves fem.failure_model auto
+/// Which solution the run uses (fem.failure_model with auto resolved): none (elastic, one linear
+/// solve), mohr_coulomb (incremental Newton) or rankine (sequentially linear analysis).
+model::FailureLaw failure_law_of(const cases::CaseSpec& spec);
 
 class FemProblem {
 public:

@@ -76,7 +76,7 @@ struct FemProblem::Impl {
 
   // setup_system
   mesh::Mesh mesh;
-  cases::Constraints constraints;
+  model::Constraints constraints;
   std::vector<double> f_node; ///< nodal loads [N], node order
   /// The constrained selectors' node-order dofs: the curve's reactions (empty: a given scene).
   std::vector<cases::ReactionGroup> reaction_groups;
@@ -109,7 +109,7 @@ struct FemProblem::Impl {
   Mat4 elastic_d{};           ///< plane strain or plane stress; row zz gives sigma_zz (matrix)
   std::vector<Mat4> region_d; ///< D of each region (0: the matrix, k + 1: inclusion k)
   std::vector<Mat4> cell_d;   ///< serial: D of each cell's material (inclusions: elastic only)
-  std::string linear_solver;  ///< direct | cg-amg, resolved
+  model::LinearSolver linear_solver = model::LinearSolver::direct; ///< resolved: direct | cg_amg
   Timings timings;
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now(); ///< run()
 

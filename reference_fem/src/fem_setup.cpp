@@ -23,10 +23,10 @@ using dealii::types::global_dof_index;
 namespace {
 
 // D (4x4 with the zz row: plane strain carries sigma_zz) of an isotropic material.
-Mat4 elasticity_of(const cases::Material& m) {
+Mat4 elasticity_of(const model::Material& m) {
   const double e = m.youngs_modulus, nu = m.poissons_ratio;
   Mat4 d{};
-  if (m.plane_state == cases::PlaneState::plane_strain) {
+  if (m.plane_state == model::PlaneState::plane_strain) {
     const double lambda = e * nu / ((1 + nu) * (1 - 2 * nu)), mu = e / (2 * (1 + nu));
     for (int i = 0; i < 3; ++i) {
       for (int j = 0; j < 3; ++j)
@@ -58,7 +58,7 @@ void FemProblem::Impl::setup_scene() {
     reaction_groups = cases::reaction_groups(spec, mesh);
   }
   region_d.clear();
-  for (const cases::Material& m : cases::region_materials(spec))
+  for (const model::Material& m : cases::region_materials(spec))
     region_d.push_back(elasticity_of(m));
   elastic_d = region_d[0];
 }
@@ -166,17 +166,19 @@ void FemProblem::Impl::describe_setup(long n_dofs) {
   // auto: UMFPACK for failure runs (the tangent may be unsymmetric or nearly singular) and for
   // small elastic ones; CG + AMG for large elastic ones (measured: faster from ~1e4 dofs, and
   // 2.6x at 5e5 dofs, with a third of the memory).
-  const std::string& ls = spec.fem.linear_solver;
-  const bool failure = failure_model_of(spec) != FailureModel::none;
-  linear_solver = ls != "auto"                                    ? ls
-                  : failure || n_dofs <= spec.fem.direct_max_dofs ? "direct"
-                                                                  : "cg-amg";
-  if (linear_solver == "cg-amg" && failure_model_of(spec) == FailureModel::mohr_coulomb &&
-      spec.material.flow_rule != "associated")
+  using model::LinearSolver;
+  const LinearSolver ls = spec.fem.linear_solver;
+  const bool failure = failure_law_of(spec) != model::FailureLaw::none;
+  linear_solver = ls != LinearSolver::automatic                    ? ls
+                  : failure || n_dofs <= spec.fem.direct_max_dofs ? LinearSolver::direct
+                                                                  : LinearSolver::cg_amg;
+  if (linear_solver == LinearSolver::cg_amg &&
+      failure_law_of(spec) == model::FailureLaw::mohr_coulomb &&
+      spec.material.flow_rule != model::FlowRule::associated)
     throw cases::CaseError(spec.file, "fem.linear_solver", "cg-amg",
                            "non-associated flow gives an unsymmetric tangent, which CG cannot "
                            "solve (valid here: auto, direct)");
-  if (linear_solver == "cg-amg" && !distributed) { // MPI for Trilinos, timed apart from solves
+  if (linear_solver == LinearSolver::cg_amg && !distributed) { // MPI for Trilinos, timed apart from solves
     const auto t0 = std::chrono::steady_clock::now();
     mpi::ensure_initialized();
     summary.set("mpi_init_seconds", seconds_since(t0));
@@ -193,7 +195,7 @@ void FemProblem::Impl::describe_setup(long n_dofs) {
   summary.set("element", own       ? "Lagrange P" + k + "^2 (lagrange_triangle.h), Dunavant degree 6"
                         : fe_high ? "FE_SimplexP<2>(" + k + ")^2, QGaussSimplex<2>(" + nq + ")"
                                   : std::string("FE_SimplexP<2>(1)^2, QGaussSimplex<2>(1)"));
-  summary.set("linear_solver", linear_solver);
+  summary.set("linear_solver", std::string(model::name_of(linear_solver)));
   // Under mpirun only: the serial runs' baselines have no such quantity (absent means 1).
   if (distributed || mpi::launched()) summary.set("n_ranks", static_cast<long>(mpi::n_ranks()));
   summary.set("triangulation",

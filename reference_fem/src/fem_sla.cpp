@@ -49,13 +49,13 @@ struct Crack {
 } // namespace
 
 void FemProblem::Impl::run_rankine_sla() {
-  const cases::Material& m = spec.material;
+  const model::Material& m = spec.material;
   const double sigma_t = m.tensile_strength;
   if (!(sigma_t > 0.0))
     throw cases::CaseError(spec.file, "material.tensile_strength", std::to_string(sigma_t),
                            "must be > 0 for the Rankine model");
   const long n_teeth = spec.fem.sla_teeth;
-  const double e_n = m.plane_state == cases::PlaneState::plane_strain
+  const double e_n = m.plane_state == model::PlaneState::plane_strain
                          ? m.youngs_modulus / (1 - m.poissons_ratio * m.poissons_ratio)
                          : m.youngs_modulus; // crack-normal modulus (uniaxial strain in z)
   constexpr double kResidual = 1e-6;         // stiffness left in an open crack: keeps K regular

@@ -28,13 +28,13 @@ double max_abs(const std::vector<double>& v) {
 }
 
 /// Every boundary node constrained to u(x) in both directions.
-cases::Constraints
+model::Constraints
 boundary_constraints(const mesh::Mesh& m,
                      const std::function<std::array<double, 2>(double, double)>& u) {
   std::vector<bool> on(m.points.size(), false);
   for (const mesh::BoundaryEdge& e : mesh::boundary_edges(m))
     on[e.a] = on[e.b] = true;
-  cases::Constraints c;
+  model::Constraints c;
   for (std::size_t i = 0; i < m.points.size(); ++i)
     if (on[i]) {
       const auto v = u(m.points[i].x, m.points[i].y);

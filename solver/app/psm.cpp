@@ -12,7 +12,7 @@
 
 #include <omp.h>
 
-#include "common/case/cli.h"
+#include "common/cli/cli.h"
 #include "common/case/scene.h"
 #include "common/case/sweep.h"
 #include "common/mesh/distributions.h"
@@ -35,10 +35,10 @@ constexpr const char* kUsage =
     "  psm describe\n"
     "      every case-file key with its type, default, range and help\n";
 
-using Args = cases::CommandLine;
+using Args = cli::CommandLine;
 
 Args parse(int argc, char** argv) {
-  Args a = cases::parse_command_line(argc, argv, true);
+  Args a = cli::parse_command_line(argc, argv, true);
   if (a.command != "describe" && a.case_file.empty())
     throw std::invalid_argument("missing CASE.yaml");
   return a;
@@ -63,7 +63,7 @@ int run(const Args& a) {
   if (a.command == "run") {
     const cases::CaseSpec spec = cases::load_case(a.case_file, a.overrides, spring::solver_registries());
     std::optional<spring::CaseRun> r;
-    cases::run_into_folder(
+    cli::run_into_folder(
         a.out, spec.name, [&](const std::string& dir) { r.emplace(spec, dir), r->run(); },
         [&] { return r ? r->summary() : spring::Summary(); });
     std::cout << spec.name << (a.out.empty() ? "" : " -> " + a.out) << "\n";
@@ -86,5 +86,5 @@ int run(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  return psm::cases::run_command_line("psm", kUsage, [&] { return run(parse(argc, argv)); });
+  return psm::cli::run_command_line("psm", kUsage, [&] { return run(parse(argc, argv)); });
 }

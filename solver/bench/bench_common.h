@@ -28,8 +28,8 @@ inline const mesh::Mesh& lattice(long n_triangles, mesh::Renumbering renumbering
   return *m;
 }
 
-inline cases::Constraints bottom_fixed(const mesh::Mesh& m) {
-  cases::Constraints c;
+inline model::Constraints bottom_fixed(const mesh::Mesh& m) {
+  model::Constraints c;
   for (int n = 0; n < m.n_points(); ++n)
     if (m.points[n].y < 1e-12) c.dofs.push_back(2 * n), c.dofs.push_back(2 * n + 1);
   c.values.assign(c.dofs.size(), 0.0);

@@ -26,7 +26,7 @@ using namespace psm;
 void BM_FailureStep(benchmark::State& state) {
   const mesh::Mesh& m = bench::lattice(state.range(0), mesh::Renumbering::hilbert);
   omp_set_num_threads(static_cast<int>(state.range(1)));
-  cases::Material material;
+  model::Material material;
   const bool near = state.range(3) != 0;
   material.tensile_strength = material.cohesion = near ? 1.0 : 1e15;
   if (near) material.tensile_fracture_energy = material.shear_fracture_energy = 1e30;

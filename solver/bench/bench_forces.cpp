@@ -55,11 +55,11 @@ const mesh::Mesh& shuffled_lattice(long n_triangles) {
 void run_steps_on(benchmark::State& state, spring::ForceKernel kernel, const mesh::Mesh& m,
                   spring::ForceSchedule schedule = spring::ForceSchedule::automatic) {
   omp_set_num_threads(static_cast<int>(state.range(1)));
-  const spring::SpringModel model(m, cases::Material{}, 1.0,
+  const spring::SpringModel model(m, model::Material{}, 1.0,
                                   spring::StiffnessSource{false, spring::Calibration::exact},
                                   kernel, schedule);
   const std::vector<double> f_ext(model.n_dofs(), 1.0);
-  const cases::Constraints c = bottom_fixed(m);
+  const model::Constraints c = bottom_fixed(m);
   spring::CentralDifference cd(model, c, f_ext, spring::Damping::local, 0.7, 1e-9, {}, {});
   const auto t0 = std::chrono::steady_clock::now();
   for (auto _ : state) {
@@ -86,7 +86,7 @@ void run_steps_on(benchmark::State& state, spring::ForceKernel kernel, const mes
 // The exact calibration with the cst kernel, to run on state.range(1) threads.
 spring::SpringModel cst_model_on_threads(const mesh::Mesh& m, const benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(1)));
-  return spring::SpringModel(m, cases::Material{}, 1.0,
+  return spring::SpringModel(m, model::Material{}, 1.0,
                              spring::StiffnessSource{false, spring::Calibration::exact},
                              spring::ForceKernel::cst);
 }
@@ -170,7 +170,7 @@ private:
 void BM_UpdateOnly(benchmark::State& state) {
   const mesh::Mesh& m = lattice(state.range(0), mesh::Renumbering::hilbert);
   omp_set_num_threads(static_cast<int>(state.range(1)));
-  const spring::SpringModel model(m, cases::Material{}, 1.0,
+  const spring::SpringModel model(m, model::Material{}, 1.0,
                                   spring::StiffnessSource{false, spring::Calibration::exact});
   const NoForces op(model);
   const std::vector<double> f_ext(model.n_dofs(), 1.0);
@@ -188,12 +188,12 @@ BENCHMARK(BM_UpdateOnly)->Apply(thread_args)->Unit(benchmark::kMicrosecond)->Use
 void BM_Static(benchmark::State& state) {
   const long n_dofs = state.range(0);
   const mesh::Mesh& m = lattice(n_dofs, mesh::Renumbering::hilbert);  // ~n_dofs triangles ~ n_dofs dofs
-  const spring::SpringModel model(m, cases::Material{}, 1.0,
+  const spring::SpringModel model(m, model::Material{}, 1.0,
                                   spring::StiffnessSource{false, spring::Calibration::exact});
   std::vector<double> f(model.n_dofs(), 0.0);
   for (int n = 0; n < m.n_points(); ++n)
     if (m.points[n].y > 0.2 - 1e-12) f[2 * n + 1] = -1.0;
-  const cases::Constraints c = bottom_fixed(m);
+  const model::Constraints c = bottom_fixed(m);
   for (auto _ : state) {
     const spring::StaticResult r = spring::solve_static(model, c, f);
     benchmark::DoNotOptimize(r.u.data());

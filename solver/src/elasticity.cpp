@@ -2,8 +2,8 @@
 
 namespace psm::spring {
 
-Elasticity make_elasticity(double e, double nu, cases::PlaneState state) {
-  if (state == cases::PlaneState::plane_strain) {
+Elasticity make_elasticity(double e, double nu, model::PlaneState state) {
+  if (state == model::PlaneState::plane_strain) {
     const double e2 = e / (1.0 - nu * nu);  // Eq. 17
     const double nu2 = nu / (1.0 - nu);     // Eq. 17
     e = e2;
@@ -16,7 +16,7 @@ Elasticity make_elasticity(double e, double nu, cases::PlaneState state) {
   return d;
 }
 
-Elasticity make_elasticity(const cases::Material& m) {
+Elasticity make_elasticity(const model::Material& m) {
   return make_elasticity(m.youngs_modulus, m.poissons_ratio, m.plane_state);
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // Isotropic linear elasticity in the plane: the 3x3 matrix D (Voigt, engineering shear).
-#include "common/case/case_spec.h"
+#include "common/model/material.h"
 
 namespace psm::spring {
 
@@ -14,7 +14,7 @@ struct Elasticity {
 /// Plane stress: D11 = E/(1-nu^2), D12 = nu E/(1-nu^2), D33 = E/(2(1+nu)).
 /// Plane strain through Eq. 17 (E2 = E/(1-nu^2), nu2 = nu/(1-nu) in the plane-stress form),
 /// which equals D11 = E(1-nu)/((1+nu)(1-2nu)), D12 = E nu/((1+nu)(1-2nu)), D33 = E/(2(1+nu)).
-Elasticity make_elasticity(double youngs_modulus, double poissons_ratio, cases::PlaneState state);
-Elasticity make_elasticity(const cases::Material& m);
+Elasticity make_elasticity(double youngs_modulus, double poissons_ratio, model::PlaneState state);
+Elasticity make_elasticity(const model::Material& m);
 
 }  // namespace psm::spring

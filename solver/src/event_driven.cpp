@@ -32,12 +32,12 @@ double seconds_since(Clock::time_point t0) {
 /// The stages of the driver over one model; run() is the event loop.
 class EventDriver {
 public:
-  EventDriver(FailureModel& model, const cases::Constraints& c, const std::vector<double>& f_ext,
+  EventDriver(FailureModel& model, const model::Constraints& c, const std::vector<double>& f_ext,
               const EventDrivenOptions& opt);
   EventDrivenResult run();
 
 private:
-  void setup_system(const cases::Constraints& c);
+  void setup_system(const model::Constraints& c);
   void assemble_system();
   void factorize();
   /// K += dk on the global dofs `dofs`: the full matrix and, on the free dofs, the factor
@@ -87,7 +87,7 @@ public:
   long n_refactor_fallbacks_ = 0;
 };
 
-EventDriver::EventDriver(FailureModel& model, const cases::Constraints& c,
+EventDriver::EventDriver(FailureModel& model, const model::Constraints& c,
                          const std::vector<double>& f_ext, const EventDrivenOptions& opt)
     : model_(model), f_ext_(f_ext), opt_(opt) {
   setup_system(c);
@@ -95,7 +95,7 @@ EventDriver::EventDriver(FailureModel& model, const cases::Constraints& c,
   factorize();
 }
 
-void EventDriver::setup_system(const cases::Constraints& c) {
+void EventDriver::setup_system(const model::Constraints& c) {
   if (!(opt_.duration > 0.0))
     throw std::invalid_argument("the event-driven driver needs loading.duration > 0");
   if (opt_.curve_dofs.empty())
@@ -469,7 +469,7 @@ EventDrivenResult EventDriver::run() {
 
 } // namespace
 
-EventDrivenResult run_event_driven(FailureModel& model, const cases::Constraints& constraints,
+EventDrivenResult run_event_driven(FailureModel& model, const model::Constraints& constraints,
                                    const std::vector<double>& f_ext,
                                    const EventDrivenOptions& options) {
   if (options.max_events < 1 || options.refactor_interval < 1 || options.max_pair_iterations < 1 ||

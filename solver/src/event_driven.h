@@ -18,7 +18,7 @@
 // factorization every `refactor_interval` events. Every free dof is tied to the ground by
 // 1e-12 of its intact diagonal stiffness, so that a freed particle or a detached fragment
 // (which carries no load) does not make the system singular.
-#include "common/case/scene.h"
+#include "common/model/boundary.h"
 #include "solver/src/failure_model.h"
 #include "solver/src/quasi_static.h"
 
@@ -59,7 +59,7 @@ struct EventDrivenResult {
 /// control, prescribed values that do not start at 0, no curve dofs, a model that already has
 /// broken edges) and std::runtime_error when the system is not positive definite or the pairs
 /// do not settle.
-EventDrivenResult run_event_driven(FailureModel& model, const cases::Constraints& constraints,
+EventDrivenResult run_event_driven(FailureModel& model, const model::Constraints& constraints,
                                    const std::vector<double>& f_ext,
                                    const EventDrivenOptions& options);
 

@@ -9,13 +9,6 @@
 
 namespace psm::spring {
 
-Damping parse_damping(const std::string& name) {
-  if (name == "none") return Damping::none;
-  if (name == "local") return Damping::local;
-  if (name == "viscous") return Damping::viscous;
-  throw std::invalid_argument("unknown damping '" + name + "' (valid: none, local, viscous)");
-}
-
 namespace {
 
 double dot(const std::vector<double>& a, const std::vector<double>& b) {
@@ -27,7 +20,7 @@ double dot(const std::vector<double>& a, const std::vector<double>& b) {
 
 }  // namespace
 
-CentralDifference::CentralDifference(const ForceOperator& op, const cases::Constraints& c,
+CentralDifference::CentralDifference(const ForceOperator& op, const model::Constraints& c,
                                      const std::vector<double>& f_ext, Damping damping,
                                      double damping_coefficient, double time_step,
                                      std::vector<double> u0, std::vector<double> v0)
@@ -260,7 +253,7 @@ void check_stability(const char* driver, long step, double energy, double put_in
   throw StabilityError(msg.str());
 }
 
-ExplicitResult run_explicit(const ForceOperator& op, const cases::Constraints& constraints,
+ExplicitResult run_explicit(const ForceOperator& op, const model::Constraints& constraints,
                             const std::vector<double>& f_ext, const ExplicitOptions& opt,
                             std::vector<double> u0, std::vector<double> v0) {
   const auto t_start = std::chrono::steady_clock::now();

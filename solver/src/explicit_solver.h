@@ -7,18 +7,14 @@
 #include <string>
 #include <vector>
 
-#include "common/case/scene.h"
+#include "common/model/boundary.h"
+#include "common/model/options.h"
 #include "solver/src/spring_model.h"
 
 namespace psm::spring {
 
-enum class Damping {
-  none,
-  local,   ///< Cundall's non-viscous local damping: F - alpha |F| sign(v), per dof
-  viscous  ///< mass-proportional, c = 2 xi omega, omega from the Rayleigh quotient of u
-           ///< (Underwood's adaptive dynamic relaxation)
-};
-Damping parse_damping(const std::string& name);
+/// The damping of the explicit solver (solver.explicit.damping): none, local or viscous.
+using Damping = model::Damping;
 
 /// The solver's stability guard fired (energy growth or a non-finite value).
 class StabilityError : public std::runtime_error {
@@ -84,7 +80,7 @@ struct ExplicitResult {
 /// u(n+1) = u(n) + dt v(n+1/2). Prescribed dofs keep their values.
 class CentralDifference {
 public:
-  CentralDifference(const ForceOperator& op, const cases::Constraints& constraints,
+  CentralDifference(const ForceOperator& op, const model::Constraints& constraints,
                     const std::vector<double>& f_ext, Damping damping, double damping_coefficient,
                     double time_step, std::vector<double> u0, std::vector<double> v0);
   struct StepStats {
@@ -135,7 +131,7 @@ private:
 /// u0, v0: initial displacement and velocity (empty = zero); prescribed dofs are set to their
 /// values. Throws StabilityError with a message naming the step, the energy growth, the time
 /// step, the estimated critical step and the key to change.
-ExplicitResult run_explicit(const ForceOperator& op, const cases::Constraints& constraints,
+ExplicitResult run_explicit(const ForceOperator& op, const model::Constraints& constraints,
                             const std::vector<double>& f_ext, const ExplicitOptions& options,
                             std::vector<double> u0 = {}, std::vector<double> v0 = {});
 

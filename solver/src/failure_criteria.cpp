@@ -8,13 +8,6 @@
 
 namespace psm::spring {
 
-Criterion parse_criterion(const std::string& name) {
-  if (name == "conventional") return Criterion::conventional;
-  if (name == "particle-stress") return Criterion::particle_stress;
-  throw std::invalid_argument("unknown failure criterion '" + name +
-                              "' (valid: particle-stress, conventional)");
-}
-
 std::string_view name_of(FailureMode m) {
   switch (m) {
   case FailureMode::tension:
@@ -26,7 +19,7 @@ std::string_view name_of(FailureMode m) {
   }
 }
 
-Strength make_strength(const cases::Material& m) {
+Strength make_strength(const model::Material& m) {
   const double deg = std::numbers::pi / 180.0;
   Strength s;
   s.tensile_strength = m.tensile_strength;
@@ -37,7 +30,7 @@ Strength make_strength(const cases::Material& m) {
   s.g_fc = m.shear_fracture_energy;
   s.youngs_modulus = m.youngs_modulus;
   s.poissons_ratio = m.poissons_ratio;
-  s.plane_strain = m.plane_state == cases::PlaneState::plane_strain;
+  s.plane_strain = m.plane_state == model::PlaneState::plane_strain;
   return s;
 }
 

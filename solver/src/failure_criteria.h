@@ -3,7 +3,8 @@
 // (Eq. 33), as pure functions of the pair's forces or stresses, so that each can be tested alone.
 // Inside the code stresses and normal forces are tension-positive; each criterion converts where
 // the paper's printed form reads compression-positive quantities (Eq. 18, 28, 31).
-#include "common/case/case_spec.h"
+#include "common/model/material.h"
+#include "common/model/options.h"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -14,11 +15,8 @@
 
 namespace psm::spring {
 
-enum class Criterion {
-  conventional,   ///< Eq. 18 on the conventional spring forces, contact area A_c
-  particle_stress ///< Eq. 28-32: the mean stress of the pair's two particles
-};
-Criterion parse_criterion(const std::string& name); ///< throws std::invalid_argument
+/// The failure criterion of a pair (model.criterion): Eq. 18 or Eq. 28-32.
+using Criterion = model::Criterion;
 
 enum class FailureMode { none, tension, shear };
 std::string_view name_of(FailureMode m);
@@ -35,7 +33,7 @@ struct Strength {
   double poissons_ratio = 0.0;   ///< nu
   bool plane_strain = true;      ///< sigma_zz = nu (sigma_xx + sigma_yy), else 0
 };
-Strength make_strength(const cases::Material& m);
+Strength make_strength(const model::Material& m);
 
 /// Eq. 18 with tension-positive normal force fn [N] and tangential force fs [N] of the pair:
 /// tension when fn >= sigma_t A_c, shear when |fs| >= (-fn) tan(phi) + c A_c (tension first).

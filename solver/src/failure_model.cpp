@@ -8,35 +8,6 @@
 
 namespace psm::spring {
 
-const std::vector<ParticleStressInfo>& particle_stress_registry() {
-  static const std::vector<ParticleStressInfo> r = {
-      {ParticleStressKind::cst_average, "cst-average",
-       "area-weighted mean of the stresses of all the particle's triangles (a damaged one: the "
-       "virial of what it still carries); exact for uniform strain"},
-      {ParticleStressKind::intact_average, "intact-average",
-       "the same over the particle's intact triangles only (a particle with none: cst-average)"},
-      {ParticleStressKind::element, "element",
-       "per edge, the stresses of its intact triangles, the most critical (the FEM's measure; an "
-       "edge with none reads its damaged triangles)"},
-      {ParticleStressKind::eq28, "eq28", "Eq. 28 with the sign fixed (tension positive)"}};
-  return r;
-}
-
-std::vector<std::string> particle_stress_names() {
-  std::vector<std::string> names;
-  for (const ParticleStressInfo& i : particle_stress_registry()) names.emplace_back(i.name);
-  return names;
-}
-
-ParticleStressKind parse_particle_stress(const std::string& name) {
-  std::string valid;
-  for (const ParticleStressInfo& i : particle_stress_registry()) {
-    if (i.name == name) return i.id;
-    valid += (valid.empty() ? "" : ", ") + std::string(i.name);
-  }
-  throw std::invalid_argument("unknown particle stress '" + name + "' (valid: " + valid + ")");
-}
-
 namespace {
 std::uint64_t edge_key(int p, int q) {
   const std::uint64_t lo = static_cast<std::uint32_t>(std::min(p, q));
@@ -45,7 +16,7 @@ std::uint64_t edge_key(int p, int q) {
 }
 } // namespace
 
-FailureModel::FailureModel(const mesh::Mesh& mesh, const cases::Material& material,
+FailureModel::FailureModel(const mesh::Mesh& mesh, const model::Material& material,
                            double thickness, StiffnessSource source, ForceKernel kernel,
                            FailureSettings settings)
     : elastic_(mesh, material, thickness, source, kernel, ForceSchedule::gather),

@@ -25,23 +25,7 @@
 namespace psm::spring {
 
 /// The stress a pair's criterion reads (model.particle_stress; docs/failure.md).
-enum class ParticleStressKind {
-  cst_average,     ///< area-weighted mean of the stresses of all the triangles around a particle
-                   ///< (a damaged triangle: the virial of what it still carries)
-  intact_average,  ///< the same over the particle's intact triangles only (all damaged: as
-                   ///< cst_average)
-  element,         ///< per edge: the stresses of its intact triangles (the FEM's measure), the
-                   ///< most critical; an edge with no intact triangle reads its damaged ones
-  eq28             ///< Eq. 28 with the sign fixed (tension positive), bond forces at the midpoints
-};
-struct ParticleStressInfo {
-  ParticleStressKind id;
-  std::string_view name;
-  std::string_view help;
-};
-const std::vector<ParticleStressInfo>& particle_stress_registry();
-std::vector<std::string> particle_stress_names();
-ParticleStressKind parse_particle_stress(const std::string& name);
+using ParticleStressKind = model::ParticleStress;
 
 /// How a broken pair follows Eq. 33: incrementally along the time steps of an explicit run
 /// (Eq. 19), or in total form for the event-driven driver (coulomb_total).
@@ -92,7 +76,7 @@ struct FailureSettings {
 
 class FailureModel : public ForceOperator, private SpringModel::TriangleHook {
 public:
-  FailureModel(const mesh::Mesh& mesh, const cases::Material& material, double thickness,
+  FailureModel(const mesh::Mesh& mesh, const model::Material& material, double thickness,
                StiffnessSource source, ForceKernel kernel, FailureSettings settings);
   FailureModel(const FailureModel&) = delete; // the contact exclusion refers to this
   FailureModel& operator=(const FailureModel&) = delete;

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "common/case/scene.h"
-
 namespace psm::spring {
 
 FieldDifference component_difference(const std::vector<double>& a, const std::vector<double>& b,

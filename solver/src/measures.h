@@ -1,15 +1,9 @@
 #pragma once
-// Quantities measured on a displacement field, as the catalogue defines them (docs/cases.md).
+// Differences of two displacement fields (outputs.cst_comparison; the apparent moduli are
+// common/measure's, both solvers measure with them).
 #include <vector>
 
-#include "common/case/case_spec.h"
-#include "common/case/scene.h"
-#include "common/mesh/mesh.h"
-
 namespace psm::spring {
-
-using cases::ApparentModuli;
-using cases::apparent_moduli;
 
 struct FieldDifference {
   double max_relative = 0.0;  ///< max |a - b| / max |b| over the component

@@ -10,7 +10,7 @@
 
 namespace psm::spring {
 
-QuasiStaticResult run_quasi_static(FailureModel& model, const cases::Constraints& c,
+QuasiStaticResult run_quasi_static(FailureModel& model, const model::Constraints& c,
                                    const std::vector<double>& f_ext,
                                    const QuasiStaticOptions& opt) {
   const auto t_start = std::chrono::steady_clock::now();

@@ -4,7 +4,6 @@
 // after every step (FailureModel::update_failure), and the force on the curve side is recorded
 // against its displacement. The run stops at the loading duration or once the force fell below
 // a fraction of its peak after failure began.
-#include "common/case/scene.h"
 #include "common/io/curve.h"
 #include "solver/src/explicit_solver.h"
 #include "solver/src/failure_model.h"
@@ -38,7 +37,7 @@ struct QuasiStaticOptions {
   /// way) or servo: the velocities are scaled by a factor in [0, 1] that halves whenever the
   /// unbalanced-force ratio is above servo_tolerance, grows by 1.25 while it is below a quarter of
   /// it, and is 0 (a hold) from a break until the ratio is below servo_tolerance again.
-  enum class RateControl { fixed, servo };
+  using RateControl = model::RateControl;
   RateControl rate_control = RateControl::fixed;
   double servo_tolerance = 3e-3;
   long servo_interval = 10; ///< steps between the servo's evaluations of the ratio
@@ -81,7 +80,7 @@ struct QuasiStaticResult {
 /// loading time (u = v t, t the time moved), not the simulated time.
 /// Throws StabilityError (energy beyond growth_limit x (initial + boundary + load work), or a
 /// non-finite value) and std::invalid_argument (bad options).
-QuasiStaticResult run_quasi_static(FailureModel& model, const cases::Constraints& constraints,
+QuasiStaticResult run_quasi_static(FailureModel& model, const model::Constraints& constraints,
                                    const std::vector<double>& f_ext,
                                    const QuasiStaticOptions& options);
 

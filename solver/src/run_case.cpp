@@ -12,6 +12,7 @@
 #include "common/case/results_vtu.h"
 #include "common/io/atomic_file.h"
 #include "common/io/build_info.h"
+#include "common/measure/apparent_moduli.h"
 #include "common/mesh/io.h"
 #include "solver/src/explicit_solver.h"
 #include "solver/src/measures.h"
@@ -51,22 +52,23 @@ void CaseRun::assemble_system() {
   if (!cal) throw std::logic_error("calibration not validated by the loader");
   const ForceKernel kernel = parse_force_kernel(spec_.solver.force_kernel);
   summary_.set("calibration", spec_.model.calibration);
-  if (spec_.model.features == "failure" || controlled) {
+  if (spec_.model.features == model::Features::failure || controlled) {
     if (!controlled)
       throw cases::CaseError(spec_.file, "boundary_conditions", "",
                              "model.features = failure needs displacement control: a boundary "
                              "condition with vx or vy (and loading.duration > 0)");
     FailureSettings fs;
-    fs.enabled = spec_.model.features == "failure";
-    fs.criterion = parse_criterion(spec_.model.criterion);
-    fs.particle_stress = parse_particle_stress(spec_.model.particle_stress);
+    fs.enabled = spec_.model.features == model::Features::failure;
+    fs.criterion = spec_.model.criterion;
+    fs.particle_stress = spec_.model.particle_stress;
     fs.strength = make_strength(spec_.material);
     failure_ = std::make_unique<FailureModel>(mesh_, spec_.material, spec_.geometry.thickness,
                                               StiffnessSource{false, *cal}, kernel, fs);
     summary_.set("force_kernel", std::string(name_of(failure_->elastic().kernel())));
-    summary_.set("criterion", fs.enabled ? spec_.model.criterion : std::string("none (elastic)"));
+    summary_.set("criterion", fs.enabled ? std::string(model::name_of(fs.criterion))
+                                        : std::string("none (elastic)"));
     if (fs.enabled && fs.criterion == Criterion::particle_stress)
-      summary_.set("particle_stress", spec_.model.particle_stress);
+      summary_.set("particle_stress", std::string(model::name_of(fs.particle_stress)));
     summary_.set("n_edges", static_cast<long>(failure_->n_edges()));
     summary_.set("n_indefinite_triangles",
                  static_cast<long>(failure_->elastic().n_indefinite_triangles()));
@@ -84,14 +86,14 @@ void CaseRun::solve() {
   solve_seconds_ = 0.0;
   if (failure_) {
     const auto t0 = std::chrono::steady_clock::now();
-    if (spec_.solver.method == "event-driven") solve_event_driven();
+    if (spec_.solver.method == model::SolverMethod::event_driven) solve_event_driven();
     else solve_quasi_static();
     solve_seconds_ = seconds_since(t0);
     return;
   }
   // Model only what the scene needs: an elastic scene is solved statically unless the case asks
   // for the explicit solver, whose oracle is then the static solve (timed apart: oracle_seconds).
-  const bool use_explicit = spec_.solver.method == "explicit";
+  const bool use_explicit = spec_.solver.method == model::SolverMethod::explicit_;
   double oracle_seconds = 0.0;
   const auto solve_static_timed = [&](bool oracle) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -106,7 +108,7 @@ void CaseRun::solve() {
   if (use_explicit) {
     const cases::ExplicitSettings& es = spec_.solver.explicit_settings;
     ExplicitOptions opt;
-    opt.damping = parse_damping(es.damping);
+    opt.damping = es.damping;
     opt.damping_coefficient = es.damping_coefficient;
     opt.time_step = es.time_step;
     opt.time_step_safety = es.time_step_safety;
@@ -149,8 +151,8 @@ void CaseRun::solve() {
     summary_.set("method", std::string("static"));
   }
   if (spec_.outputs.apparent_moduli) {
-    const ApparentModuli a = apparent_moduli(spec_, mesh_, u_);  // Eq. 34 (docs/cases.md)
-    for (const auto& [key, value] : cases::apparent_moduli_quantities(spec_, a))
+    const measure::ApparentModuli a = measure::apparent_moduli(spec_, mesh_, u_); // Eq. 34
+    for (const auto& [key, value] : measure::apparent_moduli_quantities(spec_, a))
       summary_.set(key, value);
   }
   for (const auto& [key, value] : cases::probe_quantities(spec_, mesh_, u_)) summary_.set(key, value);

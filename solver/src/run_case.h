@@ -41,7 +41,7 @@ public:
   const SpringModel& model() const { return failure_ ? failure_->elastic() : *model_; }
   /// The failure model of a displacement-controlled or failure scene (null otherwise).
   const FailureModel* failure_model() const { return failure_.get(); }
-  const cases::Constraints& constraints() const { return constraints_; }
+  const model::Constraints& constraints() const { return constraints_; }
   const QuasiStaticResult& quasi_static() const { return qs_; }
   /// The event-driven result (solver.method: event-driven).
   const EventDrivenResult& event_driven() const { return ev_; }
@@ -51,7 +51,7 @@ private:
   std::string out_dir_;
   std::string variant_id_;
   mesh::Mesh mesh_;
-  cases::Constraints constraints_;
+  model::Constraints constraints_;
   std::vector<double> f_ext_;
   std::vector<cases::ReactionGroup> reaction_groups_;  ///< the constrained selectors' dofs
   std::unique_ptr<SpringModel> model_;

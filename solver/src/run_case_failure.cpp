@@ -14,7 +14,7 @@ namespace psm::spring {
 
 std::vector<int> CaseRun::curve_dofs(double& side_length) const {
   std::vector<int> dofs;
-  const cases::CurveSide side = cases::curve_side(spec_, mesh_);
+  const model::CurveSide side = cases::curve_side(spec_, mesh_);
   side_length = side.length;
   for (int p : side.nodes) dofs.push_back(2 * p + side.component);
   if (spec_.outputs.curve == "none")
@@ -49,7 +49,7 @@ void CaseRun::set_failure_summary(const std::vector<CurvePoint>& curve) {
 double CaseRun::wave_round_trip() const {
   // 2 L / c_p: L the specimen's extent along the curve's direction, c_p = sqrt(D11 / rho) the
   // P-wave speed of region 0 (plane strain or stress as the case says).
-  const cases::CurveSide side = cases::curve_side(spec_, mesh_);
+  const model::CurveSide side = cases::curve_side(spec_, mesh_);
   double lo = INFINITY, hi = -INFINITY;
   for (const mesh::Point& p : mesh_.points) {
     const double x = side.component == 0 ? p.x : p.y;
@@ -62,7 +62,7 @@ double CaseRun::wave_round_trip() const {
 void CaseRun::solve_quasi_static() {
   const cases::ExplicitSettings& es = spec_.solver.explicit_settings;
   QuasiStaticOptions opt;
-  opt.damping = parse_damping(es.damping);
+  opt.damping = es.damping;
   opt.damping_coefficient = es.damping_coefficient;
   opt.time_step = es.time_step;
   opt.time_step_safety = es.time_step_safety;
@@ -75,9 +75,7 @@ void CaseRun::solve_quasi_static() {
   double side_length = 0.0;
   opt.curve_dofs = curve_dofs(side_length);
   for (const cases::ReactionGroup& g : reaction_groups_) opt.reaction_dofs.push_back(g.dofs);
-  opt.rate_control = spec_.loading.rate_control == "servo"
-                         ? QuasiStaticOptions::RateControl::servo
-                         : QuasiStaticOptions::RateControl::fixed;
+  opt.rate_control = spec_.loading.rate_control;
   opt.servo_tolerance = spec_.loading.servo_tolerance;
   opt.round_trip_seconds = wave_round_trip();
   opt.force_window_seconds = spec_.loading.force_window * opt.round_trip_seconds;
@@ -104,7 +102,7 @@ void CaseRun::solve_quasi_static() {
   summary_.set("peak_force_window_lag_bound", qs_.peak_lag_bound);
   summary_.set("wave_round_trip_seconds", opt.round_trip_seconds);
   summary_.set("force_window_steps", qs_.force_window_steps);
-  summary_.set("rate_control", spec_.loading.rate_control);
+  summary_.set("rate_control", std::string(model::name_of(opt.rate_control)));
   summary_.set("loading_time", qs_.loading_time);
   if (opt.rate_control == QuasiStaticOptions::RateControl::servo)
     summary_.set("servo_min_speed", qs_.min_speed);
@@ -134,7 +132,8 @@ void CaseRun::solve_event_driven() {
   try {
     ev_ = run_event_driven(*failure_, constraints_, f_ext_, opt);
   } catch (const std::invalid_argument& e) {
-    throw cases::CaseError(spec_.file, "solver.method", spec_.solver.method, e.what());
+    throw cases::CaseError(spec_.file, "solver.method",
+                           std::string(model::name_of(spec_.solver.method)), e.what());
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(spec_.file + ": " + e.what());
   }

@@ -39,22 +39,22 @@ std::string_view name_of(ForceKernel k) {
   return "?";
 }
 
-SpringModel::SpringModel(const mesh::Mesh& mesh, const cases::Material& material,
+SpringModel::SpringModel(const mesh::Mesh& mesh, const model::Material& material,
                          double thickness, StiffnessSource source, ForceKernel kernel,
                          ForceSchedule schedule)
-    : SpringModel(mesh, std::vector<cases::Material>{material}, thickness, source, kernel,
+    : SpringModel(mesh, std::vector<model::Material>{material}, thickness, source, kernel,
                   schedule) {}
 
 SpringModel::SpringModel(const mesh::Mesh& mesh,
-                         const std::vector<cases::Material>& region_materials, double thickness,
+                         const std::vector<model::Material>& region_materials, double thickness,
                          StiffnessSource source, ForceKernel kernel, ForceSchedule schedule)
     : n_nodes_(mesh.n_points()), kernel_(kernel), triangles_(mesh.triangles),
       elasticity_(make_elasticity(region_materials.at(0))),
       n_regions_(static_cast<int>(region_materials.size())), schedule_(schedule) {
-  const cases::Material& material = region_materials[0];
+  const model::Material& material = region_materials[0];
   std::vector<Elasticity> region_d;
   bool one_nu = true;  // the cst kernel scales region 0's D by E_r / E_0
-  for (const cases::Material& m : region_materials) {
+  for (const model::Material& m : region_materials) {
     region_d.push_back(make_elasticity(m));
     one_nu = one_nu && m.poissons_ratio == material.poissons_ratio &&
              m.plane_state == material.plane_state;

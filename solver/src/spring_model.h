@@ -8,8 +8,8 @@
 
 #include <Eigen/Sparse>
 
-#include "common/case/case_spec.h"
 #include "common/mesh/mesh.h"
+#include "common/model/material.h"
 #include "solver/src/calibration.h"
 
 namespace psm::spring {
@@ -93,13 +93,13 @@ enum class ForceSchedule {
 
 class SpringModel : public ForceOperator {
 public:
-  SpringModel(const mesh::Mesh& mesh, const cases::Material& material, double thickness,
+  SpringModel(const mesh::Mesh& mesh, const model::Material& material, double thickness,
               StiffnessSource source, ForceKernel kernel = ForceKernel::element,
               ForceSchedule schedule = ForceSchedule::automatic);
   /// One material per mesh region (triangle t takes region_materials[mesh.region[t]]). The cst
   /// kernel needs one Poisson's ratio and plane state for all (it scales t A by E_r / E_0).
   /// Throws std::invalid_argument for a region without a material.
-  SpringModel(const mesh::Mesh& mesh, const std::vector<cases::Material>& region_materials,
+  SpringModel(const mesh::Mesh& mesh, const std::vector<model::Material>& region_materials,
               double thickness, StiffnessSource source, ForceKernel kernel = ForceKernel::element,
               ForceSchedule schedule = ForceSchedule::automatic);
 

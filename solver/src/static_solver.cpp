@@ -18,7 +18,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 }  // namespace
 
-StaticResult solve_static(const SpringModel& model, const cases::Constraints& constraints,
+StaticResult solve_static(const SpringModel& model, const model::Constraints& constraints,
                           const std::vector<double>& f_ext) {
   const auto t0 = std::chrono::steady_clock::now();
   const int n = model.n_dofs();

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "common/case/scene.h"
+#include "common/model/boundary.h"
 #include "solver/src/spring_model.h"
 
 namespace psm::spring {
@@ -21,7 +21,7 @@ struct StaticResult {
 };
 
 /// Throws std::runtime_error when the reduced stiffness is singular.
-StaticResult solve_static(const SpringModel& model, const cases::Constraints& constraints,
+StaticResult solve_static(const SpringModel& model, const model::Constraints& constraints,
                           const std::vector<double>& f_ext);
 
 }  // namespace psm::spring

@@ -1,7 +1,7 @@
 // A case's sweeps on the particle-spring solver: common/case/sweep.h with a CaseRun per variant.
 #include <optional>
 
-#include "common/case/cli.h"
+#include "common/cli/cli.h"
 #include "common/case/sweep.h"
 #include "solver/src/run_case.h"
 
@@ -16,7 +16,7 @@ std::vector<Summary> run_sweep(const std::string& case_file,
     const cases::CaseSpec spec = cases::load_case(case_file, all, reg);
     std::optional<CaseRun> run;
     try {
-      cases::run_into_folder(
+      cli::run_into_folder(
           dir, spec.name,
           [&](const std::string& d) { run.emplace(spec, d, variant_id), run->run(); },
           [&] {

@@ -20,8 +20,8 @@ namespace {
 
 constexpr double kE = 38e9, kNu = 0.23, kSigmaT = 3e6, kC = 3e6;
 
-cases::Material rock() {
-  cases::Material m; // rho 2500, E 38 GPa, nu 0.23, plane strain
+model::Material rock() {
+  model::Material m; // rho 2500, E 38 GPa, nu 0.23, plane strain
   m.tensile_strength = kSigmaT;
   m.cohesion = kC;
   m.friction_angle = 30.0;
@@ -48,11 +48,11 @@ mesh::Mesh square(double h) {
 }
 
 /// Bottom held vertically, node 0 horizontally, the top pulled at v [m/s].
-cases::Constraints pulled(const mesh::Mesh& m, double v) {
+model::Constraints pulled(const mesh::Mesh& m, double v) {
   double top = 0.0;
   for (const mesh::Point& p : m.points)
     top = std::max(top, p.y);
-  cases::Constraints c;
+  model::Constraints c;
   for (int p = 0; p < m.n_points(); ++p) {
     if (p == 0) c.dofs.push_back(0), c.values.push_back(0.0), c.velocities.push_back(0.0);
     if (m.points[p].y == 0.0 || m.points[p].y == top) {
@@ -76,7 +76,7 @@ std::unique_ptr<FailureModel> model_of(const mesh::Mesh& m, Criterion c,
 
 EventDrivenResult drive(FailureModel& model, const mesh::Mesh& m, double v, double duration,
                         long max_events) {
-  const cases::Constraints c = pulled(m, v);
+  const model::Constraints c = pulled(m, v);
   EventDrivenOptions opt;
   opt.duration = duration;
   opt.max_events = max_events;
@@ -482,7 +482,7 @@ TEST(EventDriven, KeysAreRefusedWhereTheyDoNotApply) {
       load_error({{"sweeps", "[]"}, {"model.particle_stress", "average"}}, "dogbone-tension.yaml");
   EXPECT_NE(unknown.find("cst-average, intact-average, element, eq28"), std::string::npos)
       << unknown;
-  for (const std::string& name : particle_stress_names()) // the schema and the registry agree
+  for (const std::string& name : model::all_names<model::ParticleStress>()) // every table name loads
     EXPECT_EQ(
         load_error({{"sweeps", "[]"}, {"model.particle_stress", name}}, "dogbone-tension.yaml"), "")
         << name;

@@ -16,7 +16,7 @@ namespace {
 struct Scene {
   mesh::Mesh mesh;
   std::unique_ptr<SpringModel> model;
-  cases::Constraints fixed_bottom;
+  model::Constraints fixed_bottom;
   std::vector<double> load_top;
 };
 
@@ -27,7 +27,7 @@ Scene make_scene(mesh::Distribution d, double h) {
   opt.spacing = h;
   opt.seed = 2;
   s.mesh = mesh::generate(mesh::Domain::rectangle(0, 0, 0.05, 0.1), opt);
-  s.model = std::make_unique<SpringModel>(s.mesh, cases::Material{}, 1.0,
+  s.model = std::make_unique<SpringModel>(s.mesh, model::Material{}, 1.0,
                                           StiffnessSource{false, Calibration::exact});
   s.load_top.assign(s.model->n_dofs(), 0.0);
   for (int n = 0; n < s.mesh.n_points(); ++n) {
@@ -227,7 +227,7 @@ TEST(Explicit, CriticalStepOfTheEquilateralLatticeInterior) {
   std::vector<char> fixed(s.model->n_dofs(), 0);
   for (const mesh::BoundaryEdge& e : mesh::boundary_edges(s.mesh))
     for (const int n : {e.a, e.b}) fixed[2 * n] = fixed[2 * n + 1] = 1;
-  const cases::Material rock;
+  const model::Material rock;
   const double c_p = std::sqrt(s.model->elasticity().d11 / rock.density);
   const double interior = critical_time_step(estimate_max_eigenvalue(*s.model, fixed));
   const double lattice = std::sqrt(3.0) / 2.0;

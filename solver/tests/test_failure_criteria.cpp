@@ -11,7 +11,7 @@ namespace psm::spring {
 namespace {
 
 Strength rock() {
-  cases::Material m; // rock-38 with its default strengths (docs/cases.md)
+  model::Material m; // rock-38 with its default strengths (docs/cases.md)
   m.tensile_strength = 3e6;
   m.cohesion = 3e6;
   m.friction_angle = 30.0;

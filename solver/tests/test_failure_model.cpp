@@ -12,8 +12,8 @@
 namespace psm::spring {
 namespace {
 
-cases::Material rock() {
-  cases::Material m;
+model::Material rock() {
+  model::Material m;
   m.tensile_strength = 3e6;
   m.cohesion = 3e6;
   return m;

@@ -15,8 +15,8 @@
 namespace psm::spring {
 namespace {
 
-cases::Material rock() {
-  cases::Material m;
+model::Material rock() {
+  model::Material m;
   m.tensile_strength = 3e6;
   m.cohesion = 3e6;
   m.friction_angle = 30;
@@ -52,8 +52,8 @@ std::unique_ptr<FailureModel> make(const mesh::Mesh& m, Criterion c, bool fused,
 }
 
 // Bottom held (uy, and ux at the left corner), top moved at vy.
-cases::Constraints pull_constraints(const mesh::Mesh& m, double vy) {
-  cases::Constraints c;
+model::Constraints pull_constraints(const mesh::Mesh& m, double vy) {
+  model::Constraints c;
   int corner = -1;  // the bottom-left particle
   for (int p = 0; p < m.n_points(); ++p)
     if (m.points[p].y < 1e-12 && (corner < 0 || m.points[p].x < m.points[corner].x)) corner = p;
@@ -79,7 +79,7 @@ Run pull(Criterion criterion, bool fused, int threads, double vy, double duratio
   omp_set_num_threads(threads);
   const mesh::Mesh& m = block();
   std::unique_ptr<FailureModel> model = make(m, criterion, fused, kind, sparse_screen_limit);
-  const cases::Constraints c = pull_constraints(m, vy);
+  const model::Constraints c = pull_constraints(m, vy);
   QuasiStaticOptions opt;
   opt.duration = duration;
   opt.stop_after_drop = 0.2;
@@ -186,7 +186,7 @@ TEST(FailureStep, DamageNeverDecreases) {
   omp_set_num_threads(1);
   const mesh::Mesh& m = block();
   std::unique_ptr<FailureModel> model = make(m, Criterion::particle_stress, true);
-  const cases::Constraints c = pull_constraints(m, 0.1);
+  const model::Constraints c = pull_constraints(m, 0.1);
   const std::vector<double> f_ext(model->n_dofs(), 0.0);
   std::vector<char> fixed(model->n_dofs(), 0);
   for (int d : c.dofs) fixed[d] = 1;

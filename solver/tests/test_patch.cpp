@@ -22,7 +22,7 @@ PatchResult patch_test(mesh::Distribution dist, Calibration cal) {
   opt.spacing = 0.01;
   opt.seed = 3;
   const mesh::Mesh m = mesh::generate(mesh::Domain::rectangle(0, 0, 0.1, 0.2), opt);
-  cases::Material mat;  // rock-38, plane strain
+  model::Material mat;  // rock-38, plane strain
   const SpringModel model(m, mat, 1.0, StiffnessSource{false, cal});
   // u = eps x with exx = 1e-4, eyy = -3e-5, gxy = 5e-5 (and a rotation, which must cost nothing).
   const auto exact = [](const mesh::Point& p) {
@@ -31,7 +31,7 @@ PatchResult patch_test(mesh::Distribution dist, Calibration cal) {
   };
   std::set<int> boundary;
   for (const mesh::BoundaryEdge& e : mesh::boundary_edges(m)) boundary.insert({e.a, e.b});
-  cases::Constraints c;
+  model::Constraints c;
   for (int n : boundary) {
     const std::array<double, 2> u = exact(m.points[n]);
     c.dofs.push_back(2 * n), c.values.push_back(u[0]);

@@ -22,13 +22,13 @@ mesh::Mesh unit_square() {
 // contract) shall give u_x = sigma/E x and u_y = -nu sigma/E y exactly (the CST is exact here).
 TEST(Static, TwoTriangleSquareUnderUniaxialStress) {
   const mesh::Mesh m = unit_square();
-  cases::Material mat;
+  model::Material mat;
   mat.youngs_modulus = 1000.0;
   mat.poissons_ratio = 0.25;
-  mat.plane_state = cases::PlaneState::plane_stress;
+  mat.plane_state = model::PlaneState::plane_stress;
   const SpringModel model(m, mat, 1.0, StiffnessSource{false, Calibration::exact});
   // Left side: u_x = 0; node 0 also u_y = 0. Right side pulled by sigma = 2 Pa: 1 N per node.
-  cases::Constraints c{{0, 1, 6}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+  model::Constraints c{{0, 1, 6}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
   std::vector<double> f(8, 0.0);
   f[2] = 1.0, f[4] = 1.0;
   const StaticResult r = solve_static(model, c, f);
@@ -49,7 +49,7 @@ TEST(Static, OperatorInvariantsAndKernels) {
   opt.distribution = mesh::Distribution::packed;
   opt.spacing = 0.01;
   const mesh::Mesh m = mesh::generate(mesh::Domain::rectangle(0, 0, 0.1, 0.2), opt);
-  const SpringModel model(m, cases::Material{}, 1.0, StiffnessSource{false, Calibration::exact},
+  const SpringModel model(m, model::Material{}, 1.0, StiffnessSource{false, Calibration::exact},
                           ForceKernel::element);
   std::vector<double> u(model.n_dofs()), f(model.n_dofs()), g(model.n_dofs());
   for (int i = 0; i < model.n_dofs(); ++i) u[i] = 1e-5 * std::sin(12.9898 * i);
@@ -65,12 +65,12 @@ TEST(Static, OperatorInvariantsAndKernels) {
   EXPECT_LT(std::abs(moment), 1e-12 * scale * 0.2);
 
   for (ForceKernel k : {ForceKernel::springs, ForceKernel::cst}) {
-    const SpringModel other(m, cases::Material{}, 1.0, StiffnessSource{false, Calibration::exact}, k);
+    const SpringModel other(m, model::Material{}, 1.0, StiffnessSource{false, Calibration::exact}, k);
     other.internal_forces(u.data(), g.data());
     for (int i = 0; i < model.n_dofs(); ++i)
       ASSERT_NEAR(f[i], g[i], 1e-11 * scale / m.n_points()) << name_of(k) << " dof " << i;
   }
-  EXPECT_THROW(SpringModel(m, cases::Material{}, 1.0, StiffnessSource{false, Calibration::paper},
+  EXPECT_THROW(SpringModel(m, model::Material{}, 1.0, StiffnessSource{false, Calibration::paper},
                            ForceKernel::cst),
                std::invalid_argument);
 
@@ -87,7 +87,7 @@ TEST(Static, ThreadCountDoesNotChangeTheBits) {
   for (size_t i = 0; i < u.size(); ++i) u[i] = 1e-5 * std::sin(12.9898 * i);
   std::vector<double> by_schedule[2];
   for (const ForceSchedule schedule : {ForceSchedule::colours, ForceSchedule::gather}) {
-    const SpringModel model(m, cases::Material{}, 1.0, StiffnessSource{false, Calibration::exact},
+    const SpringModel model(m, model::Material{}, 1.0, StiffnessSource{false, Calibration::exact},
                             ForceKernel::automatic, schedule);
     ASSERT_GE(model.n_triangles(), kParallelThreshold);  // really runs on two threads
     ASSERT_EQ(model.schedule(), schedule);
@@ -105,7 +105,7 @@ TEST(Static, ThreadCountDoesNotChangeTheBits) {
     by_schedule[schedule == ForceSchedule::gather] = f;
   }
   // The two schedules add the same terms in another order: equal to round-off, and to K u.
-  const SpringModel model(m, cases::Material{}, 1.0, StiffnessSource{false, Calibration::exact});
+  const SpringModel model(m, model::Material{}, 1.0, StiffnessSource{false, Calibration::exact});
   const Eigen::VectorXd ku =
       model.assemble_stiffness() * Eigen::Map<const Eigen::VectorXd>(u.data(), u.size());
   const double scale = ku.cwiseAbs().maxCoeff();
@@ -122,10 +122,10 @@ TEST(Static, AutomaticScheduleDependsOnTheMeshSizeOnly) {
   opt.distribution = mesh::Distribution::hex;
   opt.spacing = 0.01;
   const mesh::Mesh small = mesh::generate(mesh::Domain::rectangle(0, 0, 0.1, 0.2), opt);
-  const SpringModel model(small, cases::Material{}, 1.0, StiffnessSource{false, Calibration::exact});
+  const SpringModel model(small, model::Material{}, 1.0, StiffnessSource{false, Calibration::exact});
   EXPECT_EQ(model.schedule(), ForceSchedule::gather);
   EXPECT_TRUE(model.has_corner_forces());
-  const SpringModel coloured(small, cases::Material{}, 1.0,
+  const SpringModel coloured(small, model::Material{}, 1.0,
                              StiffnessSource{false, Calibration::exact}, ForceKernel::automatic,
                              ForceSchedule::colours);
   EXPECT_FALSE(coloured.has_corner_forces());
@@ -141,9 +141,9 @@ TEST(Static, IndefiniteStiffnessIsReportedAndSolved) {
   m.points = {{0, 0}, {2, 0}, {1, 0.1}};
   m.triangles = {{0, 1, 2}};
   m.region = {0};
-  const SpringModel model(m, cases::Material{}, 1.0, StiffnessSource{false, Calibration::paper});
+  const SpringModel model(m, model::Material{}, 1.0, StiffnessSource{false, Calibration::paper});
   EXPECT_EQ(model.n_indefinite_triangles(), 1);
-  const cases::Constraints c{{0, 1, 3}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+  const model::Constraints c{{0, 1, 3}, {0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
   std::vector<double> f(6, 0.0);
   f[4] = 1e3, f[5] = -2e3;
   const StaticResult r = solve_static(model, c, f);
@@ -151,7 +151,7 @@ TEST(Static, IndefiniteStiffnessIsReportedAndSolved) {
   EXPECT_NE(r.factorization.find("not positive definite"), std::string::npos);
   EXPECT_LT(r.relative_residual, 1e-12);
   // The exact calibration on the same triangle is positive definite.
-  const SpringModel exact(m, cases::Material{}, 1.0, StiffnessSource{false, Calibration::exact});
+  const SpringModel exact(m, model::Material{}, 1.0, StiffnessSource{false, Calibration::exact});
   EXPECT_TRUE(solve_static(exact, c, f).positive_definite);
 }
 
@@ -172,7 +172,7 @@ TEST(Static, RegionMaterialsGiveEachTriangleItsOwnStiffness) {
   mesh::Mesh m = mesh::generate(mesh::Domain::rectangle(0, 0, 0.1, 0.2), opt);
   for (std::size_t t = 0; t < m.triangles.size(); ++t)
     m.region[t] = m.points[m.triangles[t][0]].x > 0.05 ? 1 : 0;
-  cases::Material soft, stiff;
+  model::Material soft, stiff;
   stiff.youngs_modulus = 1000 * soft.youngs_modulus;
   stiff.density = 3 * soft.density;
   const SpringModel cst(m, {soft, stiff}, 1.0, StiffnessSource{false, Calibration::exact},
@@ -203,7 +203,7 @@ TEST(Static, RegionMaterialsGiveEachTriangleItsOwnStiffness) {
   for (double v : f_element) scale = std::max(scale, std::abs(v));
   for (int i = 0; i < cst.n_dofs(); ++i) EXPECT_NEAR(f_cst[i], f_element[i], 1e-11 * scale);
 
-  cases::Material other_nu = stiff;
+  model::Material other_nu = stiff;
   other_nu.poissons_ratio = 0.3;
   const SpringModel mixed(m, {soft, other_nu}, 1.0, StiffnessSource{false, Calibration::exact},
                           ForceKernel::automatic);

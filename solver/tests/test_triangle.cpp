@@ -13,7 +13,7 @@
 namespace psm::spring {
 namespace {
 
-using cases::PlaneState;
+using model::PlaneState;
 
 // Small portable generator for reproducible random triangles.
 struct Rng {
@@ -65,7 +65,7 @@ TEST(Triangle, ExactEqualsCstOnRandomTriangles) {
       const double t = 0.5 + rng.next();
       worst = std::max(worst, rel_frobenius(stiffness(calibrate_exact(x, d, t)), cst_stiffness(x, d, t)));
     }
-    EXPECT_LT(worst, 1e-12) << cases::to_string(state);
+    EXPECT_LT(worst, 1e-12) << model::to_string(state);
   }
 }
 

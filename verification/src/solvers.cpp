@@ -199,7 +199,7 @@ case_features(const std::string& case_file,
   for (const auto& [k, v] : set)
     overrides.push_back({k, v});
   const cases::CaseSpec spec = cases::load_case(case_file, overrides, cases::Registries{});
-  std::vector<std::string> f = {spec.model.features == "failure" ? "failure" : "elastic"};
+  std::vector<std::string> f = {std::string(model::name_of(spec.model.features))};
   for (const cases::BoundaryCondition& bc : spec.boundary_conditions)
     if ((bc.has_vx || bc.has_vy) && !contains(f, "displacement-control"))
       f.push_back("displacement-control");

@@ -4,7 +4,7 @@
 // Exit status: 0 success, 1 the run failed (LAMMPS failed or did not reach equilibrium), 2 bad
 // input or usage (a case the adapter does not model, named by its key).
 #include "adapters/lammps/src/run_lammps.h"
-#include "common/case/cli.h"
+#include "common/cli/cli.h"
 #include "common/io/atomic_file.h"
 #include "solver/src/run_case.h"
 
@@ -25,7 +25,7 @@ constexpr const char* kUsage =
     "      the LAMMPS data file and input script only (DIR/network.data, DIR/in.lammps)\n";
 
 int run(int argc, char** argv) {
-  const cases::CommandLine a = cases::parse_command_line(argc, argv, true);
+  const cli::CommandLine a = cli::parse_command_line(argc, argv, true);
   if (a.command != "run" && a.command != "data")
     throw std::invalid_argument("unknown command '" + a.command + "' (valid: run, data)");
   if (a.case_file.empty()) throw std::invalid_argument("missing CASE.yaml");
@@ -34,7 +34,7 @@ int run(int argc, char** argv) {
   const cases::CaseSpec spec =
       cases::load_case(a.case_file, a.overrides, spring::solver_registries());
   io::Summary summary;
-  cases::run_into_folder(
+  cli::run_into_folder(
       a.out, spec.name,
       [&](const std::string& dir) {
         if (dir.empty()) throw std::invalid_argument("run needs --out DIR (LAMMPS works in it)");
@@ -54,5 +54,5 @@ int run(int argc, char** argv) {
 } // namespace
 
 int main(int argc, char** argv) {
-  return psm::cases::run_command_line("psm_lammps", kUsage, [&] { return run(argc, argv); });
+  return psm::cli::run_command_line("psm_lammps", kUsage, [&] { return run(argc, argv); });
 }

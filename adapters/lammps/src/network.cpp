@@ -31,8 +31,8 @@ void refuse(const cases::CaseSpec& spec, const std::string& key, const std::stri
 } // namespace
 
 Network build_network(const cases::CaseSpec& spec, const mesh::Mesh& mesh) {
-  if (spec.model.features != "elastic")
-    refuse(spec, "model.features", spec.model.features, "not supported: valid: elastic");
+  if (spec.model.features != model::Features::elastic)
+    refuse(spec, "model.features", std::string(model::name_of(spec.model.features)), "not supported: valid: elastic");
   if (spec.model.calibration != "dem-normal")
     refuse(spec, "model.calibration", spec.model.calibration,
            "not supported: harmonic bonds are central springs; valid: dem-normal");
@@ -40,7 +40,7 @@ Network build_network(const cases::CaseSpec& spec, const mesh::Mesh& mesh) {
     refuse(spec, "outputs.cst_comparison", "true", "not supported: valid: false");
   if (spec.outputs.curve != "none")
     refuse(spec, "outputs.curve", spec.outputs.curve, "not supported: valid: none");
-  const cases::Constraints c = cases::build_constraints(spec, mesh);
+  const model::Constraints c = cases::build_constraints(spec, mesh);
   cases::check_rigid_modes(spec, mesh, c);
   for (double v : c.velocities)
     if (v != 0.0)

@@ -3,6 +3,7 @@
 
 #include "adapters/lammps/src/network.h"
 #include "common/case/exact.h"
+#include "common/measure/apparent_moduli.h"
 #include "common/case/scene.h"
 #include "common/io/atomic_file.h"
 #include "common/io/build_info.h"
@@ -129,8 +130,8 @@ void run_case(const cases::CaseSpec& spec, const std::string& dir, bool write_on
   }
   const std::vector<double> u = read_displacements(dir + "/positions.dump", net);
   if (spec.outputs.apparent_moduli) {
-    const cases::ApparentModuli a = cases::apparent_moduli(spec, mesh, u); // docs/cases.md
-    for (const auto& [key, value] : cases::apparent_moduli_quantities(spec, a))
+    const measure::ApparentModuli a = measure::apparent_moduli(spec, mesh, u); // docs/cases.md
+    for (const auto& [key, value] : measure::apparent_moduli_quantities(spec, a))
       summary.set(key, value);
   }
   for (const auto& [key, value] : cases::probe_quantities(spec, mesh, u))

@@ -1,4 +1,4 @@
-#include "common/case/cli.h"
+#include "common/cli/cli.h"
 
 #include "common/case/case_spec.h"
 #include "common/io/run_folder.h"
@@ -7,7 +7,7 @@
 #include <iostream>
 #include <stdexcept>
 
-namespace psm::cases {
+namespace psm::cli {
 
 CommandLine parse_command_line(int argc, char** argv, bool accepts_threads, bool accepts_verbose) {
   CommandLine a;
@@ -20,7 +20,7 @@ CommandLine parse_command_line(int argc, char** argv, bool accepts_threads, bool
       return argv[++i];
     };
     if (arg == "--set")
-      a.overrides.push_back(parse_override(value()));
+      a.overrides.push_back(cases::parse_override(value()));
     else if (arg == "--out")
       a.out = value();
     else if (arg == "--verbose" && accepts_verbose)
@@ -69,7 +69,7 @@ int run_command_line(const std::string& program, const std::string& usage,
   } catch (const std::invalid_argument& e) { // the command line itself
     std::cerr << program << ": " << e.what() << "\n" << usage;
     return 2;
-  } catch (const CaseError& e) { // names file, key, value and the valid range
+  } catch (const cases::CaseError& e) { // names file, key, value and the valid range
     std::cerr << program << ": " << e.what() << "\n";
     return 2;
   } catch (const io::OutputError& e) { // --out is not a folder this run can write
@@ -84,4 +84,4 @@ int run_command_line(const std::string& program, const std::string& usage,
   }
 }
 
-} // namespace psm::cases
+} // namespace psm::cli

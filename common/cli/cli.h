@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace psm::cases {
+namespace psm::cli {
 
 /// `PROGRAM COMMAND [CASE.yaml] [--set key=value]... [--out PATH] [--threads N] [--verbose]`.
 /// Throws std::invalid_argument (usage) for an unknown option, a missing value, a second
@@ -17,7 +17,7 @@ namespace psm::cases {
 /// >= 1, or --verbose where `accepts_verbose` is false.
 struct CommandLine {
   std::string command, case_file, out; ///< case_file, out: "" when not given
-  std::vector<Override> overrides;
+  std::vector<cases::Override> overrides;
   int threads = 0;      ///< 0: not given
   bool verbose = false; ///< the program's progress on stderr (psm_fem: its Newton iterations)
 };
@@ -37,4 +37,4 @@ void run_into_folder(const std::string& out, const std::string& case_name,
 int run_command_line(const std::string& program, const std::string& usage,
                      const std::function<int()>& body);
 
-} // namespace psm::cases
+} // namespace psm::cli
