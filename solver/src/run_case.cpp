@@ -69,7 +69,7 @@ void CaseRun::assemble_system() {
                                         : std::string("none (elastic)"));
     if (fs.enabled && fs.criterion == Criterion::particle_stress)
       summary_.set("particle_stress", std::string(model::name_of(fs.particle_stress)));
-    summary_.set("n_edges", static_cast<long>(failure_->n_edges()));
+    summary_.set("n_edges", static_cast<long>(failure_->topology().n_edges()));
     summary_.set("n_indefinite_triangles",
                  static_cast<long>(failure_->elastic().n_indefinite_triangles()));
     return;
