@@ -22,7 +22,7 @@ add_library(psm_reference_fem src/fem_problem.cpp src/fem_setup.cpp src/fem_elas
                     src/fem_plasticity.cpp src/fem_sla.cpp src/fem_output.cpp src/fem_distributed.cpp
                     src/fem_mpi.cpp)
 target_include_directories(psm_reference_fem PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(psm_reference_fem PUBLIC psm_fem_material psm_fem_lagrange psm_case psm_mesh psm_io psm_model PRIVATE psm_dealii)
+target_link_libraries(psm_reference_fem PUBLIC psm_fem_material psm_fem_lagrange psm_case psm_cli psm_measure psm_mesh psm_io psm_model PRIVATE psm_dealii)
 
 # The program psm_fem (the library above is psm_reference_fem, named after its folder).
 add_executable(psm_fem app/psm_fem.cpp)

@@ -1,5 +1,6 @@
 // The elastic run: one linear solve, and the apparent moduli of five-distributions.
 #include "reference_fem/src/fem_problem_impl.h"
+#include "common/measure/apparent_moduli.h"
 
 #include <algorithm>
 #include <cmath>
@@ -43,9 +44,9 @@ void FemProblem::Impl::finish_elastic(const std::vector<double>& f_int) {
     out.curve = {curve_point_nodal(1, input.spec.loading.duration, out.u_node, out.f_int_node)};
   record_peak();
   if (input.spec.outputs.apparent_moduli) {
-    const cases::ApparentModuli a =
-        cases::apparent_moduli(input.spec, disc.mesh, out.u_node); // Eq. 34 (docs/cases.md)
-    for (const auto& [key, value] : cases::apparent_moduli_quantities(input.spec, a))
+    const measure::ApparentModuli a =
+        measure::apparent_moduli(input.spec, disc.mesh, out.u_node); // Eq. 34 (docs/cases.md)
+    for (const auto& [key, value] : measure::apparent_moduli_quantities(input.spec, a))
       out.summary.set(key, value);
   }
   for (const auto& [key, value] : cases::probe_quantities(input.spec, disc.mesh, out.u_node))

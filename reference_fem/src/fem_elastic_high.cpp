@@ -8,6 +8,7 @@
 // from the solve to the reactions, is finish_high_order.
 #include "common/case/case_expressions.h"
 #include "common/case/exact.h"
+#include "common/measure/apparent_moduli.h"
 #include "reference_fem/src/fem_problem_impl.h"
 
 #include <algorithm>
@@ -127,7 +128,7 @@ void FemProblem::Impl::setup_high_order() {
   // rule of degree 2 k + 4.
   sys.f_ext = 0.0;
   const int k = static_cast<int>(input.spec.fem.degree);
-  for (const cases::LoadSample& s : cases::load_samples(input.spec, disc.mesh, 6, 2 * k + 4)) {
+  for (const model::LoadSample& s : cases::load_samples(input.spec, disc.mesh, 6, 2 * k + 4)) {
     const dealii::Point<2> xi = maps[s.triangle].reference(s.x, s.y);
     const std::vector<global_dof_index>& local = cell_dofs[s.triangle];
     for (unsigned int i = 0; i < n; ++i) {
@@ -296,9 +297,9 @@ void FemProblem::Impl::finish_high_order(const dealii::SparseMatrix<double>& sti
   out.cell_state.assign(out.cell_stress.size(), 0.0);
   nodal_from(sys.solution);
   if (input.spec.outputs.apparent_moduli) {
-    const cases::ApparentModuli a =
-        cases::apparent_moduli(input.spec, disc.mesh, out.u_node); // cases.md §2
-    for (const auto& [key, value] : cases::apparent_moduli_quantities(input.spec, a))
+    const measure::ApparentModuli a =
+        measure::apparent_moduli(input.spec, disc.mesh, out.u_node); // Eq. 34 (docs/cases.md)
+    for (const auto& [key, value] : measure::apparent_moduli_quantities(input.spec, a))
       out.summary.set(key, value);
   }
   for (const auto& [key, value] : cases::probe_quantities(input.spec, disc.mesh, out.u_node))

@@ -80,7 +80,7 @@ struct RunInput {
 /// setup_system builds and every later stage reads.
 struct Discretization {
   mesh::Mesh mesh;
-  cases::Constraints constraints;
+  model::Constraints constraints;
   std::vector<double> f_node; ///< nodal loads [N], node order
   /// The constrained selectors' node-order dofs: the curve's reactions (empty: a given mesh).
   std::vector<cases::ReactionGroup> reaction_groups;
@@ -112,7 +112,7 @@ struct LinearSystem {
   dealii::SparseMatrix<double> matrix;
   dealii::Vector<double> solution, rhs;
   dealii::Vector<double> f_ext; ///< the loads in dof order
-  std::string solver;           ///< direct | cg-amg, fem.linear_solver resolved
+  model::LinearSolver solver = model::LinearSolver::direct; ///< fem.linear_solver resolved
   Timings timings;
 };
 

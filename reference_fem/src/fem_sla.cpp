@@ -60,7 +60,7 @@ public:
   explicit RankineSlaRun(FemProblem::Impl& p)
       : p_(p), spec_(p.input.spec), m_(spec_.material), sigma_t_(checked_strength(spec_)),
         n_teeth_(spec_.fem.sla_teeth),
-        e_n_(m_.plane_state == cases::PlaneState::plane_strain
+        e_n_(m_.plane_state == model::PlaneState::plane_strain
                  ? m_.youngs_modulus / (1 - m_.poissons_ratio * m_.poissons_ratio)
                  : m_.youngs_modulus), // crack-normal modulus (uniaxial strain in z)
         n_cells_(p.disc.cells.size()), crack_(n_cells_), secant_(n_cells_, p.mat.elastic_d),
@@ -226,7 +226,7 @@ private:
   static constexpr double kResidual = 1e-6; // stiffness left in an open crack: keeps K regular
   FemProblem::Impl& p_;
   const cases::CaseSpec& spec_;
-  const cases::Material& m_;
+  const model::Material& m_;
   const double sigma_t_;
   const long n_teeth_;
   const double e_n_;

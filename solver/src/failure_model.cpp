@@ -18,7 +18,7 @@ bool emits_stress(const FailureSettings& s, const SpringModel& elastic, Stiffnes
 }
 } // namespace
 
-FailureModel::FailureModel(const mesh::Mesh& mesh, const cases::Material& material,
+FailureModel::FailureModel(const mesh::Mesh& mesh, const model::Material& material,
                            double thickness, StiffnessSource source, ForceKernel kernel,
                            FailureSettings settings)
     : elastic_(mesh, material, thickness, source, kernel, ForceSchedule::gather),

@@ -31,7 +31,7 @@ namespace psm::spring {
 
 class FailureModel : public ForceOperator, private SpringModel::TriangleHook {
 public:
-  FailureModel(const mesh::Mesh& mesh, const cases::Material& material, double thickness,
+  FailureModel(const mesh::Mesh& mesh, const model::Material& material, double thickness,
                StiffnessSource source, ForceKernel kernel, FailureSettings settings);
   FailureModel(const FailureModel&) = delete; // the parts refer to each other
   FailureModel& operator=(const FailureModel&) = delete;

@@ -124,7 +124,7 @@ void guard_energy(const CentralDifference& cd, int n, const std::vector<double>&
 }
 
 /// The velocity of each dof (0 on the free ones) and, in fixed, the prescribed ones.
-std::vector<double> prescribed_velocities(const cases::Constraints& c, int n,
+std::vector<double> prescribed_velocities(const model::Constraints& c, int n,
                                           std::vector<char>& fixed) {
   std::vector<double> pv(n, 0.0);
   for (size_t k = 0; k < c.dofs.size(); ++k) {
@@ -136,7 +136,7 @@ std::vector<double> prescribed_velocities(const cases::Constraints& c, int n,
 
 /// The work of the prescribed displacements over a step that moves them by moved_dt pv: the
 /// forces at the step's start . moved_dt pv.
-double boundary_work(const CentralDifference& cd, const cases::Constraints& c,
+double boundary_work(const CentralDifference& cd, const model::Constraints& c,
                      const std::vector<double>& pv, double moved_dt) {
   double work = 0.0;
   for (size_t k = 0; k < c.dofs.size(); ++k)
@@ -153,7 +153,7 @@ double norm2(const std::vector<double>& x, size_t n) {
 
 } // namespace
 
-QuasiStaticResult run_quasi_static(FailureModel& model, const cases::Constraints& c,
+QuasiStaticResult run_quasi_static(FailureModel& model, const model::Constraints& c,
                                    const std::vector<double>& f_ext,
                                    const QuasiStaticOptions& opt) {
   const auto t_start = std::chrono::steady_clock::now();
