@@ -61,6 +61,7 @@ if(BUILD_TESTING)
 endif()
 include(GNUInstallDirs)
 
+include(cmake/psm_headers.cmake)
 add_subdirectory(common)
 add_subdirectory(solver)
 # Outside solvers through adapters of the project (docs/solver-contract.md): LAMMPS.
@@ -97,4 +98,7 @@ if(BUILD_TESTING)
   add_test(NAME layering.includes COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_layering.sh)
   add_test(NAME layering.catches COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_layering_test.sh)
   set_tests_properties(layering.includes layering.catches PROPERTIES LABELS "unit")
+  # Every source formatted by the committed .clang-format (clang-format 14).
+  add_test(NAME format.clang-format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
+  set_tests_properties(format.clang-format PROPERTIES LABELS "unit")
 endif()

@@ -1,6 +1,6 @@
 # Shared by both solvers: result files, geometry and meshes, the case catalogue.
 add_library(psm_io io/atomic_file.cpp io/build_info.cpp io/curve.cpp io/summary.cpp io/run_folder.cpp)
-target_include_directories(psm_io PUBLIC ${PROJECT_SOURCE_DIR})
+psm_export_headers(psm_io PUBLIC common/io)
 # Build identity in every summary of both solvers: the commit, refreshed at build time, and the
 # flags.
 add_custom_target(psm_build_info
@@ -16,45 +16,46 @@ set_source_files_properties(io/build_info.cpp PROPERTIES COMPILE_DEFINITIONS
 # The model both solvers and the case code share: materials, the boundary data of a scene, the
 # model's choices with their name tables, event ordering (no input parsing, no mesh generation).
 add_library(psm_model model/events.cpp model/material.cpp)
-target_include_directories(psm_model PUBLIC ${PROJECT_SOURCE_DIR})
+psm_export_headers(psm_model PUBLIC common/model)
 
 add_library(psm_mesh mesh/geometry.cpp mesh/geometry_check.cpp mesh/mesh.cpp mesh/mesh_check.cpp mesh/distributions.cpp
                      mesh/distributions_lattice.cpp mesh/distributions_random.cpp mesh/cdt.cpp
                      mesh/io.cpp mesh/gmsh.cpp)
-target_include_directories(psm_mesh PUBLIC ${PROJECT_SOURCE_DIR})
+psm_export_headers(psm_mesh PUBLIC common/mesh)
 target_link_libraries(psm_mesh PUBLIC psm_io PRIVATE CGAL::CGAL)
 
 # Expressions of x, y in case files (muparser, the Debian package libmuparser-dev).
 find_library(MUPARSER_LIBRARY muparser REQUIRED)
 find_path(MUPARSER_INCLUDE_DIR muParser.h REQUIRED)
 add_library(psm_expr expr/expression.cpp)
-target_include_directories(psm_expr PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${MUPARSER_INCLUDE_DIR})
+psm_export_headers(psm_expr PUBLIC common/expr)
+target_include_directories(psm_expr PRIVATE ${MUPARSER_INCLUDE_DIR})
 target_link_libraries(psm_expr PRIVATE ${MUPARSER_LIBRARY})
 
 # Quadrature rules and the error norms against a closed form, for both solvers.
 add_library(psm_norms norms/quadrature.cpp norms/error_norms.cpp)
-target_include_directories(psm_norms PUBLIC ${PROJECT_SOURCE_DIR})
+psm_export_headers(psm_norms PUBLIC common/norms)
 target_link_libraries(psm_norms PUBLIC psm_mesh Eigen3::Eigen)
 
-add_library(psm_case case/case_spec.cpp case/case_text.cpp case/case_overrides.cpp
-                     case/case_cross_checks.cpp case/case_readers.cpp case/case_variants.cpp case/schema.cpp case/schema_check.cpp case/schema_scene.cpp
-                     case/scene_select.cpp case/scene_loads.cpp case/scene_memory.cpp
-                     case/scene.cpp case/case_expressions.cpp case/scene_norms.cpp
-                     case/scene_load_samples.cpp case/results.cpp case/results_vtu.cpp case/sweep.cpp
-                     case/scene_summary.cpp)
-target_include_directories(psm_case PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(psm_case PUBLIC psm_mesh psm_expr psm_norms psm_model PRIVATE yaml-cpp Eigen3::Eigen)
+add_library(psm_cases cases/case_spec.cpp cases/case_text.cpp cases/case_overrides.cpp
+                     cases/case_cross_checks.cpp cases/case_readers.cpp cases/case_variants.cpp cases/schema.cpp cases/schema_check.cpp cases/schema_scene.cpp
+                     cases/scene_select.cpp cases/scene_loads.cpp cases/scene_memory.cpp
+                     cases/scene.cpp cases/case_expressions.cpp cases/scene_norms.cpp
+                     cases/scene_load_samples.cpp cases/results.cpp cases/results_vtu.cpp cases/sweep.cpp
+                     cases/scene_summary.cpp)
+psm_export_headers(psm_cases PUBLIC common/cases)
+target_link_libraries(psm_cases PUBLIC psm_mesh psm_expr psm_norms psm_model PRIVATE yaml-cpp Eigen3::Eigen)
 
 # The command-line protocol of the programs (psm, psm_fem, psm_lammps): arguments, exit codes,
 # the run folder.
 add_library(psm_cli cli/cli.cpp)
-target_include_directories(psm_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(psm_cli PUBLIC psm_case psm_io)
+psm_export_headers(psm_cli PUBLIC common/cli)
+target_link_libraries(psm_cli PUBLIC psm_cases psm_io)
 
 # Quantities both solvers measure on a displacement field the same way (the apparent moduli).
 add_library(psm_measure measure/apparent_moduli.cpp)
-target_include_directories(psm_measure PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(psm_measure PUBLIC psm_case)
+psm_export_headers(psm_measure PUBLIC common/measure)
+target_link_libraries(psm_measure PUBLIC psm_cases)
 
 if(NOT BUILD_TESTING)
   return()
@@ -74,9 +75,10 @@ add_executable(psm_model_tests tests/test_events.cpp)
 target_link_libraries(psm_model_tests PRIVATE psm_model GTest::gtest_main)
 gtest_discover_tests(psm_model_tests PROPERTIES LABELS "unit")
 
-add_executable(psm_case_tests tests/test_case_loader.cpp tests/test_case_names.cpp tests/test_case_expressions.cpp tests/test_scene.cpp
+add_executable(psm_cases_tests tests/test_case_loader.cpp tests/test_case_names.cpp tests/test_case_expressions.cpp tests/test_scene.cpp
                               tests/test_scene_geometry.cpp tests/test_scene_gmsh.cpp tests/test_results.cpp)
-target_link_libraries(psm_case_tests PRIVATE psm_case psm_measure GTest::gtest_main)
-target_compile_definitions(psm_case_tests PRIVATE PSM_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"
+target_link_libraries(psm_cases_tests PRIVATE psm_cases psm_measure GTest::gtest_main)
+psm_export_headers(psm_cases_tests PRIVATE common/tests)
+target_compile_definitions(psm_cases_tests PRIVATE PSM_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"
                                                   PSM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/tests/data")
-gtest_discover_tests(psm_case_tests PROPERTIES LABELS "unit")
+gtest_discover_tests(psm_cases_tests PROPERTIES LABELS "unit")

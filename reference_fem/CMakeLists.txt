@@ -15,14 +15,14 @@ target_link_libraries(psm_dealii INTERFACE ${DEAL_II_TARGET_RELEASE})
 
 # The constitutive model has no deal.II: it compiles fast and is tested on its own.
 add_library(psm_fem_material src/mohr_coulomb.cpp)
-target_include_directories(psm_fem_material PUBLIC ${PROJECT_SOURCE_DIR})
+psm_export_headers(psm_fem_material PUBLIC FILES reference_fem/src/mohr_coulomb.h)
 
 add_library(psm_reference_fem src/fem_problem.cpp src/fem_setup.cpp src/fem_elastic.cpp src/fem_elastic_high.cpp
                     src/fem_elastic_lagrange.cpp
                     src/fem_plasticity.cpp src/fem_sla.cpp src/fem_output.cpp src/fem_distributed.cpp
                     src/fem_mpi.cpp)
-target_include_directories(psm_reference_fem PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(psm_reference_fem PUBLIC psm_fem_material psm_fem_lagrange psm_case psm_cli psm_measure psm_mesh psm_io psm_model PRIVATE psm_dealii)
+psm_export_headers(psm_reference_fem PUBLIC reference_fem/src EXCLUDE reference_fem/src/mohr_coulomb.h reference_fem/src/lagrange_triangle.h)
+target_link_libraries(psm_reference_fem PUBLIC psm_fem_material psm_fem_lagrange psm_cases psm_cli psm_measure psm_mesh psm_io psm_model PRIVATE psm_dealii)
 
 # The program psm_fem (the library above is psm_reference_fem, named after its folder).
 add_executable(psm_fem app/psm_fem.cpp)
@@ -38,7 +38,7 @@ gtest_discover_tests(psm_fem_material_tests PROPERTIES LABELS "unit")
 
 # Our own Lagrange triangle (fem.degree 3; checked against deal.II's P2): no deal.II either.
 add_library(psm_fem_lagrange src/lagrange_triangle.cpp)
-target_include_directories(psm_fem_lagrange PUBLIC ${PROJECT_SOURCE_DIR})
+psm_export_headers(psm_fem_lagrange PUBLIC FILES reference_fem/src/lagrange_triangle.h)
 target_link_libraries(psm_fem_lagrange PUBLIC psm_mesh)
 
 add_executable(psm_fem_lagrange_tests tests/test_lagrange_triangle.cpp)
@@ -58,7 +58,7 @@ find_program(PSM_MPIEXEC NAMES mpirun mpiexec)
 if(PSM_MPIEXEC)
   add_executable(psm_fem_mpi_tests tests/test_mpi.cpp)
   target_link_libraries(psm_fem_mpi_tests PRIVATE GTest::gtest_main)
-  target_include_directories(psm_fem_mpi_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  psm_export_headers(psm_fem_mpi_tests PRIVATE reference_fem/tests common/tests)
   add_dependencies(psm_fem_mpi_tests psm_fem)
   target_compile_definitions(psm_fem_mpi_tests PRIVATE
     PSM_CASES_DIR="${PROJECT_SOURCE_DIR}/cases" PSM_FEM_BINARY="$<TARGET_FILE:psm_fem>"
@@ -76,6 +76,7 @@ if(TARGET psm)
   add_executable(psm_fem_crosscheck_tests tests/fem_test_main.cpp tests/test_crosscheck.cpp
                                           tests/test_results_both.cpp)
   target_link_libraries(psm_fem_crosscheck_tests PRIVATE psm_reference_fem psm_dealii GTest::gtest)
+  psm_export_headers(psm_fem_crosscheck_tests PRIVATE reference_fem/tests common/tests)
   add_dependencies(psm_fem_crosscheck_tests psm psm_fem)
   target_compile_definitions(psm_fem_crosscheck_tests PRIVATE
     PSM_CASES_DIR="${PROJECT_SOURCE_DIR}/cases" PSM_BINARY="$<TARGET_FILE:psm>"

@@ -9,7 +9,7 @@
 set -euo pipefail
 packages=(build-essential cmake ccache libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev
           libyaml-cpp-dev libmuparser-dev libmetis-dev libsuitesparse-dev libgtest-dev libbenchmark-dev
-          gnuplot-nox libdeal.ii-dev openmpi-bin lammps)
+          gnuplot-nox libdeal.ii-dev openmpi-bin lammps clang-format)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

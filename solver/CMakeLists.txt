@@ -1,31 +1,31 @@
 # The particle-spring solver. Depends on common (case + mesh), never on deal.II.
 add_library(psm_solver
-  src/elasticity.cpp
-  src/calibration.cpp
-  src/calibration_fit8.cpp
-  src/triangle_springs.cpp
-  src/spring_model.cpp
-  src/static_solver.cpp
-  src/time_step.cpp
-  src/explicit_solver.cpp
-  src/measures.cpp
-  src/run_case.cpp
-  src/run_case_failure.cpp
-  src/failure_criteria.cpp
-  src/edge_topology.cpp
-  src/breakage_state.cpp
-  src/coulomb_pairs.cpp
-  src/failure_check.cpp
-  src/failure_output.cpp
-  src/failure_model.cpp
-  src/particle_stress.cpp
-  src/contact.cpp
-  src/rate_control.cpp
-  src/quasi_static.cpp
-  src/event_driven.cpp
-  src/updatable_cholesky.cpp
-  src/sweep.cpp)
-target_include_directories(psm_solver PUBLIC ${PROJECT_SOURCE_DIR})
+  model/elasticity.cpp
+  model/calibration.cpp
+  model/calibration_fit8.cpp
+  model/triangle_springs.cpp
+  model/spring_model.cpp
+  integrators/static_solver.cpp
+  integrators/time_step.cpp
+  integrators/explicit_solver.cpp
+  drivers/measures.cpp
+  drivers/run_case.cpp
+  drivers/run_case_failure.cpp
+  failure/failure_criteria.cpp
+  failure/edge_topology.cpp
+  failure/breakage_state.cpp
+  failure/coulomb_pairs.cpp
+  failure/failure_check.cpp
+  failure/failure_output.cpp
+  failure/failure_model.cpp
+  failure/particle_stress.cpp
+  failure/contact.cpp
+  drivers/rate_control.cpp
+  drivers/quasi_static.cpp
+  drivers/event_driven.cpp
+  integrators/updatable_cholesky.cpp
+  drivers/sweep.cpp)
+psm_export_headers(psm_solver PUBLIC solver/model solver/integrators solver/failure solver/drivers)
 # METIS (the triangles' partition of the colour schedule) and CHOLMOD (SuiteSparse: the
 # event-driven driver's factorization with rank updates) as imported targets: the Debian packages
 # ship no CMake config for them.
@@ -39,7 +39,7 @@ find_path(CHOLMOD_INCLUDE_DIR suitesparse/cholmod.h REQUIRED)
 add_library(SuiteSparse::CHOLMOD UNKNOWN IMPORTED)
 set_target_properties(SuiteSparse::CHOLMOD PROPERTIES IMPORTED_LOCATION ${CHOLMOD_LIBRARY}
                                                       INTERFACE_INCLUDE_DIRECTORIES ${CHOLMOD_INCLUDE_DIR})
-target_link_libraries(psm_solver PUBLIC psm_case psm_cli psm_measure psm_mesh psm_model Eigen3::Eigen OpenMP::OpenMP_CXX
+target_link_libraries(psm_solver PUBLIC psm_cases psm_cli psm_measure psm_mesh psm_model Eigen3::Eigen OpenMP::OpenMP_CXX
                       PRIVATE METIS::METIS SuiteSparse::CHOLMOD)
 
 # sqrt without the errno branch (the same bits): the failure screen's loops vectorize.
@@ -52,6 +52,7 @@ if(PSM_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(psm_bench bench/bench_forces.cpp bench/bench_failure.cpp bench/roofline.cpp)
   target_link_libraries(psm_bench PRIVATE psm_solver benchmark::benchmark)
+  psm_export_headers(psm_bench PRIVATE solver/bench)
 endif()
 
 if(NOT BUILD_TESTING)
@@ -71,12 +72,14 @@ add_executable(psm_solver_tests
   tests/test_rate_control.cpp
   tests/test_event_driven.cpp)
 target_link_libraries(psm_solver_tests PRIVATE psm_solver GTest::gtest_main)
+psm_export_headers(psm_solver_tests PRIVATE common/tests)
 target_compile_definitions(psm_solver_tests PRIVATE PSM_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")
 gtest_discover_tests(psm_solver_tests PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 
 # The psm program as a user runs it: exit codes, messages, output folders.
 add_executable(psm_cli_tests tests/test_cli.cpp)
 target_link_libraries(psm_cli_tests PRIVATE psm_io GTest::gtest_main)
+psm_export_headers(psm_cli_tests PRIVATE common/tests)
 add_dependencies(psm_cli_tests psm)
 target_compile_definitions(psm_cli_tests PRIVATE PSM_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"
                                                  PSM_BINARY="$<TARGET_FILE:psm>")

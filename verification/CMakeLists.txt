@@ -3,8 +3,8 @@
 # solver library, only the case loader (the features a case asks of a solver).
 add_library(psm_verify_lib src/checks.cpp src/runner.cpp src/baseline.cpp src/studies.cpp
             src/study_lines.cpp src/study_tables.cpp src/study_derived.cpp src/study_facts.cpp src/solvers.cpp src/summary_schema.cpp)
-target_include_directories(psm_verify_lib PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(psm_verify_lib PUBLIC psm_io PRIVATE psm_case yaml-cpp)
+psm_export_headers(psm_verify_lib PUBLIC verification/src)
+target_link_libraries(psm_verify_lib PUBLIC psm_io PRIVATE psm_cases yaml-cpp)
 target_compile_definitions(psm_verify_lib PRIVATE PSM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(psm_verify app/psm_verify.cpp)
@@ -25,7 +25,7 @@ endif()
 # The case loader's fuzz target (clang, libFuzzer): scripts/fuzz.sh builds and runs it.
 if(PSM_FUZZ)
   add_executable(fuzz_case_loader fuzz/fuzz_case_loader.cpp)
-  target_link_libraries(fuzz_case_loader PRIVATE psm_case)
+  target_link_libraries(fuzz_case_loader PRIVATE psm_cases)
   target_link_options(fuzz_case_loader PRIVATE -fsanitize=fuzzer)
 endif()
 
@@ -65,7 +65,8 @@ endforeach()
 add_executable(psm_verify_tests tests/test_checks.cpp tests/test_integrity.cpp tests/test_studies.cpp
                tests/test_contract.cpp tests/test_study_lines.cpp tests/test_study_tables.cpp tests/test_study_derived.cpp)
 # The tests alone also link the case loader: the report's studies must name valid cases.
-target_link_libraries(psm_verify_tests PRIVATE psm_verify_lib psm_case GTest::gtest_main)
+target_link_libraries(psm_verify_tests PRIVATE psm_verify_lib psm_cases GTest::gtest_main)
+psm_export_headers(psm_verify_tests PRIVATE verification/tests common/tests)
 target_compile_definitions(psm_verify_tests PRIVATE
   PSM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PSM_VERIFY_EXE="$<TARGET_FILE:psm_verify>"
   PSM_BIN_DIR="${CMAKE_BINARY_DIR}/solver" PSM_HAVE_FEM=$<BOOL:${PSM_BUILD_FEM}>)

@@ -2,8 +2,8 @@
 # Debian package's `lmp` (found at run time; scripts/setup.sh installs it). It meshes through
 # common/ like psm and takes its springs from psm's dem-normal calibration; no deal.II.
 add_library(psm_lammps_lib src/network.cpp src/run_lammps.cpp)
-target_include_directories(psm_lammps_lib PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(psm_lammps_lib PUBLIC psm_solver psm_case psm_mesh psm_io)
+psm_export_headers(psm_lammps_lib PUBLIC adapters/lammps/src)
+target_link_libraries(psm_lammps_lib PUBLIC psm_solver psm_cases psm_mesh psm_io)
 
 add_executable(psm_lammps app/psm_lammps.cpp)
 target_link_libraries(psm_lammps PRIVATE psm_lammps_lib)

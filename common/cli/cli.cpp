@@ -1,6 +1,6 @@
 #include "common/cli/cli.h"
 
-#include "common/case/case_spec.h"
+#include "common/cases/case_spec.h"
 #include "common/io/run_folder.h"
 #include "common/mesh/mesh.h"
 

@@ -2,7 +2,7 @@
 // The exit protocol of the command-line programs (psm, psm_fem): bad usage or bad input exits 2
 // with a message naming the file, key and value (and the usage for a bad command line); any
 // other failure, the solvers' stability guard included, exits 1.
-#include "common/case/case_spec.h"
+#include "common/cases/case_spec.h"
 #include "common/io/summary.h"
 
 #include <functional>

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+
 #include <muParser.h>
 
 namespace psm::expr {
@@ -39,10 +40,9 @@ bool is_identifier(const std::string& name) {
 
 const std::vector<std::string>& reserved_names() {
   static const std::vector<std::string> names = {
-      "x",    "y",    "t",    "E",     "nu",    "pi",    "sin",  "cos", "tan",
-      "asin", "acos", "atan", "sinh",  "cosh",  "tanh",  "asinh", "acosh", "atanh",
-      "log",  "log2", "log10", "ln",   "exp",   "sqrt",  "sign", "rint", "abs",
-      "min",  "max",  "sum",  "avg"};
+      "x",    "y",    "t",    "E",    "nu",    "pi",    "sin",   "cos", "tan",  "asin",  "acos",
+      "atan", "sinh", "cosh", "tanh", "asinh", "acosh", "atanh", "log", "log2", "log10", "ln",
+      "exp",  "sqrt", "sign", "rint", "abs",   "min",   "max",   "sum", "avg"};
   return names;
 }
 
@@ -77,8 +77,7 @@ Expression::Expression(const std::string& text, const std::vector<std::string>& 
     const std::string name = unknown.empty() ? "" : "unknown name '" + unknown.front() + "'; ";
     throw ExpressionError(name + e.GetMsg() + context);
   }
-  if (!unknown.empty())
-    throw ExpressionError("unknown name '" + unknown.front() + "'" + context);
+  if (!unknown.empty()) throw ExpressionError("unknown name '" + unknown.front() + "'" + context);
   if (text.find_first_not_of(" \t") == std::string::npos)
     throw ExpressionError("empty expression" + context);
 }

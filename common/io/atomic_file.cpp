@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
+
 #include <unistd.h>
 
 namespace psm::io {

@@ -1,12 +1,12 @@
 #include "common/io/build_info.h"
 
-#include <sstream>
+#include "psm_build_info.h" // PSM_GIT_COMMIT, generated at build time (cmake/build_info.cmake)
 
-#include "psm_build_info.h"  // PSM_GIT_COMMIT, generated at build time (cmake/build_info.cmake)
+#include <sstream>
 #ifndef PSM_CXX_FLAGS
 #define PSM_CXX_FLAGS ""
 #endif
-#ifndef PSM_COMPILER  // CMake's compiler id and version (common/CMakeLists.txt)
+#ifndef PSM_COMPILER // CMake's compiler id and version (common/CMakeLists.txt)
 #define PSM_COMPILER "an unknown compiler"
 #endif
 
@@ -18,4 +18,4 @@ std::string build_identity() {
   return s.str();
 }
 
-}  // namespace psm::io
+} // namespace psm::io

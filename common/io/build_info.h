@@ -7,4 +7,4 @@ namespace psm::io {
 
 std::string build_identity();
 
-}  // namespace psm::io
+} // namespace psm::io

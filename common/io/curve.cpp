@@ -15,7 +15,8 @@ void write_curve(const std::string& path, const std::vector<CurvePoint>& curve,
                  const std::vector<std::string>& reaction_names) {
   AtomicFile f(path); // precision 17: the file round-trips
   f.stream() << kCurveHeader;
-  for (const std::string& n : reaction_names) f.stream() << ',' << n;
+  for (const std::string& n : reaction_names)
+    f.stream() << ',' << n;
   f.stream() << '\n';
   for (const CurvePoint& p : curve) {
     if (p.reactions.size() != reaction_names.size())
@@ -24,7 +25,8 @@ void write_curve(const std::string& path, const std::vector<CurvePoint>& curve,
                              std::to_string(reaction_names.size()));
     f.stream() << p.step << ',' << p.time << ',' << p.displacement << ',' << p.force << ','
                << p.broken;
-    for (double r : p.reactions) f.stream() << ',' << r;
+    for (double r : p.reactions)
+      f.stream() << ',' << r;
     f.stream() << '\n';
   }
   f.commit();
@@ -74,7 +76,7 @@ CurveStats curve_stats(const std::vector<CurvePoint>& curve) {
 bool FirstPeak::add(const CurvePoint& p) {
   if (dropped_) return false;
   running_ = std::max(running_, p.force);
-  if (p.broken > 0 && p.force < kPeakDrop * running_) {  // the first drop ends the search
+  if (p.broken > 0 && p.force < kPeakDrop * running_) { // the first drop ends the search
     drop_ = p, dropped_ = true;
     return false;
   }

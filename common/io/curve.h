@@ -57,7 +57,7 @@ public:
   bool add(const CurvePoint& p);
   bool settled() const { return dropped_; }
   const CurvePoint& peak() const { return peak_; }
-  const CurvePoint& drop() const { return drop_; }  ///< valid once settled()
+  const CurvePoint& drop() const { return drop_; } ///< valid once settled()
   /// Inserts the peak (and the drop) into a curve sorted by step, where they are missing.
   void keep(std::vector<CurvePoint>& curve) const;
 

@@ -1,6 +1,6 @@
 #include "common/measure/apparent_moduli.h"
 
-#include "common/case/scene.h"
+#include "common/cases/scene.h"
 
 #include <algorithm>
 #include <array>

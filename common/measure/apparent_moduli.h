@@ -1,7 +1,7 @@
 #pragma once
 // The apparent moduli of a specimen under a top traction, measured on a displacement field the
 // same way by both solvers (outputs.apparent_moduli; the five-distributions case).
-#include "common/case/case_spec.h"
+#include "common/cases/case_spec.h"
 #include "common/mesh/mesh.h"
 
 #include <string>

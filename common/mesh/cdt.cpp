@@ -2,6 +2,9 @@
 // Delaunay refinement mesh (D3). Kept in one file because CGAL's headers are slow to compile.
 #include "common/mesh/distributions_detail.h"
 
+#include <algorithm>
+#include <deque>
+
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Delaunay_mesh_face_base_2.h>
 #include <CGAL/Delaunay_mesh_size_criteria_2.h>
@@ -10,8 +13,6 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
-#include <algorithm>
-#include <deque>
 
 namespace psm::mesh::detail {
 

@@ -1,12 +1,12 @@
 #pragma once
 // The five particle distributions (docs/cases.md, "D1-D5"), each a registry entry.
+#include "common/mesh/mesh.h"
+
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include "common/mesh/mesh.h"
 
 namespace psm::mesh {
 
@@ -14,10 +14,10 @@ enum class Distribution { hex, grid, mesh, packed, jitter };
 
 struct DistributionInfo {
   Distribution id;
-  std::string_view name;   ///< the name used in case files
-  std::string_view label;  ///< D1 ... D5
+  std::string_view name;  ///< the name used in case files
+  std::string_view label; ///< D1 ... D5
   std::string_view help;
-  bool random;  ///< does it use the seed?
+  bool random; ///< does it use the seed?
 };
 const std::vector<DistributionInfo>& distribution_registry();
 std::optional<Distribution> find_distribution(std::string_view name);
@@ -26,7 +26,7 @@ std::vector<std::string> distribution_names();
 
 struct ParticleOptions {
   Distribution distribution = Distribution::hex;
-  double spacing = 0.005;  ///< h [m]
+  double spacing = 0.005; ///< h [m]
   std::uint64_t seed = 1;
   Renumbering renumbering = Renumbering::hilbert;
 };
@@ -37,4 +37,4 @@ struct ParticleOptions {
 /// on every machine (own portable random generator, no std:: distributions).
 Mesh generate(const Domain& domain, const ParticleOptions& options);
 
-}  // namespace psm::mesh
+} // namespace psm::mesh

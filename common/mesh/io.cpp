@@ -100,4 +100,3 @@ void write_vtu(const std::string& path, const Mesh& mesh, const std::vector<Fiel
 }
 
 } // namespace psm::mesh
-

@@ -1,5 +1,5 @@
 #pragma once
-// What both solvers take from a scene's boundary (built from a case by common/case/scene.h):
+// What both solvers take from a scene's boundary (built from a case by common/cases/scene.h):
 // the constrained degrees of freedom, the side a force-displacement curve is measured on, and
 // the loads as point samples.
 #include <vector>

@@ -58,8 +58,8 @@ Eigen::Vector3d P1Solution::strain(int t, const std::array<double, 3>& /*bary*/)
   for (int i = 0; i < 3; ++i) {
     const int n = mesh_.triangles[t][i];
     const double ux = u_[2 * n], uy = u_[2 * n + 1];
-    e[0] += dx[i] * ux;           // e_xx = du_x/dx
-    e[1] += dy[i] * uy;           // e_yy = du_y/dy
+    e[0] += dx[i] * ux;              // e_xx = du_x/dx
+    e[1] += dy[i] * uy;              // e_yy = du_y/dy
     e[2] += dy[i] * ux + dx[i] * uy; // gamma_xy = du_x/dy + du_y/dx
   }
   return e;

@@ -3,16 +3,18 @@
 // both solvers (docs/verification.md):
 //   L2:     ||u - u_h||   = sqrt( int_Omega |u - u_h|^2 dA )
 //   energy: ||u - u_h||_E = sqrt( int_Omega (eps - eps_h) . D (eps - eps_h) dA )
-//                         = sqrt( int_Omega (sigma - sigma_h) . (eps - eps_h) dA ), eps = D^-1 sigma
+//                         = sqrt( int_Omega (sigma - sigma_h) . (eps - eps_h) dA ), eps = D^-1
+//                         sigma
 // (Voigt: eps = (e_xx, e_yy, gamma_xy), sigma = (s_xx, s_yy, s_xy); per unit thickness), each
 // with the norm of the exact field for the relative forms, by the degree-6 rule on every
 // triangle of the mesh (degree max(6, 2k + 4) for elements of degree k); and the stress at a
 // stated point.
 #include "common/mesh/mesh.h"
 
-#include <Eigen/Dense>
 #include <array>
 #include <vector>
+
+#include <Eigen/Dense>
 
 namespace psm::norms {
 

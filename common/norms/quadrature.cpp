@@ -20,8 +20,8 @@ void add_orbit3(TriangleRule& r, double a, double w) {
 /// The orbit of (a, b, c), all different: six points.
 void add_orbit6(TriangleRule& r, double a, double b, double w) {
   const double c = 1.0 - a - b;
-  for (const std::array<double, 3>& p : {std::array<double, 3>{a, b, c}, {a, c, b}, {b, a, c},
-                                         {b, c, a}, {c, a, b}, {c, b, a}}) {
+  for (const std::array<double, 3>& p :
+       {std::array<double, 3>{a, b, c}, {a, c, b}, {b, a, c}, {b, c, a}, {c, a, b}, {c, b, a}}) {
     r.points.push_back(p);
     r.weights.push_back(w);
   }

@@ -1,17 +1,19 @@
 // Expressions in a case (constants, tractions, pressures, body forces, prescribed displacements,
 // the exact solution): loading, the messages of a bad one, the nodal forces they give, and the
 // checks that an exact solution belongs to its scene.
-#include "common/case/exact.h"
-#include "common/case/scene.h"
+#include "common/cases/exact.h"
+#include "common/cases/scene.h"
 
 #include <cmath>
-#include <gtest/gtest.h>
 #include <string>
+
+#include <gtest/gtest.h>
 
 namespace psm::cases {
 namespace {
 
-const Registries kRegistries{{"exact", "paper", "paper-fit8"}, {"auto", "element", "springs", "cst"}};
+const Registries kRegistries{{"exact", "paper", "paper-fit8"},
+                             {"auto", "element", "springs", "cst"}};
 const std::string kFile = "cases/e.yaml";
 
 // A 0.2 m x 0.1 m plate, left side fixed in x, bottom-left corner in y.
@@ -101,8 +103,8 @@ TEST(CaseExpressions, BadExpressionsNameTheKey) {
   EXPECT_EQ(error_of("loads: []\n", {{"boundary_conditions.0.ux", "\"1e-3 * q\""}}).key(),
             "boundary_conditions.0.ux");
   // numbers keep their ranges
-  EXPECT_TRUE(contains(error_of("loads: [{on: right, traction: [0, 1e16]}]\n").problem(),
-                       "out of range"));
+  EXPECT_TRUE(
+      contains(error_of("loads: [{on: right, traction: [0, 1e16]}]\n").problem(), "out of range"));
 }
 
 // Requirement: an exact solution shall give all of ux, uy, sxx, syy, sxy, and be refused for a
@@ -112,8 +114,7 @@ TEST(CaseExpressions, ExactSectionIsComplete) {
   EXPECT_EQ(e.key(), "exact.sxy");
   EXPECT_TRUE(contains(e.problem(), "ux, uy, sxx, syy and sxy")) << e.what();
   EXPECT_EQ(error_of("exact: {stress_point: [0, 0]}\n").key(), "exact.stress_point");
-  EXPECT_EQ(error_of("exact: {ux: 0, uy: 0, sxx: \"E * w\", syy: 0, sxy: 0}\n").key(),
-            "exact.sxx");
+  EXPECT_EQ(error_of("exact: {ux: 0, uy: 0, sxx: \"E * w\", syy: 0, sxy: 0}\n").key(), "exact.sxx");
   const CaseSpec s = load("exact: {ux: \"1e-3 * x\", uy: 0, sxx: 1, syy: 0, sxy: 0}\n");
   EXPECT_TRUE(s.exact.given());
   EXPECT_EQ(s.exact.ux, "1e-3 * x");
@@ -136,7 +137,8 @@ TEST(CaseExpressions, VaryingTractionGivesConsistentForces) {
   EXPECT_NEAR(moment, 1e6 * (0.005 + 10.0 / 3000.0), 1e-7);
 
   const CaseSpec number = load("loads: [{on: right, traction: [2.0e6, 0]}]\n");
-  const CaseSpec text = load("constants: {p: 1.0e6}\nloads: [{on: right, traction: [\"2 * p\", 0]}]\n");
+  const CaseSpec text =
+      load("constants: {p: 1.0e6}\nloads: [{on: right, traction: [\"2 * p\", 0]}]\n");
   EXPECT_EQ(build_load_vector(number, m), build_load_vector(text, m));
 }
 
@@ -189,8 +191,10 @@ TEST(CaseExpressions, LoadSamplesGiveTheP1NodalForces) {
     }
   }
   double scale = 0.0;
-  for (double v : f) scale = std::max(scale, std::abs(v));
-  for (std::size_t i = 0; i < f.size(); ++i) EXPECT_NEAR(g[i], f[i], 1e-12 * scale) << i;
+  for (double v : f)
+    scale = std::max(scale, std::abs(v));
+  for (std::size_t i = 0; i < f.size(); ++i)
+    EXPECT_NEAR(g[i], f[i], 1e-12 * scale) << i;
 }
 
 // Requirement: a prescribed displacement given as an expression shall take its value at each
@@ -275,7 +279,7 @@ TEST(CaseExpressions, ExactSolutionMustBeTheScenes) {
   EXPECT_NO_THROW(check_exact_solution(load(kTension), build_mesh(load(kTension))));
   std::string wrong = kTension;
   wrong.replace(wrong.find("-nu * s"), 7, "-0.3 * s"); // not plane stress with nu = 0.23
-  refused(wrong, "exact.sxx", "is not D eps"); // s_xx is the first it meets
+  refused(wrong, "exact.sxx", "is not D eps");         // s_xx is the first it meets
   // u = (s x^2 / E, 0) with its stress D eps(u) = s / (1 - nu^2) (2 x, 2 nu x, 0): a consistent
   // pair, but div s = (2 s / (1 - nu^2), 0) and the scene has no body force to balance it
   wrong = kTension;

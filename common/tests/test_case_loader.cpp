@@ -1,14 +1,15 @@
 // The case loader: every error path names the file, the key, the value and the valid range or
 // names; overrides, effective_yaml, sweeps; the real case files under cases/.
-#include "common/case/case_spec.h"
+#include "common/cases/case_spec.h"
 
 #include <filesystem>
 #include <fstream>
-#include <gtest/gtest.h>
 #include <initializer_list>
 #include <string>
-#include <unistd.h>
 #include <vector>
+
+#include <gtest/gtest.h>
+#include <unistd.h>
 
 namespace psm::cases {
 namespace {

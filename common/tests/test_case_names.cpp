@@ -1,12 +1,13 @@
 // The name tables of the case's enumerations (common/model/names.h): each name stands for one
 // enumerator and back, and a bad name is refused once, by the schema, with the file, the key,
 // the value and the table's names.
-#include "common/case/case_spec.h"
+#include "common/cases/case_spec.h"
 #include "common/model/names.h"
 
-#include <gtest/gtest.h>
 #include <set>
 #include <string>
+
+#include <gtest/gtest.h>
 
 namespace psm::cases {
 namespace {

@@ -3,9 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <gtest/gtest.h>
 #include <map>
 #include <set>
+
+#include <gtest/gtest.h>
 
 namespace psm::mesh {
 namespace {

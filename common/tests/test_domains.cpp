@@ -3,8 +3,9 @@
 #include "common/mesh/distributions.h"
 
 #include <cmath>
-#include <gtest/gtest.h>
 #include <numbers>
+
+#include <gtest/gtest.h>
 
 namespace psm::mesh {
 namespace {

@@ -3,8 +3,9 @@
 #include "common/norms/error_norms.h"
 
 #include <cmath>
-#include <gtest/gtest.h>
 #include <random>
+
+#include <gtest/gtest.h>
 
 namespace psm::norms {
 namespace {
@@ -52,8 +53,8 @@ public:
     return {1e-3 + 2e-3 * x - 1e-3 * y, -5e-4 + 3e-3 * x + 4e-3 * y};
   }
   Eigen::Vector3d stress(double x, double /*y*/) const override {
-    const Eigen::Vector3d eps = quadratic_ ? Eigen::Vector3d(2 * x, 0, 0)
-                                           : Eigen::Vector3d(2e-3, 4e-3, -1e-3 + 3e-3);
+    const Eigen::Vector3d eps =
+        quadratic_ ? Eigen::Vector3d(2 * x, 0, 0) : Eigen::Vector3d(2e-3, 4e-3, -1e-3 + 3e-3);
     return d_ * eps;
   }
 
@@ -103,7 +104,7 @@ TEST(ErrorNorms, QuadraticFieldInterpolatedByP1HasTheClosedFormError) {
     const ErrorNorms e = error_norms(m, P1Solution(m, u), d, f);
     EXPECT_NEAR(e.l2_error, h * h / std::sqrt(30.0), 1e-13) << n;
     EXPECT_NEAR(e.energy_error, h * std::sqrt(d[0](0, 0) / 3.0), 1e-12) << n;
-    EXPECT_NEAR(e.l2_exact, std::sqrt(1.0 / 5.0), 1e-14); // int_0^1 x^4 dx
+    EXPECT_NEAR(e.l2_exact, std::sqrt(1.0 / 5.0), 1e-14);                  // int_0^1 x^4 dx
     EXPECT_NEAR(e.energy_exact, std::sqrt(4.0 * d[0](0, 0) / 3.0), 1e-12); // int D11 (2x)^2
   }
 }

@@ -1,8 +1,9 @@
 // The event rule shared by both solvers' sequentially linear analyses (common/model/events.h).
 #include "common/model/events.h"
 
-#include <gtest/gtest.h>
 #include <limits>
+
+#include <gtest/gtest.h>
 
 namespace psm::model {
 namespace {

@@ -3,6 +3,7 @@
 #include "common/expr/expression.h"
 
 #include <cmath>
+
 #include <gtest/gtest.h>
 
 namespace psm::expr {
@@ -10,7 +11,8 @@ namespace {
 
 const std::vector<Constant> kConstants = {{"E", 38e9}, {"nu", 0.23}, {"P", 1e4}};
 
-std::string error_of(const std::string& text, const std::vector<std::string>& variables = {"x", "y"}) {
+std::string error_of(const std::string& text,
+                     const std::vector<std::string>& variables = {"x", "y"}) {
   try {
     Expression e(text, variables, kConstants);
   } catch (const ExpressionError& e) {

@@ -2,8 +2,9 @@
 #include "common/mesh/geometry.h"
 
 #include <cmath>
-#include <gtest/gtest.h>
 #include <numbers>
+
+#include <gtest/gtest.h>
 
 namespace psm::mesh {
 namespace {

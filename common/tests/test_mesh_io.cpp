@@ -4,9 +4,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <gtest/gtest.h>
 #include <numbers>
 #include <sstream>
+
+#include <gtest/gtest.h>
 
 namespace psm::mesh {
 namespace {

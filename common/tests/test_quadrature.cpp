@@ -2,6 +2,7 @@
 #include "common/norms/quadrature.h"
 
 #include <cmath>
+
 #include <gtest/gtest.h>
 
 namespace psm::norms {
@@ -24,7 +25,7 @@ TEST(Quadrature, TriangleRuleIsExactToDegreeSix) {
       double sum = 0.0;
       for (std::size_t q = 0; q < r.points.size(); ++q) {
         EXPECT_GT(r.weights[q], 0.0);
-        const double x = r.points[q][1], y = r.points[q][2]; // x = l1, y = l2
+        const double x = r.points[q][1], y = r.points[q][2];         // x = l1, y = l2
         sum += 0.5 * r.weights[q] * std::pow(x, i) * std::pow(y, j); // area 1/2
       }
       const double exact = factorial(i) * factorial(j) / factorial(i + j + 2);
@@ -49,7 +50,8 @@ TEST(Quadrature, TriangleRuleOfAnyDegreeIsExact) {
     for (std::size_t q = 0; q < r.points.size(); ++q) {
       EXPECT_GT(r.weights[q], 0.0);
       weights += r.weights[q];
-      for (double l : r.points[q]) EXPECT_GT(l, 0.0) << degree;
+      for (double l : r.points[q])
+        EXPECT_GT(l, 0.0) << degree;
     }
     EXPECT_NEAR(weights, 1.0, 1e-14);
     for (int d = 0; d <= degree; ++d)

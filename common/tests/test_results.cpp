@@ -1,11 +1,12 @@
-// The results both solvers write (common/case/results.h): stresses of a triangle under a
+// The results both solvers write (common/cases/results.h): stresses of a triangle under a
 // uniform strain checked by hand, principal values, particle means, reactions of a scene.
-#include "common/case/results.h"
-#include "common/case/scene.h"
+#include "common/cases/results.h"
+#include "common/cases/scene.h"
 #include "common/io/curve.h"
 #include "common/tests/temp_dir.h"
 
 #include <cmath>
+
 #include <gtest/gtest.h>
 
 namespace psm::cases {
@@ -21,7 +22,8 @@ mesh::Mesh one_triangle() {
 }
 std::vector<double> uniform_strain(const mesh::Mesh& m, double exx, double eyy, double gxy) {
   std::vector<double> u;
-  for (const mesh::Point& p : m.points) u.push_back(exx * p.x + 0.5 * gxy * p.y), u.push_back(eyy * p.y + 0.5 * gxy * p.x);
+  for (const mesh::Point& p : m.points)
+    u.push_back(exx * p.x + 0.5 * gxy * p.y), u.push_back(eyy * p.y + 0.5 * gxy * p.x);
   return u;
 }
 
@@ -36,9 +38,9 @@ TEST(Results, OneTriangleUnderUniformStress) {
 
   // Plane stress: eps = C sigma with C the plane-stress compliance (by hand).
   spec.material.plane_state = model::PlaneState::plane_stress;
-  std::vector<StressState> s =
-      cst_stresses(spec, m, uniform_strain(m, (sxx - nu * syy) / e, (syy - nu * sxx) / e,
-                                           2 * (1 + nu) * sxy / e));
+  std::vector<StressState> s = cst_stresses(
+      spec, m,
+      uniform_strain(m, (sxx - nu * syy) / e, (syy - nu * sxx) / e, 2 * (1 + nu) * sxy / e));
   ASSERT_EQ(s.size(), 1u);
   EXPECT_NEAR(s[0].sxx, sxx, 1e-12 * sxx);
   EXPECT_NEAR(s[0].syy, syy, 1e-12 * sxx);
@@ -85,8 +87,8 @@ TEST(Results, ParticleMeanIsAreaWeighted) {
   m.triangles = {{0, 1, 2}, {1, 3, 2}};
   std::vector<StressState> t = {stress_state(4.0, 0.0, 0.0, 0.0), stress_state(8.0, 0.0, 0.0, 0.0)};
   const std::vector<StressState> p = particle_average(m, t);
-  EXPECT_DOUBLE_EQ(p[0].sxx, 4.0);                       // triangle 0 only
-  EXPECT_DOUBLE_EQ(p[3].sxx, 8.0);                       // triangle 1 only
+  EXPECT_DOUBLE_EQ(p[0].sxx, 4.0);                           // triangle 0 only
+  EXPECT_DOUBLE_EQ(p[3].sxx, 8.0);                           // triangle 1 only
   EXPECT_DOUBLE_EQ(p[1].sxx, (0.5 * 4.0 + 1.5 * 8.0) / 2.0); // both: 7
 }
 
@@ -95,8 +97,11 @@ TEST(Results, ParticleMeanIsAreaWeighted) {
 std::string plate_yaml(const std::string& corner, const std::string& more) {
   return "case: plate\ngeometry: {width: 0.02, height: 0.01}\n"
          "particles: {spacing: 0.005, distribution: grid}\n"
-         "boundary_conditions:\n  - {on: left, ux: 0}\n  - {on: bottom-left, " + corner + "}\n"
-         "loads:\n  - {on: right, traction: [2.0e6, 0]}\n" + more;
+         "boundary_conditions:\n  - {on: left, ux: 0}\n  - {on: bottom-left, " +
+         corner +
+         "}\n"
+         "loads:\n  - {on: right, traction: [2.0e6, 0]}\n" +
+         more;
 }
 
 // Requirement: the reactions are f_int - f_ext summed over each condition's constrained
@@ -110,7 +115,8 @@ TEST(Results, ReactionsPerSelector) {
   const std::vector<double> f_ext = build_load_vector(spec, m);
   std::vector<double> f_int = f_ext;
   const std::vector<int> left = select_nodes(m, spec.boundary_conditions[0].on, file, "x");
-  for (int n : left) f_int[2 * n] += 1.0, f_int[2 * n + 1] += 100.0; // r at the left side
+  for (int n : left)
+    f_int[2 * n] += 1.0, f_int[2 * n + 1] += 100.0; // r at the left side
   const int corner = select_nodes(m, spec.boundary_conditions[1].on, file, "x").at(0);
   const auto q = reaction_quantities(spec, m, f_int, f_ext);
   ASSERT_EQ(q.size(), 3u);
@@ -127,12 +133,15 @@ TEST(Results, ReactionsPerSelector) {
 // sum of its internal forces; the curve keys are those of io::curve_stats.
 TEST(Results, StaticCurvePointAndKeys) {
   psm::testing::TempDir dir("results_curve");
-  const std::string file = dir.write("plate.yaml", plate_yaml("uy: 0", "outputs: {curve: right}\n"));
+  const std::string file =
+      dir.write("plate.yaml", plate_yaml("uy: 0", "outputs: {curve: right}\n"));
   const CaseSpec spec = load_case(file, {}, Registries{});
   const mesh::Mesh m = build_mesh(spec);
   std::vector<double> u(2 * m.points.size()), f(u.size());
-  for (std::size_t i = 0; i < m.points.size(); ++i) u[2 * i] = 1e-6 * m.points[i].x / 0.02;
-  for (std::size_t i = 0; i < m.points.size(); ++i) f[2 * i] = m.points[i].x == 0.02 ? 5.0 : 1.0;
+  for (std::size_t i = 0; i < m.points.size(); ++i)
+    u[2 * i] = 1e-6 * m.points[i].x / 0.02;
+  for (std::size_t i = 0; i < m.points.size(); ++i)
+    f[2 * i] = m.points[i].x == 0.02 ? 5.0 : 1.0;
   const io::CurvePoint p = static_curve_point(spec, m, u, f);
   EXPECT_EQ(p.step, 1);
   EXPECT_NEAR(p.displacement, 1e-6, 1e-18);
@@ -149,10 +158,10 @@ TEST(Results, StaticCurvePointAndKeys) {
 // of the largest so far) does not move the first peak; the elastic stiffness is the
 // least-squares slope over the points before the peak within 10-50 % of it (by hand).
 TEST(Results, FirstPeakSurvivesALaterRise) {
-  const std::vector<io::CurvePoint> curve = {
-      {0, 0.0, 0.0, 0.0, 0},   {1, 0.0, 1.0, 20.0, 0},  {2, 0.0, 2.0, 40.0, 0},
-      {3, 0.0, 3.0, 100.0, 0}, {4, 0.0, 4.0, 50.0, 3},  {5, 0.0, 5.0, 300.0, 3},
-      {6, 0.0, 6.0, 30.0, 9}};
+  const std::vector<io::CurvePoint> curve = {{0, 0.0, 0.0, 0.0, 0},  {1, 0.0, 1.0, 20.0, 0},
+                                             {2, 0.0, 2.0, 40.0, 0}, {3, 0.0, 3.0, 100.0, 0},
+                                             {4, 0.0, 4.0, 50.0, 3}, {5, 0.0, 5.0, 300.0, 3},
+                                             {6, 0.0, 6.0, 30.0, 9}};
   const io::CurveStats c = io::curve_stats(curve);
   EXPECT_EQ(c.peak_index, 3);
   EXPECT_DOUBLE_EQ(c.peak_force, 100.0); // not the 300 after the drop to 50

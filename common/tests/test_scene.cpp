@@ -1,15 +1,16 @@
 // From a case to the discretised scene: selectors, constraints, the rigid-mode check, loads.
+#include "common/cases/scene.h"
+#include "common/measure/apparent_moduli.h"
+
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "common/case/scene.h"
-#include "common/measure/apparent_moduli.h"
-
 namespace psm::cases {
 namespace {
 
-const Registries kRegistries{{"exact", "paper", "paper-fit8"}, {"auto", "element", "springs", "cst"}};
+const Registries kRegistries{{"exact", "paper", "paper-fit8"},
+                             {"auto", "element", "springs", "cst"}};
 
 CaseSpec five_distributions(std::vector<Override> overrides = {}) {
   return load_case(std::string(PSM_CASES_DIR) + "/five-distributions.yaml", overrides, kRegistries);
@@ -22,7 +23,7 @@ TEST(Scene, RigidModesAreDetected) {
   const mesh::Mesh m = build_mesh(spec);
   EXPECT_NO_THROW(check_rigid_modes(spec, m, build_constraints(spec, m)));
 
-  spec.boundary_conditions.resize(1);  // bottom uy only: x translation free
+  spec.boundary_conditions.resize(1); // bottom uy only: x translation free
   try {
     check_rigid_modes(spec, m, build_constraints(spec, m));
     FAIL() << "rigid mode not detected";
@@ -49,7 +50,8 @@ TEST(Scene, TractionBecomesConsistentNodalForces) {
     const mesh::Mesh m = build_mesh(spec);
     const std::vector<double> f = build_load_vector(spec, m);
     double fx = 0, fy = 0;
-    for (size_t i = 0; i < f.size(); i += 2) fx += f[i], fy += f[i + 1];
+    for (size_t i = 0; i < f.size(); i += 2)
+      fx += f[i], fy += f[i + 1];
     EXPECT_NEAR(fx, 0.0, 1e-9);
     EXPECT_NEAR(fy, -1e6 * 0.1, 1e-6) << d;
   }
@@ -60,7 +62,8 @@ TEST(Scene, TractionBecomesConsistentNodalForces) {
 TEST(Scene, SelectorsPickSidesAndCorners) {
   const CaseSpec spec = five_distributions();
   const mesh::Mesh m = build_mesh(spec);
-  for (int n : select_nodes(m, {"top"}, spec.file, "x")) EXPECT_NEAR(m.points[n].y, 0.2, 1e-12);
+  for (int n : select_nodes(m, {"top"}, spec.file, "x"))
+    EXPECT_NEAR(m.points[n].y, 0.2, 1e-12);
   const std::vector<int> corner = select_nodes(m, {"bottom-left"}, spec.file, "x");
   ASSERT_EQ(corner.size(), 1u);
   EXPECT_NEAR(m.points[corner[0]].x, 0.0, 1e-12);
@@ -76,8 +79,8 @@ TEST(Scene, SelectorsPickSidesAndCorners) {
   EXPECT_EQ(c.dofs.size(), select_nodes(m, {"bottom"}, spec.file, "x").size() + 1);
 }
 
-}  // namespace
-}  // namespace psm::cases
+} // namespace
+} // namespace psm::cases
 
 namespace psm::cases {
 namespace {
@@ -103,14 +106,16 @@ TEST(Scene, InclusionRegionsByCentroid) {
     area += a;
     inside += in ? a : 0.0;
   }
-  EXPECT_NEAR(inside / area, M_PI * 0.025 * 0.025 / 0.02, 0.01);  // staircase of h = 5 mm
+  EXPECT_NEAR(inside / area, M_PI * 0.025 * 0.025 / 0.02, 0.01); // staircase of h = 5 mm
   // The Reuss bound of the measurement uses the same area fraction.
   std::vector<double> u(2 * m.n_points(), 0.0);
-  for (int i = 0; i < m.n_points(); ++i) u[2 * i + 1] = -1e-6 * m.points[i].y / 0.2;
+  for (int i = 0; i < m.n_points(); ++i)
+    u[2 * i + 1] = -1e-6 * m.points[i].y / 0.2;
   const measure::ApparentModuli a = measure::apparent_moduli(spec, m, u);
   EXPECT_NEAR(a.inclusion_area_fraction, inside / area, 1e-12);
   const double e2m = 38e9 / (1 - 0.23 * 0.23), e2i = 1000 * e2m;
-  EXPECT_NEAR(a.e2_reuss, 1.0 / ((1 - a.inclusion_area_fraction) / e2m + a.inclusion_area_fraction / e2i),
+  EXPECT_NEAR(a.e2_reuss,
+              1.0 / ((1 - a.inclusion_area_fraction) / e2m + a.inclusion_area_fraction / e2i),
               1e-9 * e2m);
 }
 
@@ -126,5 +131,5 @@ TEST(Scene, InclusionOutsideTheDomainIsAnError) {
   }
 }
 
-}  // namespace
-}  // namespace psm::cases
+} // namespace
+} // namespace psm::cases

@@ -2,14 +2,15 @@
 // by Gmsh physical group, pressures, point and body forces, probes; and the inputs that must be
 // an error (exit 2 in the programs): conflicting conditions, pieces without support, a bad
 // Gmsh mesh, too many sweep variants, a run beyond the memory limit.
-#include "common/case/scene.h"
+#include "common/cases/scene.h"
 #include "common/mesh/mesh.h"
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <gtest/gtest.h>
 #include <numbers>
+
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 namespace psm::cases {

@@ -1,15 +1,16 @@
 // Gmsh meshes in case files: physical line groups as selectors, surface groups as material
 // regions, and the meshes that must be an error: quadrangles (unless split), coincident nodes
 // (a cut), an overlapping triangle, two pieces of which one has no support, huge coordinates.
-#include "common/case/scene.h"
+#include "common/cases/scene.h"
 #include "common/mesh/io.h"
 #include "common/tests/temp_dir.h"
 
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <gtest/gtest.h>
 #include <sstream>
+
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 namespace psm::cases {

@@ -4,9 +4,9 @@
 //   mpirun -np N psm_fem run CASE.yaml ...   (elasticity on N ranks)
 // Exit status (as psm): 0 success, 1 a run failed (Newton after all cutbacks, solver), 2 bad
 // input or usage; under mpirun every rank exits with the same status and only rank 0 prints.
-#include "common/case/case_spec.h"
+#include "common/cases/case_spec.h"
+#include "common/cases/sweep.h"
 #include "common/cli/cli.h"
-#include "common/case/sweep.h"
 #include "common/mesh/mesh.h"
 #include "reference_fem/src/fem_mpi.h"
 #include "reference_fem/src/fem_problem.h"
@@ -36,19 +36,19 @@ Args parse(int argc, char** argv) {
   Args a = cli::parse_command_line(argc, argv, false, true);
   if (a.command != "run" && a.command != "sweep")
     throw std::invalid_argument("unknown command '" + a.command + "'");
-  if (a.command == "sweep" && fem::mpi::launched())
+  if (a.command == "sweep" && reference_fem::mpi::launched())
     throw std::invalid_argument("sweep runs in one process: start it without mpirun");
   if (a.case_file.empty()) throw std::invalid_argument("missing CASE.yaml");
   return a;
 }
 
-/// Every variant of the case's sweeps (common/case/sweep.h), a FemProblem each.
+/// Every variant of the case's sweeps (common/cases/sweep.h), a FemProblem each.
 int sweep(const Args& a) {
   const cases::Registries none{}; // the FEM does not check the particle solver's names
   const auto one = [&](const std::vector<cases::Override>& all, const std::string& dir,
                        const std::string& variant_id, io::Summary& partial) {
     const cases::CaseSpec spec = cases::load_case(a.case_file, all, none);
-    std::optional<fem::FemProblem> problem;
+    std::optional<reference_fem::FemProblem> problem;
     try {
       cli::run_into_folder(
           dir, spec.name,
@@ -73,20 +73,20 @@ int run(const Args& a) {
   if (a.command == "sweep") return sweep(a);
   // The FEM does not use the particle solver's calibrations or force kernels: not checked.
   const cases::CaseSpec spec = cases::load_case(a.case_file, a.overrides, cases::Registries{});
-  std::optional<fem::FemProblem> problem;
+  std::optional<reference_fem::FemProblem> problem;
   const auto one_run = [&](const std::string& dir) {
     problem.emplace(spec, dir);
     problem->set_verbose(a.verbose);
-    if (fem::mpi::launched()) problem->distribute();
+    if (reference_fem::mpi::launched()) problem->distribute();
     problem->run();
   };
   const auto summary = [&] { return problem ? problem->summary() : io::Summary(); };
   // Under mpirun rank 0 holds the folder's lock and every rank writes into its temporary folder.
-  if (fem::mpi::launched())
-    fem::mpi::run_into_folder(a.out, spec.name, one_run, summary);
+  if (reference_fem::mpi::launched())
+    reference_fem::mpi::run_into_folder(a.out, spec.name, one_run, summary);
   else
     cli::run_into_folder(a.out, spec.name, one_run, summary);
-  if (fem::mpi::rank() != 0) return 0;
+  if (reference_fem::mpi::rank() != 0) return 0;
   std::cout << spec.name << (a.out.empty() ? "" : " -> " + a.out) << "\n";
   for (const auto& [k, v] : problem->summary().entries())
     std::cout << "  " << k << ": " << io::Summary::format(v) << "\n";
@@ -96,10 +96,11 @@ int run(const Args& a) {
 } // namespace
 
 int main(int argc, char** argv) {
-  const fem::mpi::Session mpi(argc, argv); // MPI now under mpirun, else only where CG + AMG runs
+  const reference_fem::mpi::Session mpi(
+      argc, argv); // MPI now under mpirun, else only where CG + AMG runs
   std::ostringstream silent;
   std::streambuf* const cerr = std::cerr.rdbuf();
-  if (fem::mpi::rank() != 0) std::cerr.rdbuf(silent.rdbuf()); // rank 0 reports for all
+  if (reference_fem::mpi::rank() != 0) std::cerr.rdbuf(silent.rdbuf()); // rank 0 reports for all
   const int status =
       cli::run_command_line("psm_fem", kUsage, [&] { return run(parse(argc, argv)); });
   std::cerr.rdbuf(cerr);

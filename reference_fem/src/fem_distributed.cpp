@@ -3,13 +3,16 @@
 // partitions it with METIS; each rank receives its cells and a layer of ghost cells), Trilinos
 // vectors and matrices, CG with ML AMG (or Amesos KLU for fem.linear_solver direct), the
 // displacements, internal forces and each triangle's rank gathered to rank 0 in particle and
-// triangle order (rank 0 writes the files, as a serial run). Every stage runs through mpi::collectively: a failure on one rank is a failure
-// on all. Cell k of the serial run is the cell of coarse id k here (triangle k of the mesh).
+// triangle order (rank 0 writes the files, as a serial run). Every stage runs through
+// mpi::collectively: a failure on one rank is a failure on all. Cell k of the serial run is the
+// cell of coarse id k here (triangle k of the mesh).
 #include "reference_fem/src/fem_mpi.h"
 #include "reference_fem/src/fem_problem_impl.h"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+
 #include <deal.II/distributed/fully_distributed_tria.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
@@ -24,9 +27,8 @@
 #include <deal.II/lac/trilinos_solver.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/lac/trilinos_vector.h>
-#include <limits>
 
-namespace psm::fem {
+namespace psm::reference_fem {
 
 using dealii::types::global_dof_index;
 using TrilinosVector = dealii::TrilinosWrappers::MPI::Vector;
@@ -184,7 +186,8 @@ void FemProblem::Impl::run_elastic_distributed() {
   mpi::collectively([&] { // solve
     const auto t0 = std::chrono::steady_clock::now();
     d.solution.reinit(d.owned, d.comm);
-    if (sys.solver == model::LinearSolver::direct) { // the matrix gathered to one rank: for checks, not for size
+    if (sys.solver ==
+        model::LinearSolver::direct) { // the matrix gathered to one rank: for checks, not for size
       dealii::SolverControl control(1, 0.0);
       dealii::TrilinosWrappers::SolverDirect direct(
           control, dealii::TrilinosWrappers::SolverDirect::AdditionalData(false, "Amesos_Klu"));
@@ -256,4 +259,4 @@ void FemProblem::Impl::run_elastic_distributed() {
   });
 }
 
-} // namespace psm::fem
+} // namespace psm::reference_fem

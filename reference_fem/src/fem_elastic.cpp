@@ -1,11 +1,11 @@
 // The elastic run: one linear solve, and the apparent moduli of five-distributions.
-#include "reference_fem/src/fem_problem_impl.h"
 #include "common/measure/apparent_moduli.h"
+#include "reference_fem/src/fem_problem_impl.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace psm::fem {
+namespace psm::reference_fem {
 
 // ---- the elastic run --------------------------------------------------------------------------
 
@@ -53,4 +53,4 @@ void FemProblem::Impl::finish_elastic(const std::vector<double>& f_int) {
     out.summary.set(key, value);
 }
 
-} // namespace psm::fem
+} // namespace psm::reference_fem

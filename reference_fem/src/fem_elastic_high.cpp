@@ -6,17 +6,18 @@
 // evaluated there when it is an expression; the error norms use the same common/norms code as
 // every other run, on the degree-k field (docs/verification.md). The part both elements share,
 // from the solve to the reactions, is finish_high_order.
-#include "common/case/case_expressions.h"
-#include "common/case/exact.h"
+#include "common/cases/case_expressions.h"
+#include "common/cases/exact.h"
 #include "common/measure/apparent_moduli.h"
 #include "reference_fem/src/fem_problem_impl.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+
 #include <deal.II/fe/fe_values.h>
 
-namespace psm::fem {
+namespace psm::reference_fem {
 
 using dealii::types::global_dof_index;
 
@@ -66,7 +67,8 @@ public:
     for (const auto& cell : dofs.active_cell_iterators()) {
       cell->get_dof_indices(local);
       std::vector<double>& v = values_[cell->active_cell_index()];
-      for (global_dof_index d : local) v.push_back(u[d]);
+      for (global_dof_index d : local)
+        v.push_back(u[d]);
     }
   }
   Eigen::Vector2d displacement(int t, const std::array<double, 3>& bary) const override {
@@ -85,8 +87,10 @@ public:
       const unsigned int c = fe_.system_to_component_index(i).first;
       const dealii::Tensor<1, 2> g = maps_[t].physical(fe_.shape_grad_component(i, xi, c));
       // Eq. eps_xx = du_x/dx, eps_yy = du_y/dy, gamma_xy = du_x/dy + du_y/dx
-      if (c == 0) e[0] += values_[t][i] * g[0], e[2] += values_[t][i] * g[1];
-      else e[1] += values_[t][i] * g[1], e[2] += values_[t][i] * g[0];
+      if (c == 0)
+        e[0] += values_[t][i] * g[0], e[2] += values_[t][i] * g[1];
+      else
+        e[1] += values_[t][i] * g[1], e[2] += values_[t][i] * g[0];
     }
     return e;
   }
@@ -311,4 +315,4 @@ std::vector<std::pair<std::string, double>> FemProblem::Impl::high_order_norms()
       input.spec, disc.mesh, FemSolution(disc.mesh, disc.dof_handler, *disc.fe_high, sys.solution));
 }
 
-} // namespace psm::fem
+} // namespace psm::reference_fem

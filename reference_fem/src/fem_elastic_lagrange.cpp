@@ -5,16 +5,17 @@
 // particles a condition selects (the first condition's), K = sum int B^T D B t dA, deal.II's
 // sparse matrix and solve(), and finish_high_order for the residual, the reactions and the
 // stresses. Dof 2 node + component; deal.II's dof_handler is not used.
-#include "common/case/case_expressions.h"
-#include "common/case/exact.h"
+#include "common/cases/case_expressions.h"
+#include "common/cases/exact.h"
 #include "common/norms/quadrature.h"
 #include "reference_fem/src/fem_problem_impl.h"
 
 #include <chrono>
 #include <cmath>
+
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 
-namespace psm::fem {
+namespace psm::reference_fem {
 
 using dealii::types::global_dof_index;
 
@@ -32,7 +33,8 @@ public:
   LagrangeSolution(const mesh::Mesh& mesh, const lagrange::LagrangeTriangle& e,
                    const lagrange::Numbering& nodes, const dealii::Vector<double>& u)
       : e_(e), nodes_(nodes), u_(u) {
-    for (std::size_t t = 0; t < mesh.triangles.size(); ++t) maps_.push_back(map_of(mesh, t));
+    for (std::size_t t = 0; t < mesh.triangles.size(); ++t)
+      maps_.push_back(map_of(mesh, t));
   }
   Eigen::Vector2d displacement(int t, const std::array<double, 3>& bary) const override {
     const std::vector<double> v = e_.values(bary);
@@ -79,7 +81,8 @@ void FemProblem::Impl::setup_lagrange() {
     for (long a : cell)
       for (long b : cell)
         for (int ca = 0; ca < 2; ++ca)
-          for (int cb = 0; cb < 2; ++cb) dsp.add(2 * a + ca, 2 * b + cb);
+          for (int cb = 0; cb < 2; ++cb)
+            dsp.add(2 * a + ca, 2 * b + cb);
   sys.sparsity.copy_from(dsp);
   sys.matrix.reinit(sys.sparsity);
   sys.solution.reinit(n_dofs);
@@ -106,7 +109,8 @@ void FemProblem::Impl::setup_lagrange() {
       if (!selected[edge.a] || !selected[edge.b]) continue;
       for (long n : disc.own_nodes.edge_nodes(edge.a, edge.b)) {
         const mesh::Point& x = disc.own_nodes.points[static_cast<std::size_t>(n)];
-        for (int comp = 0; comp < 2; ++comp) prescribe_edge_dof(b, 2 * n + comp, comp, x.x, x.y, ux, uy);
+        for (int comp = 0; comp < 2; ++comp)
+          prescribe_edge_dof(b, 2 * n + comp, comp, x.x, x.y, ux, uy);
       }
     }
   });
@@ -121,7 +125,8 @@ void FemProblem::Impl::run_elastic_lagrange() {
   // the degree-6 rule integrates it exactly; the reference gradients are the same on every cell.
   const norms::TriangleRule& rule = norms::triangle_rule_degree6();
   std::vector<std::vector<std::array<double, 2>>> reference;
-  for (const std::array<double, 3>& l : rule.points) reference.push_back(e.gradients(l));
+  for (const std::array<double, 3>& l : rule.points)
+    reference.push_back(e.gradients(l));
   dealii::FullMatrix<double> k(2 * n, 2 * n);
   std::vector<global_dof_index> local(2 * n);
   std::vector<std::array<double, 3>> b(2 * n); // the strain of each shape function (Voigt)
@@ -158,4 +163,4 @@ std::vector<std::pair<std::string, double>> FemProblem::Impl::lagrange_norms() c
       input.spec, disc.mesh, LagrangeSolution(disc.mesh, *disc.own, disc.own_nodes, sys.solution));
 }
 
-} // namespace psm::fem
+} // namespace psm::reference_fem

@@ -1,19 +1,20 @@
 #include "reference_fem/src/fem_mpi.h"
 
-#include "common/case/case_spec.h"
+#include "common/cases/case_spec.h"
 #include "common/cli/cli.h"
 #include "common/io/run_folder.h"
 #include "common/mesh/mesh.h"
 
 #include <cstdlib>
-#include <deal.II/base/mpi.h>
-#include <deal.II/base/multithread_info.h>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-namespace psm::fem::mpi {
+#include <deal.II/base/mpi.h>
+#include <deal.II/base/multithread_info.h>
+
+namespace psm::reference_fem::mpi {
 
 namespace {
 
@@ -57,7 +58,7 @@ Session::~Session() {
 void ensure_initialized() {
   if (initialized()) return;
   State& s = state();
-  if (s.argc == nullptr) throw std::logic_error("psm::fem::mpi: no Session in main");
+  if (s.argc == nullptr) throw std::logic_error("psm::reference_fem::mpi: no Session in main");
   if (!launched()) {
     // One process and no launcher: Open MPI need not start its daemon (orted) for a singleton
     // nor probe the network transports (measured: MPI_Init 0.57 s -> 0.05 s).
@@ -155,4 +156,4 @@ void run_into_folder(const std::string& out, const std::string& case_name,
   });
 }
 
-} // namespace psm::fem::mpi
+} // namespace psm::reference_fem::mpi

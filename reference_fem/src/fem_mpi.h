@@ -7,7 +7,7 @@
 #include <functional>
 #include <string>
 
-namespace psm::fem::mpi {
+namespace psm::reference_fem::mpi {
 
 /// True when this process was started by an MPI launcher (Open MPI, MPICH/Hydra, PMIx, Slurm
 /// set their rank variables in the environment).
@@ -34,9 +34,10 @@ int rank();    ///< in MPI_COMM_WORLD; 0 without MPI
 
 /// Runs one stage of a distributed run on every rank and agrees on its outcome: if it threw on
 /// any rank, every rank throws the same exception (that of the lowest failing rank, with its
-/// message and type: cases::CaseError, mesh::MeshError, io::OutputError, else std::runtime_error), so no rank is
-/// left waiting in a collective call for one that failed. Collective calls inside `stage` must
-/// throw on all ranks or on none (deal.II's and Trilinos' do); rank-local checks go last.
+/// message and type: cases::CaseError, mesh::MeshError, io::OutputError, else std::runtime_error),
+/// so no rank is left waiting in a collective call for one that failed. Collective calls inside
+/// `stage` must throw on all ranks or on none (deal.II's and Trilinos' do); rank-local checks go
+/// last.
 void collectively(const std::function<void()>& stage);
 
 /// `text` of rank `root` on every rank (MPI_Bcast; `text` itself where MPI is not initialised).
@@ -52,4 +53,4 @@ void run_into_folder(const std::string& out, const std::string& case_name,
                      const std::function<void(const std::string& dir)>& run,
                      const std::function<io::Summary()>& summary);
 
-} // namespace psm::fem::mpi
+} // namespace psm::reference_fem::mpi

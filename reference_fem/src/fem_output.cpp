@@ -1,6 +1,6 @@
 // The results: the force-displacement curve and its peak, nodal displacements, and the files
 // (params.yaml, summary.json, field.csv, triangles.csv, mesh.vtu, curve.csv).
-#include "common/case/results_vtu.h"
+#include "common/cases/results_vtu.h"
 #include "common/io/atomic_file.h"
 #include "reference_fem/src/fem_mpi.h"
 #include "reference_fem/src/fem_problem_impl.h"
@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <utility>
 
-namespace psm::fem {
+namespace psm::reference_fem {
 
 using dealii::types::global_dof_index;
 
@@ -26,7 +26,8 @@ std::map<global_dof_index, double> FemProblem::Impl::prescribed_at(double t) con
 std::vector<int> FemProblem::Impl::curve_nodes() const {
   const model::CurveSide side = cases::curve_side(input.spec, disc.mesh);
   std::vector<int> at;
-  for (int n : side.nodes) at.push_back(2 * n + side.component);
+  for (int n : side.nodes)
+    at.push_back(2 * n + side.component);
   return at;
 }
 
@@ -176,7 +177,7 @@ void FemProblem::Impl::write_files() {
 }
 
 void FemProblem::Impl::write_vtu(const std::vector<cases::StressState>& triangle,
-                                  const std::vector<cases::StressState>& particle) const {
+                                 const std::vector<cases::StressState>& particle) const {
   std::vector<double> failed(disc.mesh.triangles.size(), 0.0); // cell k is triangle k
   for (std::size_t c = 0; c < failed.size() && c < out.cell_state.size(); ++c)
     failed[c] = out.cell_state[c];
@@ -187,4 +188,4 @@ void FemProblem::Impl::write_vtu(const std::vector<cases::StressState>& triangle
                            particle);
 }
 
-} // namespace psm::fem
+} // namespace psm::reference_fem

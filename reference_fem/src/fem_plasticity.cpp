@@ -10,7 +10,7 @@
 #include <cstdlib>
 #include <sstream>
 
-namespace psm::fem {
+namespace psm::reference_fem {
 
 using dealii::types::global_dof_index;
 
@@ -288,4 +288,4 @@ void FemProblem::Impl::run_mohr_coulomb() {
   MohrCoulombRun(*this).run();
 }
 
-} // namespace psm::fem
+} // namespace psm::reference_fem

@@ -1,12 +1,13 @@
+#include "common/cases/exact.h"
+#include "common/io/build_info.h"
 #include "reference_fem/src/fem_mpi.h"
 #include "reference_fem/src/fem_problem_impl.h"
-
-#include "common/case/exact.h"
-#include "common/io/build_info.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <sstream>
+
 #include <deal.II/base/utilities.h>
 #include <deal.II/dofs/dof_tools.h>
 #include <deal.II/fe/fe_values.h>
@@ -19,9 +20,8 @@
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
 #include <deal.II/numerics/matrix_tools.h>
-#include <sstream>
 
-namespace psm::fem {
+namespace psm::reference_fem {
 
 using dealii::types::global_dof_index;
 
@@ -117,7 +117,8 @@ void FemProblem::run() {
       p.run_elastic_lagrange();
     else if (p.input.distributed)
       p.run_elastic_distributed();
-    else p.run_elastic();
+    else
+      p.run_elastic();
     break;
   case model::FailureLaw::mohr_coulomb:
     p.run_mohr_coulomb();
@@ -245,7 +246,8 @@ void FemProblem::Impl::solve(const std::map<global_dof_index, double>& values,
     dealii::TrilinosWrappers::PreconditionAMG amg;
     if (disc.own) { // dof 2 node + component
       std::vector<std::vector<bool>> modes(2, std::vector<bool>(x.size(), false));
-      for (std::size_t d = 0; d < x.size(); ++d) modes[d % 2][d] = true;
+      for (std::size_t d = 0; d < x.size(); ++d)
+        modes[d % 2][d] = true;
       initialize_amg(amg, k, modes);
     } else {
       initialize_amg(amg, k, disc.dof_handler);
@@ -268,4 +270,4 @@ void FemProblem::Impl::solve(const std::map<global_dof_index, double>& values,
   ++sys.timings.solves;
 }
 
-} // namespace psm::fem
+} // namespace psm::reference_fem

@@ -3,8 +3,8 @@
 // triangles of cases::build_mesh(spec), with the same constraints and loads as the particle
 // solver. Stages as in the deal.II tutorials (step-8, step-42): setup_system, assemble_system,
 // solve, output_results, run. deal.II stays in fem_problem.cpp (pimpl): this header is cheap.
-#include "common/case/case_spec.h"
-#include "common/case/scene.h"
+#include "common/cases/case_spec.h"
+#include "common/cases/scene.h"
 #include "common/io/curve.h"
 #include "common/io/summary.h"
 #include "common/mesh/mesh.h"
@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-namespace psm::fem {
+namespace psm::reference_fem {
 
 /// A mesh with its constraints and nodal loads given directly (tests: patch test, manufactured
 /// solutions); without it the mesh, constraints and loads are built from the case.
@@ -73,4 +73,4 @@ private:
   std::unique_ptr<Impl> impl_;
 };
 
-} // namespace psm::fem
+} // namespace psm::reference_fem

@@ -2,13 +2,17 @@
 // Private to psm_fem: the state of a FemProblem, shared by fem_problem.cpp (set-up, elasticity,
 // output), fem_plasticity.cpp (Mohr-Coulomb, Newton), fem_sla.cpp (Rankine, sequentially
 // linear analysis) and fem_distributed.cpp (elasticity on MPI ranks, whose state stays there).
-#include "common/case/results.h"
+#include "common/cases/results.h"
 #include "reference_fem/src/fem_problem.h"
 #include "reference_fem/src/lagrange_triangle.h"
 #include "reference_fem/src/mohr_coulomb.h"
 
 #include <array>
 #include <chrono>
+#include <functional>
+#include <map>
+#include <optional>
+
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/fe/fe_simplex_p.h>
@@ -19,9 +23,6 @@
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/vector.h>
-#include <functional>
-#include <map>
-#include <optional>
 
 namespace dealii {
 template <int dim, int spacedim> class FEValues;
@@ -38,7 +39,7 @@ namespace psm::cases {
 class SpatialValue;
 }
 
-namespace psm::fem {
+namespace psm::reference_fem {
 
 /// One triangle: its six dofs (x, y of each vertex), the strain operator of its single
 /// quadrature point (P1: constant strain) and its weight A t.
@@ -111,7 +112,7 @@ struct LinearSystem {
   dealii::SparsityPattern sparsity;
   dealii::SparseMatrix<double> matrix;
   dealii::Vector<double> solution, rhs;
-  dealii::Vector<double> f_ext; ///< the loads in dof order
+  dealii::Vector<double> f_ext;                             ///< the loads in dof order
   model::LinearSolver solver = model::LinearSolver::direct; ///< fem.linear_solver resolved
   Timings timings;
 };
@@ -286,4 +287,4 @@ void add_btdb(const std::vector<std::array<double, 3>>& b, const Mat4& d, double
 /// sigma = D eps with the in-plane strain (eps_zz = 0).
 Vec4 stress_of(const Mat4& d, const Vec4& eps);
 
-} // namespace psm::fem
+} // namespace psm::reference_fem

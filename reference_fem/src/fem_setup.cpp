@@ -1,20 +1,21 @@
 // setup_system: the scene (mesh, constraints, loads, materials), the serial triangulation of
 // exactly the mesh's triangles, the dofs and each cell's strain operator (P1; fem.degree 2 in
-// fem_elastic_high.cpp, 3 in fem_elastic_lagrange.cpp); the summary's set-up keys. The distributed set-up is in
-// fem_distributed.cpp.
+// fem_elastic_high.cpp, 3 in fem_elastic_lagrange.cpp); the summary's set-up keys. The distributed
+// set-up is in fem_distributed.cpp.
+#include "common/cases/scene_summary.h"
 #include "reference_fem/src/fem_mpi.h"
-#include "common/case/scene_summary.h"
 #include "reference_fem/src/fem_problem_impl.h"
 
 #include <algorithm>
 #include <chrono>
-#include <deal.II/dofs/dof_tools.h>
-#include <deal.II/fe/fe_values.h>
-#include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <memory>
 #include <string>
 
-namespace psm::fem {
+#include <deal.II/dofs/dof_tools.h>
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/dynamic_sparsity_pattern.h>
+
+namespace psm::reference_fem {
 
 using dealii::types::global_dof_index;
 
@@ -171,7 +172,7 @@ void FemProblem::Impl::describe_setup(long n_dofs) {
   using model::LinearSolver;
   const LinearSolver ls = input.spec.fem.linear_solver;
   const bool failure = failure_law_of(input.spec) != model::FailureLaw::none;
-  sys.solver = ls != LinearSolver::automatic                            ? ls
+  sys.solver = ls != LinearSolver::automatic                         ? ls
                : failure || n_dofs <= input.spec.fem.direct_max_dofs ? LinearSolver::direct
                                                                      : LinearSolver::cg_amg;
   if (sys.solver == LinearSolver::cg_amg &&
@@ -180,7 +181,8 @@ void FemProblem::Impl::describe_setup(long n_dofs) {
     throw cases::CaseError(input.spec.file, "fem.linear_solver", "cg-amg",
                            "non-associated flow gives an unsymmetric tangent, which CG cannot "
                            "solve (valid here: auto, direct)");
-  if (sys.solver == LinearSolver::cg_amg && !input.distributed) { // MPI for Trilinos, timed apart from solves
+  if (sys.solver == LinearSolver::cg_amg &&
+      !input.distributed) { // MPI for Trilinos, timed apart from solves
     const auto t0 = std::chrono::steady_clock::now();
     mpi::ensure_initialized();
     out.summary.set("mpi_init_seconds", seconds_since(t0));
@@ -210,4 +212,4 @@ void FemProblem::Impl::describe_setup(long n_dofs) {
   out.summary.set("deal_ii_version", std::string(DEAL_II_PACKAGE_VERSION));
 }
 
-} // namespace psm::fem
+} // namespace psm::reference_fem

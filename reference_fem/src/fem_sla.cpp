@@ -12,7 +12,7 @@
 #include <map>
 #include <numbers>
 
-namespace psm::fem {
+namespace psm::reference_fem {
 
 using dealii::types::global_dof_index;
 
@@ -248,4 +248,4 @@ void FemProblem::Impl::run_rankine_sla() {
   RankineSlaRun(*this).run();
 }
 
-} // namespace psm::fem
+} // namespace psm::reference_fem

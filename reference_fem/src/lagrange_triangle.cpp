@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace psm::fem::lagrange {
+namespace psm::reference_fem::lagrange {
 
 namespace {
 
@@ -28,11 +28,15 @@ LagrangeTriangle::LagrangeTriangle(int degree) : degree_(degree) {
                                 " (valid: 1 to 3)");
   const int k = degree;
   lattice_ = {{k, 0, 0}, {0, k, 0}, {0, 0, k}};
-  for (int j = 1; j < k; ++j) lattice_.push_back({k - j, j, 0}); // edge 0 -> 1
-  for (int j = 1; j < k; ++j) lattice_.push_back({0, k - j, j}); // edge 1 -> 2
-  for (int j = 1; j < k; ++j) lattice_.push_back({j, 0, k - j}); // edge 2 -> 0
+  for (int j = 1; j < k; ++j)
+    lattice_.push_back({k - j, j, 0}); // edge 0 -> 1
+  for (int j = 1; j < k; ++j)
+    lattice_.push_back({0, k - j, j}); // edge 1 -> 2
+  for (int j = 1; j < k; ++j)
+    lattice_.push_back({j, 0, k - j}); // edge 2 -> 0
   for (int a1 = 1; a1 < k; ++a1)
-    for (int a2 = 1; a1 + a2 < k; ++a2) lattice_.push_back({k - a1 - a2, a1, a2});
+    for (int a2 = 1; a1 + a2 < k; ++a2)
+      lattice_.push_back({k - a1 - a2, a1, a2});
 }
 
 std::array<double, 3> LagrangeTriangle::node_barycentric(int n) const {
@@ -45,7 +49,8 @@ std::vector<double> LagrangeTriangle::values(const std::array<double, 3>& l) con
   std::vector<double> v(lattice_.size());
   for (std::size_t n = 0; n < lattice_.size(); ++n) {
     double p = 1.0;
-    for (int j = 0; j < 3; ++j) p *= factor(degree_, lattice_[n][j], l[j]).first;
+    for (int j = 0; j < 3; ++j)
+      p *= factor(degree_, lattice_[n][j], l[j]).first;
     v[n] = p; // phi_alpha = prod_j P_{a_j}(l_j)
   }
   return v;
@@ -56,7 +61,8 @@ LagrangeTriangle::gradients(const std::array<double, 3>& l) const {
   std::vector<std::array<double, 2>> g(lattice_.size());
   for (std::size_t n = 0; n < lattice_.size(); ++n) {
     std::array<std::pair<double, double>, 3> f;
-    for (int j = 0; j < 3; ++j) f[j] = factor(degree_, lattice_[n][j], l[j]);
+    for (int j = 0; j < 3; ++j)
+      f[j] = factor(degree_, lattice_[n][j], l[j]);
     const double d0 = f[0].second * f[1].first * f[2].first; // d phi / d l_j
     const double d1 = f[0].first * f[1].second * f[2].first;
     const double d2 = f[0].first * f[1].first * f[2].second;
@@ -89,7 +95,8 @@ std::vector<long> Numbering::edge_nodes(int a, int b) const {
   if (degree == 1) return {};
   const long first = edge_first.at({std::min(a, b), std::max(a, b)});
   std::vector<long> nodes;
-  for (int j = 0; j < degree - 1; ++j) nodes.push_back(first + j);
+  for (int j = 0; j < degree - 1; ++j)
+    nodes.push_back(first + j);
   if (a > b) std::reverse(nodes.begin(), nodes.end());
   return nodes;
 }
@@ -111,8 +118,10 @@ Numbering number_nodes(const mesh::Mesh& mesh, const LagrangeTriangle& element) 
   for (const std::array<int, 3>& tri : mesh.triangles) {
     std::vector<long> nodes(tri.begin(), tri.end());
     for (const std::array<int, 2>& e : edges)
-      for (long n : out.edge_nodes(tri[e[0]], tri[e[1]])) nodes.push_back(n);
-    for (int j = 0; j < n_interior; ++j) nodes.push_back(next++);
+      for (long n : out.edge_nodes(tri[e[0]], tri[e[1]]))
+        nodes.push_back(n);
+    for (int j = 0; j < n_interior; ++j)
+      nodes.push_back(next++);
     out.cell_nodes.push_back(std::move(nodes));
   }
   out.n_nodes = next;
@@ -129,4 +138,4 @@ Numbering number_nodes(const mesh::Mesh& mesh, const LagrangeTriangle& element) 
   return out;
 }
 
-} // namespace psm::fem::lagrange
+} // namespace psm::reference_fem::lagrange

@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-namespace psm::fem::lagrange {
+namespace psm::reference_fem::lagrange {
 
 /// The Lagrange triangle of degree k on the reference triangle (0,0), (1,0), (0,1), with the
 /// barycentric coordinates l0 = 1 - xi - eta, l1 = xi, l2 = eta. Node n sits at the lattice point
@@ -69,4 +69,4 @@ struct Numbering {
 };
 Numbering number_nodes(const mesh::Mesh& mesh, const LagrangeTriangle& element);
 
-} // namespace psm::fem::lagrange
+} // namespace psm::reference_fem::lagrange

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-namespace psm::fem {
+namespace psm::reference_fem {
 namespace {
 
 using Vec3 = std::array<double, 3>;
@@ -444,4 +444,4 @@ StressUpdate MohrCoulomb::update(const Vec4& strain, const Vec4& plastic_strain_
   return to_cartesian(trial, ret, plastic_strain_old, kappa_shear_old, kappa_tension_old);
 }
 
-} // namespace psm::fem
+} // namespace psm::reference_fem

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace psm::fem {
+namespace psm::reference_fem {
 
 /// Voigt vectors in the order xx, yy, zz, xy. Strains carry the engineering shear gamma_xy.
 using Vec4 = std::array<double, 4>;
@@ -107,4 +107,4 @@ private:
   std::array<double, 9> k_{};                      ///< f = a . s - k (initial)
 };
 
-} // namespace psm::fem
+} // namespace psm::reference_fem

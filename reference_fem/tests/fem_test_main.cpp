@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 int main(int argc, char** argv) {
-  const psm::fem::mpi::Session mpi(argc, argv);
+  const psm::reference_fem::mpi::Session mpi(argc, argv);
   ::testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
 }

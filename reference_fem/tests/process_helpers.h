@@ -7,10 +7,11 @@
 #include <limits>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 #include <vector>
 
-namespace psm::fem::testing {
+#include <sys/wait.h>
+
+namespace psm::reference_fem::testing {
 
 /// field.csv: particle,x,y,ux,uy.
 struct Field {
@@ -71,7 +72,8 @@ inline std::vector<double> vtu_array(const std::string& vtu, const std::string& 
   if (at == std::string::npos) return values;
   const std::size_t begin = vtu.find('\n', at), end = vtu.find("</DataArray>", at);
   std::istringstream in(vtu.substr(begin, end - begin));
-  for (double v; in >> v;) values.push_back(v);
+  for (double v; in >> v;)
+    values.push_back(v);
   return values;
 }
 
@@ -84,4 +86,4 @@ inline std::vector<std::string> vtu_names(const std::string& vtu, const std::str
   return names;
 }
 
-} // namespace psm::fem::testing
+} // namespace psm::reference_fem::testing

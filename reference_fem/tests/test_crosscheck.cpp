@@ -6,19 +6,20 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <gtest/gtest.h>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 namespace {
 
-using psm::fem::testing::Field;
-using psm::fem::testing::read_field;
+using psm::reference_fem::testing::Field;
+using psm::reference_fem::testing::read_field;
 
 int run(const std::string& binary, const std::string& args) {
-  return psm::fem::testing::exit_status(binary + " " + args + " > /dev/null 2>&1");
+  return psm::reference_fem::testing::exit_status(binary + " " + args + " > /dev/null 2>&1");
 }
 
 double compare(const std::string& name, const std::string& sets, const std::string& tag) {
@@ -120,11 +121,13 @@ std::vector<std::string> table_column(const std::string& path, const std::string
   std::string line;
   std::getline(in, line);
   std::vector<std::string> header, out;
-  for (std::stringstream h(line); std::getline(h, line, ',');) header.push_back(line);
+  for (std::stringstream h(line); std::getline(h, line, ',');)
+    header.push_back(line);
   const auto at = std::find(header.begin(), header.end(), column) - header.begin();
   for (std::string row; std::getline(in, row);) {
     std::vector<std::string> cells;
-    for (std::stringstream r(row); std::getline(r, line, ',');) cells.push_back(line);
+    for (std::stringstream r(row); std::getline(r, line, ',');)
+      cells.push_back(line);
     out.push_back(at < static_cast<long>(cells.size()) ? cells[at] : "");
   }
   return out;
@@ -152,7 +155,7 @@ TEST(CrossCheck, FemSweepIsPsmSweep) {
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i)
     EXPECT_NEAR(std::stod(a[i]), std::stod(b[i]), 2e-5 * std::stod(b[i])) << variants[i];
-  EXPECT_NE(psm::fem::testing::read_text(dir + "/fem/table.md").find("(deal.II FEM)"),
+  EXPECT_NE(psm::reference_fem::testing::read_text(dir + "/fem/table.md").find("(deal.II FEM)"),
             std::string::npos);
   EXPECT_EQ(run(PSM_FEM_BINARY, args + " --set particles.spacing=-1 --out " + dir + "/bad"), 2);
   EXPECT_FALSE(std::filesystem::exists(dir + "/bad/table.csv"));

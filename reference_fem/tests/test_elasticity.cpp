@@ -1,17 +1,18 @@
 // The FEM reference's linear elasticity: patch test, convergence on a manufactured solution, the
 // apparent moduli of five-distributions, the two linear solvers.
-#include "common/case/case_spec.h"
-#include "common/case/scene.h"
+#include "common/cases/case_spec.h"
+#include "common/cases/scene.h"
 #include "reference_fem/src/fem_problem.h"
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <gtest/gtest.h>
 #include <iostream>
 #include <numbers>
 
-namespace psm::fem {
+#include <gtest/gtest.h>
+
+namespace psm::reference_fem {
 namespace {
 
 const double pi = std::numbers::pi;
@@ -248,4 +249,4 @@ TEST(FemElasticity, BadInputNamesTheKey) {
 }
 
 } // namespace
-} // namespace psm::fem
+} // namespace psm::reference_fem

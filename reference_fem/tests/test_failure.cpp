@@ -1,13 +1,14 @@
 // The FEM reference's failure models on whole cases: Mohr-Coulomb (ucs-compression) and Rankine
 // brittle failure by sequentially linear analysis (tension-bar).
-#include "common/case/case_spec.h"
+#include "common/cases/case_spec.h"
 #include "reference_fem/src/fem_problem.h"
 
 #include <cmath>
-#include <gtest/gtest.h>
 #include <numbers>
 
-namespace psm::fem {
+#include <gtest/gtest.h>
+
+namespace psm::reference_fem {
 namespace {
 
 cases::CaseSpec load(const std::string& name, const std::vector<cases::Override>& o = {}) {
@@ -79,7 +80,8 @@ TEST(FemRankine, UniformStressTieBrokenByTheLowestIndex) {
   p.run();
   const mesh::Mesh& m = p.mesh();
   double cx = 0.0, cy = 0.0;
-  for (int v : m.triangles[0]) cx += m.points[v].x / 3, cy += m.points[v].y / 3;
+  for (int v : m.triangles[0])
+    cx += m.points[v].x / 3, cy += m.points[v].y / 3;
   // shall crack triangle 0 first (all triangles tie within 1e-9)
   EXPECT_NEAR(p.summary().number("first_crack_x"), cx, 1e-12);
   EXPECT_NEAR(p.summary().number("first_crack_y"), cy, 1e-12);
@@ -88,8 +90,8 @@ TEST(FemRankine, UniformStressTieBrokenByTheLowestIndex) {
   q.run();
   EXPECT_EQ(q.summary().number("sla_events"), p.summary().number("sla_events"));
   EXPECT_EQ(q.summary().number("first_crack_x"), p.summary().number("first_crack_x"));
-  EXPECT_NEAR(q.summary().number("sla_last_load_factor"), p.summary().number("sla_last_load_factor"),
-              1e-9);
+  EXPECT_NEAR(q.summary().number("sla_last_load_factor"),
+              p.summary().number("sla_last_load_factor"), 1e-9);
 }
 
 TEST(FemRankine, CrackBandTeethKeepThePeak) {
@@ -128,4 +130,4 @@ TEST(FemRankine, ZeroStrengthIsRefused) {
 }
 
 } // namespace
-} // namespace psm::fem
+} // namespace psm::reference_fem

@@ -1,14 +1,15 @@
 // The FEM at fem.degree 2 (deal.II's FE_SimplexP<2>(2)) and 3 (our own Lagrange triangle): a
 // quadratic field reproduced to round-off by P2 (P1 is not), a cubic one by P3 (P2 is not), our
 // own P2 equal to deal.II's, and the reactions of the supports at degree 2 and 3.
-#include "common/case/case_spec.h"
+#include "common/cases/case_spec.h"
 #include "reference_fem/src/fem_problem.h"
 
 #include <cmath>
-#include <gtest/gtest.h>
 #include <string>
 
-namespace psm::fem {
+#include <gtest/gtest.h>
+
+namespace psm::reference_fem {
 namespace {
 
 // A 1 m square of rock-38 in plane strain under a polynomial field u(x, y) with its stress
@@ -28,8 +29,9 @@ constants:
   lam: "E * nu / ((1 + nu) * (1 - 2 * nu))"
   mu: "E / (2 * (1 + nu))"
 exact:
-  ux: &ux ")yaml" + f.ux + "\"\n  uy: &uy \"" + f.uy + "\"\n  sxx: &sxx \"" + f.sxx +
-         "\"\n  syy: &syy \"" + f.syy + "\"\n  sxy: &sxy \"" + f.sxy + R"yaml("
+  ux: &ux ")yaml" +
+         f.ux + "\"\n  uy: &uy \"" + f.uy + "\"\n  sxx: &sxx \"" + f.sxx + "\"\n  syy: &syy \"" +
+         f.syy + "\"\n  sxy: &sxy \"" + f.sxy + R"yaml("
   stress_point: [0.5, 0.5]
   stress_component: sxx
 boundary_conditions:
@@ -38,7 +40,8 @@ boundary_conditions:
 loads:
   - {on: right, traction: [*sxx, *sxy]}
   - {on: top, traction: [*sxy, *syy]}
-  - {body_force: [")yaml" + f.bx + "\", \"" + f.by + "\"]}\n";
+  - {body_force: [")yaml" +
+         f.bx + "\", \"" + f.by + "\"]}\n";
 }
 
 // The quadratic field u = A (x^2 + x y, y^2): strain A (2x + y, 2y, x), stress linear, body
@@ -53,7 +56,8 @@ const Field kQuadratic = {"A * (x^2 + x * y)",
 
 // The cubic field u = A (x^3 + x^2 y, x y^2 - y^3): strain A (3x^2 + 2xy, 2xy - 3y^2, x^2 + y^2),
 // stress quadratic, body force linear:
-//   b_x = -2 A ((3 lam + 6 mu) x + (2 lam + 3 mu) y), b_y = -2 A ((2 lam + 3 mu) x - (3 lam + 6 mu) y).
+//   b_x = -2 A ((3 lam + 6 mu) x + (2 lam + 3 mu) y), b_y = -2 A ((2 lam + 3 mu) x - (3 lam + 6 mu)
+//   y).
 const Field kCubic = {"A * (x^3 + x^2 * y)",
                       "A * (x * y^2 - y^3)",
                       "A * ((lam + 2 * mu) * (3 * x^2 + 2 * x * y) + lam * (2 * x * y - 3 * y^2))",
@@ -125,7 +129,8 @@ TEST(FemHighOrder, OwnP2EqualsDealIIP2) {
   const std::vector<double>& b = own_p2.displacement();
   ASSERT_EQ(a.size(), b.size());
   double diff = 0.0, norm = 0.0;
-  for (std::size_t i = 0; i < a.size(); ++i) diff += (a[i] - b[i]) * (a[i] - b[i]), norm += a[i] * a[i];
+  for (std::size_t i = 0; i < a.size(); ++i)
+    diff += (a[i] - b[i]) * (a[i] - b[i]), norm += a[i] * a[i];
   EXPECT_LT(std::sqrt(diff / norm), 1e-10);
   for (const char* key : {"l2_error", "energy_error", "point_stress_error"})
     EXPECT_NEAR(own_p2.summary().number(key), dealii_p2.summary().number(key),
@@ -189,4 +194,4 @@ TEST(FemHighOrder, ReactionsAtDegreeTwoAndThree) {
 }
 
 } // namespace
-} // namespace psm::fem
+} // namespace psm::reference_fem

@@ -5,10 +5,11 @@
 #include "reference_fem/src/lagrange_triangle.h"
 
 #include <cmath>
-#include <gtest/gtest.h>
 #include <random>
 
-namespace psm::fem::lagrange {
+#include <gtest/gtest.h>
+
+namespace psm::reference_fem::lagrange {
 namespace {
 
 std::array<double, 3> bary(double xi, double eta) {
@@ -37,7 +38,8 @@ TEST_P(Degrees, KroneckerAtTheNodes) {
   EXPECT_EQ(e.node_barycentric(1)[1], 1.0); // vertex 1 is (1, 0)
   for (int j = 0; j < e.n_nodes(); ++j) {
     const std::vector<double> v = e.values(e.node_barycentric(j));
-    for (int i = 0; i < e.n_nodes(); ++i) EXPECT_NEAR(v[i], i == j ? 1.0 : 0.0, 1e-14) << i << " " << j;
+    for (int i = 0; i < e.n_nodes(); ++i)
+      EXPECT_NEAR(v[i], i == j ? 1.0 : 0.0, 1e-14) << i << " " << j;
   }
 }
 
@@ -46,8 +48,10 @@ TEST_P(Degrees, PartitionOfUnity) {
   const LagrangeTriangle e(GetParam());
   for (const std::array<double, 3>& l : sample_points(20)) {
     double s = 0.0, gx = 0.0, gy = 0.0;
-    for (double v : e.values(l)) s += v;
-    for (const std::array<double, 2>& g : e.gradients(l)) gx += g[0], gy += g[1];
+    for (double v : e.values(l))
+      s += v;
+    for (const std::array<double, 2>& g : e.gradients(l))
+      gx += g[0], gy += g[1];
     EXPECT_NEAR(s, 1.0, 1e-14);
     EXPECT_NEAR(gx, 0.0, 1e-12);
     EXPECT_NEAR(gy, 0.0, 1e-12);
@@ -86,12 +90,15 @@ TEST_P(Degrees, ReproducesEveryPolynomialOfItsDegree) {
         const std::vector<double> v = e.values(l);
         const std::vector<std::array<double, 2>> g = e.gradients(l);
         double u = 0.0, ux = 0.0;
-        for (int i = 0; i < e.n_nodes(); ++i) u += nodal[i] * v[i], ux += nodal[i] * g[i][0];
+        for (int i = 0; i < e.n_nodes(); ++i)
+          u += nodal[i] * v[i], ux += nodal[i] * g[i][0];
         const double exact_x = a == 0 ? 0.0 : a * std::pow(l[1], a - 1) * std::pow(l[2], b);
         worst = std::max({worst, std::abs(u - p(l[1], l[2])), std::abs(ux - exact_x)});
       }
-      if (a + b <= k) EXPECT_LT(worst, 1e-12) << "xi^" << a << " eta^" << b;
-      else EXPECT_GT(worst, 1e-5) << "xi^" << a << " eta^" << b;
+      if (a + b <= k)
+        EXPECT_LT(worst, 1e-12) << "xi^" << a << " eta^" << b;
+      else
+        EXPECT_GT(worst, 1e-5) << "xi^" << a << " eta^" << b;
     }
 }
 
@@ -118,7 +125,8 @@ TEST(LagrangeNumbering, TwoTrianglesAgreeOnTheirEdge) {
     EXPECT_EQ(n.n_nodes, 4 + 5 * (k - 1) + 2 * (k - 1) * (k - 2) / 2) << k;
     for (std::size_t t = 0; t < m.triangles.size(); ++t) {
       ASSERT_EQ(static_cast<int>(n.cell_nodes[t].size()), e.n_nodes());
-      for (int i = 0; i < 3; ++i) EXPECT_EQ(n.cell_nodes[t][i], m.triangles[t][i]);
+      for (int i = 0; i < 3; ++i)
+        EXPECT_EQ(n.cell_nodes[t][i], m.triangles[t][i]);
       for (int i = 0; i < e.n_nodes(); ++i) {
         const std::array<double, 3> l = e.node_barycentric(i);
         double x = 0.0, y = 0.0;
@@ -157,4 +165,4 @@ TEST(LagrangeAffineMap, VerticesAndGradients) {
 }
 
 } // namespace
-} // namespace psm::fem::lagrange
+} // namespace psm::reference_fem::lagrange

@@ -3,16 +3,18 @@
 
 #include <algorithm>
 #include <cmath>
-#include <gtest/gtest.h>
 #include <map>
 #include <numbers>
 #include <random>
 
-namespace psm::fem {
+#include <gtest/gtest.h>
+
+namespace psm::reference_fem {
 namespace {
 
 MohrCoulombParameters ucs_rock() {
-  MohrCoulombParameters p; // docs/cases.md, ucs-compression: c = 3 MPa, phi = 30 deg, sigma_t = 1 MPa
+  MohrCoulombParameters
+      p; // docs/cases.md, ucs-compression: c = 3 MPa, phi = 30 deg, sigma_t = 1 MPa
   p.cohesion = 3e6;
   p.friction_angle = 30.0;
   p.dilation_angle = 30.0;
@@ -204,4 +206,4 @@ TEST(MohrCoulomb, BadParametersAreRejected) {
 }
 
 } // namespace
-} // namespace psm::fem
+} // namespace psm::reference_fem

@@ -1,18 +1,19 @@
 // psm_fem on MPI ranks, run as a user would (mpirun -np N psm_fem run ...): the answer does not
 // depend on the number of ranks (E2, nu2, the curve and field.csv of np = 1, 2 and 4, the last
 // oversubscribed, equal the serial UMFPACK run within the solver tolerance), mesh.vtu holds the
-// serial run's fields and each triangle's rank, failure models are refused on several ranks, and every rank exits with the
-// same status (a failure on one rank included) while only rank 0 prints.
+// serial run's fields and each triangle's rank, failure models are refused on several ranks, and
+// every rank exits with the same status (a failure on one rank included) while only rank 0 prints.
 #include "reference_fem/tests/process_helpers.h"
 
 #include <algorithm>
 #include <filesystem>
-#include <gtest/gtest.h>
 #include <iostream>
+
+#include <gtest/gtest.h>
 
 namespace {
 
-using namespace psm::fem::testing;
+using namespace psm::reference_fem::testing;
 
 const std::string kCases = PSM_CASES_DIR;
 
@@ -81,7 +82,8 @@ void same_answer_on_any_number_of_ranks(const std::string& name, const std::stri
     std::cout << name << " np = " << n << ": max |du| / max |u| = " << du << "\n";
     // shall write the serial run's mesh.vtu fields (the stresses within the tolerance), and each
     // triangle's rank: every rank owns some, and no other value occurs
-    const std::string vtu = read_text(dir + "/mesh.vtu"), serial_vtu = read_text(serial + "/mesh.vtu");
+    const std::string vtu = read_text(dir + "/mesh.vtu"),
+                      serial_vtu = read_text(serial + "/mesh.vtu");
     const std::vector<double> rank = vtu_array(vtu, "rank");
     ASSERT_EQ(static_cast<long>(rank.size()), static_cast<long>(summary_number(s, "n_triangles")));
     std::vector<int> owned(n, 0);
@@ -89,7 +91,8 @@ void same_answer_on_any_number_of_ranks(const std::string& name, const std::stri
       ASSERT_TRUE(r >= 0 && r < n && r == std::floor(r)) << r;
       ++owned[static_cast<int>(r)];
     }
-    for (int r = 0; r < n; ++r) EXPECT_GT(owned[r], 0) << "rank " << r << " of " << n;
+    for (int r = 0; r < n; ++r)
+      EXPECT_GT(owned[r], 0) << "rank " << r << " of " << n;
     std::vector<std::string> names = vtu_names(serial_vtu, "CellData"); // region, failed, ...
     names.insert(std::find(names.begin(), names.end(), "failed") + 1, "rank");
     EXPECT_EQ(vtu_names(vtu, "CellData"), names);
@@ -97,12 +100,14 @@ void same_answer_on_any_number_of_ranks(const std::string& name, const std::stri
     const std::vector<std::string> fields{"sxx", "syy", "sxy", "s1", "s2", "particle_syy"};
     double scale = 0.0; // the largest stress of any component (sxx is round-off in uniaxial y)
     for (const std::string& field : fields)
-      for (double v : vtu_array(serial_vtu, field)) scale = std::max(scale, std::abs(v));
+      for (double v : vtu_array(serial_vtu, field))
+        scale = std::max(scale, std::abs(v));
     for (const std::string& field : fields) {
       const std::vector<double> a = vtu_array(vtu, field), b = vtu_array(serial_vtu, field);
       ASSERT_EQ(a.size(), b.size()) << field;
       double diff = 0.0;
-      for (std::size_t i = 0; i < a.size(); ++i) diff = std::max(diff, std::abs(a[i] - b[i]));
+      for (std::size_t i = 0; i < a.size(); ++i)
+        diff = std::max(diff, std::abs(a[i] - b[i]));
       EXPECT_LE(diff, tolerance * scale) << field << " np = " << n;
     }
     EXPECT_EQ(vtu_array(vtu, "node_tag"), vtu_array(serial_vtu, "node_tag"));

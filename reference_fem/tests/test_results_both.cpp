@@ -7,15 +7,16 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+
 #include <gtest/gtest.h>
 
 namespace {
 
 namespace fs = std::filesystem;
-using psm::fem::testing::read_text;
-using psm::fem::testing::summary_number;
-using psm::fem::testing::vtu_array;
-using psm::fem::testing::vtu_names;
+using psm::reference_fem::testing::read_text;
+using psm::reference_fem::testing::summary_number;
+using psm::reference_fem::testing::vtu_array;
+using psm::reference_fem::testing::vtu_names;
 
 const char* kSolvers[2] = {PSM_BINARY, PSM_FEM_BINARY};
 
@@ -27,7 +28,7 @@ fs::path scene_dir(const std::string& name) {
 }
 
 int run(const std::string& binary, const std::string& args) {
-  return psm::fem::testing::exit_status(binary + " " + args + " > /dev/null 2>&1");
+  return psm::reference_fem::testing::exit_status(binary + " " + args + " > /dev/null 2>&1");
 }
 
 std::string header(const fs::path& csv) {
@@ -81,8 +82,10 @@ TEST(BothSolvers, StressesReactionsAndCurveOfAStaticPlate) {
     EXPECT_EQ(vtu_names(vtu, "CellData"), cell) << out;
     const std::vector<double> cell_sxx = vtu_array(vtu, "sxx");
     EXPECT_EQ(cell_sxx.size(), psm::io::read_table((out / "triangles.csv").string()).rows.size());
-    for (double v : cell_sxx) EXPECT_NEAR(v, sigma, 1e-12 * sigma) << out;
-    for (double v : vtu_array(vtu, "particle_sxx")) EXPECT_NEAR(v, sigma, 1e-12 * sigma) << out;
+    for (double v : cell_sxx)
+      EXPECT_NEAR(v, sigma, 1e-12 * sigma) << out;
+    for (double v : vtu_array(vtu, "particle_sxx"))
+      EXPECT_NEAR(v, sigma, 1e-12 * sigma) << out;
     const std::string json = read_text((out / "summary.json").string());
     const double rx = summary_number(json, "reaction_left_x"),
                  ry = summary_number(json, "reaction_bottom-left_y");
@@ -149,8 +152,7 @@ TEST(BothSolvers, ReactionsOfADisplacementControlledRun) {
          "boundary_conditions:\n  - {on: left, ux: 0}\n  - {on: bottom-left, uy: 0}\n"
          "  - {on: right, vx: 0.01}\nloading: {duration: 1.0e-4}\n"
          "outputs: {curve: right, curve_points: 5}\n";
-  const std::string event_driven =
-      " --set model.features=failure --set solver.method=event-driven";
+  const std::string event_driven = " --set model.features=failure --set solver.method=event-driven";
   for (int k = 0; k < 3; ++k) {
     const fs::path out = dir / (k == 0 ? "psm" : k == 1 ? "fem" : "psm-event-driven");
     ASSERT_EQ(run(kSolvers[k % 2], "run " + (dir / "pull.yaml").string() + " --out " +
@@ -165,8 +167,8 @@ TEST(BothSolvers, ReactionsOfADisplacementControlledRun) {
     ASSERT_GE(c.rows.size(), 1u);
     EXPECT_NEAR(right, c.rows.back()[c.column("force")], 1e-9 * std::abs(right)) << out;
     for (const auto& row : c.rows) // the curve side is pulled in +x: its reaction is the force
-      EXPECT_NEAR(row[c.column("reaction_right_x")], row[c.column("force")],
-                  1e-9 * std::abs(right)) << out;
+      EXPECT_NEAR(row[c.column("reaction_right_x")], row[c.column("force")], 1e-9 * std::abs(right))
+          << out;
     if (k >= 1) { // static solves: the supports balance, F = E (u / L) H t = 19 kN
       for (const auto& row : c.rows)
         EXPECT_NEAR(row[c.column("reaction_left_x")], -row[c.column("force")], 1e-9 * right);
@@ -188,9 +190,9 @@ TEST(PsmFemCli, VerbosePrintsTheNewtonIterations) {
   const auto stderr_of = [&](const std::string& binary, const std::string& extra,
                              const std::string& name) {
     const fs::path err = dir / (name + ".err");
-    const int status = psm::fem::testing::exit_status(binary + " " + args + " --out " +
-                                                      (dir / name).string() + extra + " > /dev/null 2> " +
-                                                      err.string());
+    const int status = psm::reference_fem::testing::exit_status(binary + " " + args + " --out " +
+                                                                (dir / name).string() + extra +
+                                                                " > /dev/null 2> " + err.string());
     return std::make_pair(status, read_text(err.string()));
   };
   const auto [quiet_status, quiet] = stderr_of(PSM_FEM_BINARY, "", "quiet");
@@ -201,7 +203,8 @@ TEST(PsmFemCli, VerbosePrintsTheNewtonIterations) {
   const double iterations =
       summary_number(read_text((dir / "verbose" / "summary.json").string()), "newton_iterations");
   EXPECT_GT(iterations, 0);
-  EXPECT_EQ(psm::fem::testing::count_of(verbose, "psm_fem: newton t "), static_cast<int>(iterations))
+  EXPECT_EQ(psm::reference_fem::testing::count_of(verbose, "psm_fem: newton t "),
+            static_cast<int>(iterations))
       << verbose;
   const auto [psm_status, psm_err] = stderr_of(PSM_BINARY, " --verbose", "psm");
   EXPECT_EQ(psm_status, 2);

@@ -4,6 +4,14 @@
 //   psm mesh CASE.yaml [--set key=value]... [--out FILE.vtu]
 //   psm describe
 // Exit status: 0 success, 1 a run failed (solver, stability guard), 2 bad input or usage.
+#include "common/cases/scene.h"
+#include "common/cases/sweep.h"
+#include "common/cli/cli.h"
+#include "common/mesh/distributions.h"
+#include "common/mesh/io.h"
+#include "solver/drivers/run_case.h"
+#include "solver/model/calibration.h"
+
 #include <cstring>
 #include <iostream>
 #include <optional>
@@ -11,14 +19,6 @@
 #include <vector>
 
 #include <omp.h>
-
-#include "common/cli/cli.h"
-#include "common/case/scene.h"
-#include "common/case/sweep.h"
-#include "common/mesh/distributions.h"
-#include "common/mesh/io.h"
-#include "solver/src/calibration.h"
-#include "solver/src/run_case.h"
 
 namespace {
 
@@ -52,9 +52,9 @@ void print_summary(const io::Summary& s) {
 int run(const Args& a) {
   if (a.threads > 0) omp_set_num_threads(a.threads);
   if (a.command == "describe") {
-    std::cout << cases::describe_schema(spring::solver_registries())
+    std::cout << cases::describe_schema(solver::solver_registries())
               << "\nCalibrations (model.calibration):\n";
-    for (const spring::CalibrationInfo& c : spring::calibration_registry())
+    for (const solver::CalibrationInfo& c : solver::calibration_registry())
       std::cout << "  " << c.name << ": " << c.help << "\n";
     std::cout << "\nDistributions (particles.distribution):\n";
     for (const mesh::DistributionInfo& d : mesh::distribution_registry())
@@ -62,8 +62,9 @@ int run(const Args& a) {
     return 0;
   }
   if (a.command == "run") {
-    const cases::CaseSpec spec = cases::load_case(a.case_file, a.overrides, spring::solver_registries());
-    std::optional<spring::CaseRun> r;
+    const cases::CaseSpec spec =
+        cases::load_case(a.case_file, a.overrides, solver::solver_registries());
+    std::optional<solver::CaseRun> r;
     cli::run_into_folder(
         a.out, spec.name, [&](const std::string& dir) { r.emplace(spec, dir), r->run(); },
         [&] { return r ? r->summary() : io::Summary(); });
@@ -72,10 +73,11 @@ int run(const Args& a) {
     return 0;
   }
   if (a.command == "sweep") {
-    return cases::report_sweep(spring::run_sweep(a.case_file, a.overrides, a.out, true), a.out);
+    return cases::report_sweep(solver::run_sweep(a.case_file, a.overrides, a.out, true), a.out);
   }
   if (a.command == "mesh") {
-    const cases::CaseSpec spec = cases::load_case(a.case_file, a.overrides, spring::solver_registries());
+    const cases::CaseSpec spec =
+        cases::load_case(a.case_file, a.overrides, solver::solver_registries());
     const mesh::Mesh m = cases::build_mesh(spec);
     std::cout << m.origin << ": " << mesh::to_string(mesh::quality(m)) << "\n";
     if (!a.out.empty()) mesh::write_vtu(a.out, m, {}, {});
@@ -84,7 +86,7 @@ int run(const Args& a) {
   throw std::invalid_argument("unknown command '" + a.command + "'");
 }
 
-}  // namespace
+} // namespace
 
 int main(int argc, char** argv) {
   return psm::cli::run_command_line("psm", kUsage, [&] { return run(parse(argc, argv)); });

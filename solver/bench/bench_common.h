@@ -1,12 +1,12 @@
 #pragma once
 // The meshes and constraints the benchmarks share: the hex lattice of a 0.1 x 0.2 m rectangle at
 // the spacing giving about n triangles (cached per size and renumbering), its bottom held.
+#include "common/cases/scene.h"
+#include "common/mesh/distributions.h"
+
 #include <cmath>
 #include <map>
 #include <memory>
-
-#include "common/case/scene.h"
-#include "common/mesh/distributions.h"
 
 namespace psm::bench {
 
@@ -36,4 +36,4 @@ inline model::Constraints bottom_fixed(const mesh::Mesh& m) {
   return c;
 }
 
-}  // namespace psm::bench
+} // namespace psm::bench

@@ -10,14 +10,14 @@
 // Damaged: the first edge of every k-th triangle broken (k = 200 / percent: an interior
 // edge damages two triangles), so damaged triangles are scattered over every block of the pass:
 // the worst case for the per-block branch. Strengths are out of reach: nothing breaks while timed.
+#include "solver/bench/bench_common.h"
+#include "solver/failure/failure_model.h"
+#include "solver/integrators/explicit_solver.h"
+
 #include <cmath>
 
 #include <benchmark/benchmark.h>
 #include <omp.h>
-
-#include "solver/bench/bench_common.h"
-#include "solver/src/explicit_solver.h"
-#include "solver/src/failure_model.h"
 
 namespace {
 
@@ -30,20 +30,20 @@ void BM_FailureStep(benchmark::State& state) {
   const bool near = state.range(3) != 0;
   material.tensile_strength = material.cohesion = near ? 1.0 : 1e15;
   if (near) material.tensile_fracture_energy = material.shear_fracture_energy = 1e30;
-  spring::FailureSettings fs;
+  solver::FailureSettings fs;
   if (near) fs.sparse_screen_limit = 0.0;
-  fs.strength = spring::make_strength(material);
-  spring::FailureModel model(m, material, 1.0,
-                             spring::StiffnessSource{false, spring::Calibration::exact},
-                             spring::ForceKernel::automatic, fs);
+  fs.strength = solver::make_strength(material);
+  solver::FailureModel model(m, material, 1.0,
+                             solver::StiffnessSource{false, solver::Calibration::exact},
+                             solver::ForceKernel::automatic, fs);
   if (state.range(2) > 0) {
     const int every = static_cast<int>(std::lround(200.0 / state.range(2)));
     for (int t = 0; t < m.n_triangles(); t += every)
       model.break_edge(model.topology().find_edge(m.triangles[t][0], m.triangles[t][1]),
-                       spring::FailureMode::tension);
+                       solver::FailureMode::tension);
   }
   const std::vector<double> f_ext(model.n_dofs(), 1.0);
-  spring::CentralDifference cd(model, bench::bottom_fixed(m), f_ext, spring::Damping::local, 0.7,
+  solver::CentralDifference cd(model, bench::bottom_fixed(m), f_ext, model::Damping::local, 0.7,
                                1e-9, {}, {});
   long broke = 0;
   for (auto _ : state) {
@@ -62,4 +62,4 @@ BENCHMARK(BM_FailureStep)
     ->Unit(benchmark::kMicrosecond)
     ->UseRealTime();
 
-}  // namespace
+} // namespace

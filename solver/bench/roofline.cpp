@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
-#include <omp.h>
 #include <vector>
+
+#include <omp.h>
 
 namespace psm::bench {
 
@@ -17,7 +18,8 @@ double triad_bandwidth(std::size_t n, int threads, int passes) {
                                       // already touched by their construction
     const auto t0 = std::chrono::steady_clock::now();
 #pragma omp parallel for num_threads(threads) schedule(static)
-    for (long i = 0; i < count; ++i) a[i] = b[i] + s * c[i]; // STREAM triad
+    for (long i = 0; i < count; ++i)
+      a[i] = b[i] + s * c[i]; // STREAM triad
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (p > 0) rate.push_back(24.0 * static_cast<double>(n) / seconds);
@@ -31,7 +33,8 @@ double triad_bandwidth(std::size_t n, int threads, int passes) {
 double triad_bandwidth_cached(int threads) {
   static std::map<int, double> measured;
   auto it = measured.find(threads);
-  if (it == measured.end()) it = measured.emplace(threads, triad_bandwidth(1u << 24, threads, 7)).first;
+  if (it == measured.end())
+    it = measured.emplace(threads, triad_bandwidth(1u << 24, threads, 7)).first;
   return it->second;
 }
 

@@ -1,10 +1,10 @@
 // Issue acceptance on the real case files (cases/): Table 1 with the exact calibration, the
 // elastic-block comparison, and explicit against static.
+#include "solver/drivers/run_case.h"
+
 #include <gtest/gtest.h>
 
-#include "solver/src/run_case.h"
-
-namespace psm::spring {
+namespace psm::solver {
 namespace {
 
 io::Summary run(const std::string& file, std::vector<cases::Override> overrides) {
@@ -15,13 +15,14 @@ io::Summary run(const std::string& file, std::vector<cases::Override> overrides)
 }
 
 // Requirement: with the exact calibration E2 and nu2 shall be reproduced within 1e-6 on all five
-// distributions (five-distributions, h = 5 mm; exact E2 = E/(1 - nu^2) = 40.1225 GPa, nu2 = 0.29870).
+// distributions (five-distributions, h = 5 mm; exact E2 = E/(1 - nu^2) = 40.1225 GPa, nu2 =
+// 0.29870).
 TEST(Acceptance, ExactCalibrationReproducesE2AndNu2OnEveryDistribution) {
   for (const char* d : {"hex", "grid", "mesh", "packed", "jitter"}) {
     const io::Summary s = run("five-distributions.yaml", {{"particles.distribution", d}});
     EXPECT_LT(s.number("E2_error"), 1e-6) << d;
     EXPECT_LT(s.number("nu2_error"), 1e-6) << d;
-    EXPECT_NEAR(s.number("E2_exact"), 40.1225e9, 0.0001e9);  // 38 GPa / 0.9471
+    EXPECT_NEAR(s.number("E2_exact"), 40.1225e9, 0.0001e9); // 38 GPa / 0.9471
     EXPECT_NEAR(s.number("nu2_exact"), 0.29870, 1e-5);
   }
 }
@@ -31,7 +32,7 @@ TEST(Acceptance, ExactCalibrationReproducesE2AndNu2OnEveryDistribution) {
 TEST(Acceptance, ExplicitAgreesWithStaticOnEveryDistribution) {
   for (const char* d : {"hex", "grid", "mesh", "packed", "jitter"}) {
     const io::Summary s = run("five-distributions.yaml",
-                          {{"particles.distribution", d}, {"solver.method", "explicit"}});
+                              {{"particles.distribution", d}, {"solver.method", "explicit"}});
     EXPECT_LT(s.number("explicit_vs_static"), 1e-4) << d;
   }
 }
@@ -48,5 +49,5 @@ TEST(Acceptance, ElasticBlockMatchesTheCst) {
   EXPECT_GT(paper.number("ux_max_diff_rel"), 1e-4);
 }
 
-}  // namespace
-}  // namespace psm::spring
+} // namespace
+} // namespace psm::solver

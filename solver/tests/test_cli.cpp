@@ -8,8 +8,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <gtest/gtest.h>
 #include <sstream>
+
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 namespace {
@@ -100,9 +101,11 @@ TEST(PsmCli, SweepTableShowsOverrides) {
   ASSERT_EQ(r.code, 0) << r.output;
   const std::string md = read(out / "table.md");
   EXPECT_NE(md.find("--set particles.spacing=0.02 --set material.poissons_ratio=0.3"),
-            std::string::npos) << md;
+            std::string::npos)
+      << md;
   EXPECT_NE(md.find("Material (after the overrides): E = 3.8e+10 Pa, nu = 0.3, plane-strain"),
-            std::string::npos) << md;
+            std::string::npos)
+      << md;
   EXPECT_NE(md.find("nu2_exact"), std::string::npos) << md;
   // plane strain: nu2 = nu / (1 - nu) = 0.428571 (Eq. 17), E2 = E / (1 - nu^2) = 4.17582e10
   EXPECT_NE(md.find("| 0.428571 |"), std::string::npos) << md;
@@ -187,8 +190,8 @@ TEST(PsmCli, DescribeListsTheRegistriesNames) {
   const Result r = psm("describe");
   ASSERT_EQ(r.code, 0) << r.output;
   for (const char* row : {"| `solver.force_kernel` | name | `auto` | auto, element, springs, cst |",
-                                "| `model.calibration` | name | `exact` | exact, paper, paper-fit8, dem"})
+                          "| `model.calibration` | name | `exact` | exact, paper, paper-fit8, dem"})
     EXPECT_NE(r.output.find(row), std::string::npos) << row;
   EXPECT_EQ(r.output.find("a name of the solver's"), std::string::npos);
 }
-}  // namespace
+} // namespace

@@ -1,21 +1,22 @@
-// The event-driven driver (solver/src/event_driven.h): first events in closed form on tiny
+// The event-driven driver (solver/drivers/event_driven.h): first events in closed form on tiny
 // systems, rank-updated factorizations against fresh ones, the criteria's load factors against
 // the criteria, the total form of Eq. 33, determinism, and the keys that select it.
 #include "common/io/curve.h"
-#include "common/tests/temp_dir.h"
 #include "common/mesh/distributions.h"
-#include "solver/src/event_driven.h"
-#include "solver/src/run_case.h"
-#include "solver/src/updatable_cholesky.h"
+#include "common/tests/temp_dir.h"
+#include "solver/drivers/event_driven.h"
+#include "solver/drivers/run_case.h"
+#include "solver/integrators/updatable_cholesky.h"
 
 #include <cmath>
 #include <fstream>
-#include <gtest/gtest.h>
 #include <numbers>
-#include <omp.h>
 #include <random>
 
-namespace psm::spring {
+#include <gtest/gtest.h>
+#include <omp.h>
+
+namespace psm::solver {
 namespace {
 
 constexpr double kE = 38e9, kNu = 0.23, kSigmaT = 3e6, kC = 3e6;
@@ -64,8 +65,9 @@ model::Constraints pulled(const mesh::Mesh& m, double v) {
   return c;
 }
 
-std::unique_ptr<FailureModel> model_of(const mesh::Mesh& m, Criterion c,
-                                       ParticleStressKind k = ParticleStressKind::cst_average) {
+std::unique_ptr<FailureModel>
+model_of(const mesh::Mesh& m, model::Criterion c,
+         model::ParticleStress k = model::ParticleStress::cst_average) {
   FailureSettings fs;
   fs.criterion = c;
   fs.particle_stress = k;
@@ -95,9 +97,10 @@ EventDrivenResult drive(FailureModel& model, const mesh::Mesh& m, double v, doub
 TEST(EventDriven, ThreeTriangleStripFirstEventInClosedForm) {
   const double w = 0.02, h = 0.01, v = 1e-3, duration = 1.0;
   const double lambda = kSigmaT * (1 - kNu * kNu) * h / (kE * v * duration);
-  for (ParticleStressKind k : {ParticleStressKind::cst_average, ParticleStressKind::element}) {
+  for (model::ParticleStress k :
+       {model::ParticleStress::cst_average, model::ParticleStress::element}) {
     const mesh::Mesh m = three_triangle_strip(w, h);
-    auto model = model_of(m, Criterion::particle_stress, k);
+    auto model = model_of(m, model::Criterion::particle_stress, k);
     const EventDrivenResult r = drive(*model, m, v, duration, 1);
     ASSERT_EQ(r.events.size(), 1u);
     EXPECT_NEAR(r.events[0].load_factor, lambda, 1e-9 * lambda);
@@ -117,7 +120,7 @@ TEST(EventDriven, TwoSpringsOfASquareFirstEventByHand) {
   const double eps = v * duration / h; // the reference strain eps_yy (sides free)
   const double lambda = kSigmaT * std::sqrt(5.0) / (3.0 * d11 * eps);
   const mesh::Mesh m = square(h);
-  auto model = model_of(m, Criterion::conventional);
+  auto model = model_of(m, model::Criterion::conventional);
   const EventDrivenResult r = drive(*model, m, v, duration, 1);
   ASSERT_EQ(r.events.size(), 1u);
   EXPECT_NEAR(r.events[0].load_factor, lambda, 1e-9 * lambda);
@@ -307,7 +310,7 @@ TEST(EventDriven, ThePeakEventIsTheCurvesFirstPeak) {
   const EventDrivenResult& ev = r.event_driven();
   ASSERT_EQ(ev.stop_reason, "end-of-loading");
   const io::CurveStats stats = io::curve_stats(ev.curve);
-  ASSERT_GT(ev.curve.back().step, ev.peak_event + 5); // events after the peak
+  ASSERT_GT(ev.curve.back().step, ev.peak_event + 5);        // events after the peak
   EXPECT_LT(ev.curve.back().force, 0.75 * stats.peak_force); // and a drop among them
   EXPECT_EQ(ev.peak_event, ev.curve[stats.peak_index].step);
   EXPECT_EQ(ev.peak_force, stats.peak_force);
@@ -342,7 +345,8 @@ TEST(EventDriven, BrazilianDiscSplitsAlongTheLoadedDiameter) {
   const double r_disc = 0.025, h = 0.002;
   EXPECT_LT(std::hypot(at.front()[0], at.front()[1]), h) << "the first break at the centre";
   std::vector<double> offset;
-  for (const std::array<double, 2>& p : at) offset.push_back(std::abs(p[0]));
+  for (const std::array<double, 2>& p : at)
+    offset.push_back(std::abs(p[0]));
   std::nth_element(offset.begin(), offset.begin() + offset.size() / 2, offset.end());
   EXPECT_LT(offset[offset.size() / 2], r_disc / 8) << "the median distance from the diameter";
   const io::Table curve = io::read_table(out + "/curve.csv");
@@ -417,8 +421,10 @@ TEST(EventDriven, SettledPairsAreInEquilibriumWithCoulomb) {
   for (int k = 0; k < fm.pairs().size(); ++k) {
     const Edge& e = fm.topology().edge(fm.pairs().view(k).edge);
     const CoulombForces c = fm.pairs().forces(k, u.data());
-    EXPECT_LE(std::abs(c.fs), c.fn * std::max(tan_psi, std::tan(30.0 * std::numbers::pi / 180.0)) *
-                                  (1 + 1e-12) + 1e-300) << k;
+    EXPECT_LE(std::abs(c.fs),
+              c.fn * std::max(tan_psi, std::tan(30.0 * std::numbers::pi / 180.0)) * (1 + 1e-12) +
+                  1e-300)
+        << k;
     n_sliding += c.sliding;
     const double rx = c.fn * e.ex + c.fs * e.ey, ry = c.fn * e.ey - c.fs * e.ex;
     f[2 * e.b] -= rx, f[2 * e.b + 1] -= ry;
@@ -484,11 +490,12 @@ TEST(EventDriven, KeysAreRefusedWhereTheyDoNotApply) {
       load_error({{"sweeps", "[]"}, {"model.particle_stress", "average"}}, "dogbone-tension.yaml");
   EXPECT_NE(unknown.find("cst-average, intact-average, element, eq28"), std::string::npos)
       << unknown;
-  for (const std::string& name : model::all_names<model::ParticleStress>()) // every table name loads
+  for (const std::string& name :
+       model::all_names<model::ParticleStress>()) // every table name loads
     EXPECT_EQ(
         load_error({{"sweeps", "[]"}, {"model.particle_stress", name}}, "dogbone-tension.yaml"), "")
         << name;
 }
 
 } // namespace
-} // namespace psm::spring
+} // namespace psm::solver

@@ -1,16 +1,16 @@
 // The explicit solver: energy conservation without damping, the stability guard, and damped
 // explicit against the static solution (its oracle).
+#include "common/mesh/distributions.h"
+#include "solver/integrators/explicit_solver.h"
+#include "solver/integrators/static_solver.h"
+#include "solver/integrators/time_step.h"
+
 #include <cmath>
 
 #include <gtest/gtest.h>
 #include <omp.h>
 
-#include "common/mesh/distributions.h"
-#include "solver/src/explicit_solver.h"
-#include "solver/src/static_solver.h"
-#include "solver/src/time_step.h"
-
-namespace psm::spring {
+namespace psm::solver {
 namespace {
 
 struct Scene {
@@ -42,7 +42,8 @@ Scene make_scene(mesh::Distribution d, double h) {
 
 std::vector<double> disturbance(const Scene& s) {
   std::vector<double> u(s.model->n_dofs());
-  for (int i = 0; i < s.model->n_dofs(); ++i) u[i] = 1e-6 * std::sin(78.233 * i + 0.5);
+  for (int i = 0; i < s.model->n_dofs(); ++i)
+    u[i] = 1e-6 * std::sin(78.233 * i + 0.5);
   return u;
 }
 
@@ -52,15 +53,14 @@ std::vector<double> disturbance(const Scene& s) {
 TEST(Explicit, UndampedEnergyIsConservedBelowTheCriticalStep) {
   const Scene s = make_scene(mesh::Distribution::jitter, 0.005);
   ExplicitOptions opt;
-  opt.damping = Damping::none;
+  opt.damping = model::Damping::none;
   opt.time_step_safety = 0.95;
   opt.max_steps = 10000;
   opt.check_interval = 10;
   opt.stop_at_equilibrium = false;
   opt.record_energy = true;
-  const ExplicitResult r = run_explicit(*s.model, s.fixed_bottom,
-                                        std::vector<double>(s.model->n_dofs(), 0.0), opt,
-                                        disturbance(s));
+  const ExplicitResult r = run_explicit(
+      *s.model, s.fixed_bottom, std::vector<double>(s.model->n_dofs(), 0.0), opt, disturbance(s));
   ASSERT_EQ(r.steps, 10000);
   const size_t n = r.energy.size(), tenth = n / 10;
   double first = 0, last = 0;
@@ -78,7 +78,7 @@ TEST(Explicit, UndampedEnergyIsConservedBelowTheCriticalStep) {
 TEST(Explicit, AboveTheCriticalStepTheGuardFires) {
   const Scene s = make_scene(mesh::Distribution::jitter, 0.005);
   ExplicitOptions opt;
-  opt.damping = Damping::none;
+  opt.damping = model::Damping::none;
   opt.time_step_safety = 1.05;
   opt.max_steps = 10000;
   opt.stop_at_equilibrium = false;
@@ -100,11 +100,12 @@ TEST(Explicit, AboveTheCriticalStepTheGuardFires) {
 // given), and the guard shall pass an energy at the limit and stop one above it, or a non-finite
 // value, naming the driver, what was put in and dt/dt_crit.
 TEST(Explicit, OneTimeStepChoiceAndOneGuard) {
-  EXPECT_DOUBLE_EQ(choose_time_step(2e-6, Damping::local, 0.7, 0.9, 0.0), 0.9 * 2e-6 / std::sqrt(1.7));
-  EXPECT_DOUBLE_EQ(choose_time_step(2e-6, Damping::viscous, 0.7, 0.9, 0.0), 0.9 * 2e-6);
-  EXPECT_EQ(choose_time_step(2e-6, Damping::local, 0.7, 0.9, 3e-7), 3e-7);
-  EXPECT_NO_THROW(check_stability("quasi-static explicit solver", 5, 10.0, 1.0, "the work", 10.0,
-                                  1e-7, 1e-7));
+  EXPECT_DOUBLE_EQ(choose_time_step(2e-6, model::Damping::local, 0.7, 0.9, 0.0),
+                   0.9 * 2e-6 / std::sqrt(1.7));
+  EXPECT_DOUBLE_EQ(choose_time_step(2e-6, model::Damping::viscous, 0.7, 0.9, 0.0), 0.9 * 2e-6);
+  EXPECT_EQ(choose_time_step(2e-6, model::Damping::local, 0.7, 0.9, 3e-7), 3e-7);
+  EXPECT_NO_THROW(
+      check_stability("quasi-static explicit solver", 5, 10.0, 1.0, "the work", 10.0, 1e-7, 1e-7));
   const auto message = [](double energy, bool finite) -> std::string {
     try {
       check_stability("quasi-static explicit solver", 5, energy, 1.0, "the work", 10.0, 1.05e-7,
@@ -126,7 +127,8 @@ TEST(Explicit, OneTimeStepChoiceAndOneGuard) {
 TEST(Explicit, EigenvalueEstimateMatchesDenseSolve) {
   const Scene s = make_scene(mesh::Distribution::packed, 0.01);
   std::vector<char> fixed(s.model->n_dofs(), 0);
-  for (int d : s.fixed_bottom.dofs) fixed[d] = 1;
+  for (int d : s.fixed_bottom.dofs)
+    fixed[d] = 1;
   const EigenEstimate est = estimate_max_eigenvalue(*s.model, fixed);
   const Eigen::MatrixXd k = Eigen::MatrixXd(s.model->assemble_stiffness());
   std::vector<int> free;
@@ -148,10 +150,10 @@ TEST(Explicit, DampedExplicitEqualsStatic) {
   for (mesh::Distribution d : {mesh::Distribution::hex, mesh::Distribution::packed}) {
     const Scene s = make_scene(d, 0.005);
     const StaticResult st = solve_static(*s.model, s.fixed_bottom, s.load_top);
-    for (Damping damping : {Damping::local, Damping::viscous}) {
+    for (model::Damping damping : {model::Damping::local, model::Damping::viscous}) {
       ExplicitOptions opt;
       opt.damping = damping;
-      opt.damping_coefficient = damping == Damping::local ? 0.7 : 0.9;
+      opt.damping_coefficient = damping == model::Damping::local ? 0.7 : 0.9;
       opt.tolerance = 1e-9;
       const ExplicitResult r = run_explicit(*s.model, s.fixed_bottom, s.load_top, opt);
       EXPECT_TRUE(r.converged);
@@ -175,33 +177,37 @@ TEST(Explicit, FusedStepGivesTheSameBitsAsTheGatheredStep) {
   ASSERT_TRUE(s.model->has_corner_forces());
   ASSERT_TRUE(s.model->use_threads());
   std::vector<double> pv(s.model->n_dofs(), 0.0);
-  for (size_t k = 0; k < s.fixed_bottom.dofs.size(); k += 2) pv[s.fixed_bottom.dofs[k]] = 1e-3;
+  for (size_t k = 0; k < s.fixed_bottom.dofs.size(); k += 2)
+    pv[s.fixed_bottom.dofs[k]] = 1e-3;
   const int threads = omp_get_max_threads();
-  for (const Damping damping : {Damping::none, Damping::local, Damping::viscous})
+  for (const model::Damping damping :
+       {model::Damping::none, model::Damping::local, model::Damping::viscous})
     for (const bool controlled : {false, true}) {
       std::vector<double> u_ref;
       for (const int n_threads : {1, 2})
-        for (const int mode : {0, 1, 2}) {  // gathered steps, fused steps, advance()
+        for (const int mode : {0, 1, 2}) { // gathered steps, fused steps, advance()
           const bool fused = mode > 0;
           omp_set_num_threads(n_threads);
           CentralDifference cd(*s.model, s.fixed_bottom, s.load_top, damping, 0.3, 2e-8,
                                disturbance(s), {});
           if (controlled) cd.set_prescribed_velocities(pv);
-          if (damping == Damping::viscous) cd.update_viscous_coefficient(1e4);
+          if (damping == model::Damping::viscous) cd.update_viscous_coefficient(1e4);
           if (mode == 2) {
             cd.advance(30);
-            cd.step(true);  // a step with statistics after fused ones gathers f first
+            cd.step(true); // a step with statistics after fused ones gathers f first
             cd.advance(19);
           } else {
-            for (int step = 0; step < 50; ++step) cd.step(!fused);
+            for (int step = 0; step < 50; ++step)
+              cd.step(!fused);
           }
           if (u_ref.empty()) u_ref = cd.u();
           for (int i = 0; i < s.model->n_dofs(); ++i)
-            ASSERT_EQ(cd.u()[i], u_ref[i]) << "dof " << i << " threads " << n_threads
-                                           << " mode " << mode;
+            ASSERT_EQ(cd.u()[i], u_ref[i])
+                << "dof " << i << " threads " << n_threads << " mode " << mode;
           std::vector<double> f(s.model->n_dofs());
           s.model->internal_forces(cd.u().data(), f.data());
-          for (int i = 0; i < s.model->n_dofs(); ++i) ASSERT_EQ(cd.f()[i], f[i]) << "dof " << i;
+          for (int i = 0; i < s.model->n_dofs(); ++i)
+            ASSERT_EQ(cd.f()[i], f[i]) << "dof " << i;
         }
     }
   omp_set_num_threads(threads);
@@ -226,16 +232,18 @@ TEST(Explicit, CriticalStepOfTheEquilateralLatticeInterior) {
   Scene s = make_scene(mesh::Distribution::hex, h);
   std::vector<char> fixed(s.model->n_dofs(), 0);
   for (const mesh::BoundaryEdge& e : mesh::boundary_edges(s.mesh))
-    for (const int n : {e.a, e.b}) fixed[2 * n] = fixed[2 * n + 1] = 1;
+    for (const int n : {e.a, e.b})
+      fixed[2 * n] = fixed[2 * n + 1] = 1;
   const model::Material rock;
   const double c_p = std::sqrt(s.model->elasticity().d11 / rock.density);
   const double interior = critical_time_step(estimate_max_eigenvalue(*s.model, fixed));
   const double lattice = std::sqrt(3.0) / 2.0;
   EXPECT_NEAR(interior / (h / c_p), lattice, 0.03 * lattice);
   EXPECT_LE(interior / (h / c_p), lattice * (1 + 1e-9));
-  const double whole = critical_time_step(estimate_max_eigenvalue(*s.model, std::vector<char>(s.model->n_dofs(), 0)));
+  const double whole = critical_time_step(
+      estimate_max_eigenvalue(*s.model, std::vector<char>(s.model->n_dofs(), 0)));
   EXPECT_LT(whole, 0.7 * interior);
 }
 
-}  // namespace
-}  // namespace psm::spring
+} // namespace
+} // namespace psm::solver

@@ -1,13 +1,14 @@
 // Failure criteria (Eq. 18, 30-32), the Coulomb law of a broken pair (Eq. 33) and contact, each
 // on the smallest system that shows it.
-#include "solver/src/contact.h"
-#include "solver/src/failure_criteria.h"
+#include "solver/failure/contact.h"
+#include "solver/failure/failure_criteria.h"
 
 #include <cmath>
-#include <gtest/gtest.h>
 #include <numbers>
 
-namespace psm::spring {
+#include <gtest/gtest.h>
+
+namespace psm::solver {
 namespace {
 
 Strength rock() {
@@ -139,9 +140,9 @@ TEST(FailureCriteria, MomentumIsConservedThroughContact) {
 }
 
 } // namespace
-} // namespace psm::spring
+} // namespace psm::solver
 
-namespace psm::spring {
+namespace psm::solver {
 namespace {
 // Requirement: the screen of the fused failure check shall never drop a pair that fails: for
 // random pairs of stresses (tension to compression, 2e5 pairs), whenever neither stress may
@@ -152,19 +153,20 @@ TEST(FailureCriteria, ScreenNeverDropsAFailingPair) {
   s.tensile_strength = 1e6, s.cohesion = 3e6, s.friction = 30.0 * std::numbers::pi / 180.0;
   s.youngs_modulus = 38e9, s.poissons_ratio = 0.23;
   std::uint64_t state = 99;
-  const auto uniform = [&state](double lo, double hi) {  // portable LCG
+  const auto uniform = [&state](double lo, double hi) { // portable LCG
     state = state * 6364136223846793005ull + 1442695040888963407ull;
     return lo + (hi - lo) * static_cast<double>(state >> 11) / 9007199254740992.0;
   };
   long dropped = 0, failing_at_mean = 0;
   for (int i = 0; i < 200000; ++i) {
     double a[3], b[3];
-    for (int k = 0; k < 3; ++k) a[k] = uniform(-1.2e7, 1.5e6), b[k] = uniform(-1.2e7, 1.5e6);
+    for (int k = 0; k < 3; ++k)
+      a[k] = uniform(-1.2e7, 1.5e6), b[k] = uniform(-1.2e7, 1.5e6);
     a[2] *= 0.3, b[2] *= 0.3;
     const bool may = may_fail_at_a_mean(principal_stresses(a[0], a[1], a[2], s), s) ||
                      may_fail_at_a_mean(principal_stresses(b[0], b[1], b[2], s), s);
-    const Eigen::Vector3d mean = principal_stresses(0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]),
-                                                    0.5 * (a[2] + b[2]), s);
+    const Eigen::Vector3d mean =
+        principal_stresses(0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2]), s);
     const bool fails = particle_stress_criterion(mean, 0.001, s) != FailureMode::none;
     failing_at_mean += fails;
     if (!may) {
@@ -175,13 +177,13 @@ TEST(FailureCriteria, ScreenNeverDropsAFailingPair) {
   EXPECT_GT(dropped, 20000);
   EXPECT_GT(failing_at_mean, 5000);
 }
-}  // namespace
-}  // namespace psm::spring
+} // namespace
+} // namespace psm::solver
 
-namespace psm::spring {
+namespace psm::solver {
 namespace {
 std::uint64_t lcg_state = 2024;
-double uniform(double lo, double hi) {  // portable LCG
+double uniform(double lo, double hi) { // portable LCG
   lcg_state = lcg_state * 6364136223846793005ull + 1442695040888963407ull;
   return lo + (hi - lo) * static_cast<double>(lcg_state >> 11) / 9007199254740992.0;
 }
@@ -205,17 +207,20 @@ TEST(FailureCriteria, InlinedScreenEqualsTheReference) {
       const MeanScreen screen(s);
       for (int i = 0; i < 50000; ++i) {
         double a[3];
-        for (double& v : a) v = uniform(-1.5e7, 2e6);
-        if (i % 2) {  // onto Eq. 30's surface, where the slack decides
+        for (double& v : a)
+          v = uniform(-1.5e7, 2e6);
+        if (i % 2) { // onto Eq. 30's surface, where the slack decides
           const double scale = s.tensile_strength / principal_stresses(a[0], a[1], a[2], s)[0];
-          if (scale > 0) for (double& v : a) v *= scale;
+          if (scale > 0)
+            for (double& v : a)
+              v *= scale;
         }
         const bool ref = may_fail_at_a_mean(principal_stresses(a[0], a[1], a[2], s), s);
         ASSERT_EQ(screen.may_fail(a[0], a[1], a[2]), ref) << a[0] << " " << a[1] << " " << a[2];
         n_true += ref, ++n;
       }
     }
-  EXPECT_GT(n_true, n / 10);  // both answers occur
+  EXPECT_GT(n_true, n / 10); // both answers occur
   EXPECT_LT(n_true, n - n / 10);
 }
 
@@ -232,18 +237,22 @@ TEST(FailureCriteria, WideScreenNeverMissesAParticle) {
       const MeanScreen screen(s);
       for (int i = 0; i < 40000; ++i) {
         const int n_tri = 2 + i % 7;
-        const double level = uniform(0.5, 1.05);  // how close to the criteria
+        const double level = uniform(0.5, 1.05); // how close to the criteria
         double sum[3] = {0, 0, 0}, w_sum = 0;
         bool any_wide = false;
         for (int t = 0; t < n_tri; ++t) {
           double a[3];
-          for (double& v : a) v = uniform(-1.5e7, 2e6);
+          for (double& v : a)
+            v = uniform(-1.5e7, 2e6);
           const double s1 = principal_stresses(a[0], a[1], a[2], s)[0];
-          if (s1 > 0) for (double& v : a) v *= level * s.tensile_strength / s1;
+          if (s1 > 0)
+            for (double& v : a)
+              v *= level * s.tensile_strength / s1;
           const double w = std::pow(10.0, uniform(-6, 0));
           ASSERT_TRUE(!screen.may_fail(a[0], a[1], a[2]) || screen.may_fail_wide(a[0], a[1], a[2]));
           any_wide = any_wide || screen.may_fail_wide(a[0], a[1], a[2]);
-          for (int k = 0; k < 3; ++k) sum[k] += w * a[k];
+          for (int k = 0; k < 3; ++k)
+            sum[k] += w * a[k];
           w_sum += w;
         }
         const bool mean_may = screen.may_fail(sum[0] / w_sum, sum[1] / w_sum, sum[2] / w_sum);
@@ -269,7 +278,7 @@ TEST(FailureCriteria, BoxTestNeverPassesANearStress) {
       const MeanScreen screen(s);
       for (int i = 0; i < 20000; ++i, ++n_boxes) {
         double lo[3], hi[3];
-        const double width = std::pow(10.0, uniform(2, 6.5));  // [Pa]
+        const double width = std::pow(10.0, uniform(2, 6.5)); // [Pa]
         for (int k = 0; k < 3; ++k) {
           lo[k] = uniform(-1.2e7, 1.2e6);
           hi[k] = lo[k] + (k == 2 ? 0.5 : 1.0) * width * uniform(0, 1);
@@ -278,8 +287,8 @@ TEST(FailureCriteria, BoxTestNeverPassesANearStress) {
         for (int c = 0; c < 8; ++c)
           box = std::max(box, screen.wide_excess(c & 1 ? hi[0] : lo[0], c & 2 ? hi[1] : lo[1],
                                                  c & 4 ? hi[2] : lo[2]));
-        const double size = std::max(-lo[0], hi[0]) + std::max(-lo[1], hi[1]) +
-                            std::max(-lo[2], hi[2]);
+        const double size =
+            std::max(-lo[0], hi[0]) + std::max(-lo[1], hi[1]) + std::max(-lo[2], hi[2]);
         if (!(box <= -screen.round_off(size))) continue;
         ++n_passed;
         for (int j = 0; j < 20; ++j) {
@@ -293,5 +302,5 @@ TEST(FailureCriteria, BoxTestNeverPassesANearStress) {
   EXPECT_GT(n_passed, n_boxes / 5);
   EXPECT_LT(n_passed, n_boxes - n_boxes / 5);
 }
-}  // namespace
-}  // namespace psm::spring
+} // namespace
+} // namespace psm::solver

@@ -1,15 +1,16 @@
 // The failure model on small meshes: thresholds, Fig. 7 removal, damage monotonicity, the
 // FEM-node model's stiffness, and reproducibility of whole displacement-controlled runs.
 #include "common/mesh/distributions.h"
-#include "solver/src/failure_model.h"
-#include "solver/src/run_case.h"
+#include "solver/drivers/run_case.h"
+#include "solver/failure/failure_model.h"
 
 #include <cmath>
-#include <gtest/gtest.h>
 #include <numbers>
+
+#include <gtest/gtest.h>
 #include <omp.h>
 
-namespace psm::spring {
+namespace psm::solver {
 namespace {
 
 model::Material rock() {
@@ -27,7 +28,7 @@ mesh::Mesh block(mesh::Distribution d, double h, double w = 0.02, double ht = 0.
   return mesh::generate(mesh::Domain::rectangle(0, 0, w, ht), opt);
 }
 
-std::unique_ptr<FailureModel> make(const mesh::Mesh& m, Criterion c, Calibration cal) {
+std::unique_ptr<FailureModel> make(const mesh::Mesh& m, model::Criterion c, Calibration cal) {
   FailureSettings fs;
   fs.criterion = c;
   fs.strength = make_strength(rock());
@@ -51,9 +52,9 @@ std::vector<double> uniaxial(const mesh::Mesh& m, double sigma) {
 // (1 + 1e-9) sigma_t.
 TEST(FailureModel, ParticleStressSpringsBreakAtTheThresholdNotBelow) {
   const mesh::Mesh m = block(mesh::Distribution::jitter, 0.004);
-  auto below = make(m, Criterion::particle_stress, Calibration::exact);
+  auto below = make(m, model::Criterion::particle_stress, Calibration::exact);
   EXPECT_EQ(below->update_failure(uniaxial(m, (1 - 1e-9) * 3e6).data()), 0);
-  auto above = make(m, Criterion::particle_stress, Calibration::exact);
+  auto above = make(m, model::Criterion::particle_stress, Calibration::exact);
   EXPECT_EQ(above->update_failure(uniaxial(m, (1 + 1e-9) * 3e6).data()),
             above->topology().n_edges());
 }
@@ -63,7 +64,7 @@ TEST(FailureModel, ParticleStressSpringsBreakAtTheThresholdNotBelow) {
 // most loaded spring to the threshold breaks that spring only.
 TEST(FailureModel, ConventionalSingleSpringBreaksAtItsThreshold) {
   const mesh::Mesh m = block(mesh::Distribution::jitter, 0.004);
-  auto probe = make(m, Criterion::conventional, Calibration::exact);
+  auto probe = make(m, model::Criterion::conventional, Calibration::exact);
   const std::vector<double> u1 = uniaxial(m, 1e6);
   double worst = 0.0;
   int e_worst = -1;
@@ -77,7 +78,7 @@ TEST(FailureModel, ConventionalSingleSpringBreaksAtItsThreshold) {
   }
   ASSERT_GE(e_worst, 0);
   for (double f : {1 - 1e-9, 1 + 1e-9}) {
-    auto model = make(m, Criterion::conventional, Calibration::exact);
+    auto model = make(m, model::Criterion::conventional, Calibration::exact);
     std::vector<double> u = u1;
     for (double& x : u)
       x *= f / worst;
@@ -93,7 +94,7 @@ TEST(FailureModel, ConventionalSingleSpringBreaksAtItsThreshold) {
 // interior edge of the equilateral lattice and d / (2 sqrt(3)) on the boundary (1e-12 relative).
 TEST(FailureModel, ContactAreaIsTheBarycentricDualLength) {
   const mesh::Mesh m = block(mesh::Distribution::hex, 0.004, 0.02, 0.004 * std::sqrt(3.0) / 2 * 8);
-  auto model = make(m, Criterion::conventional, Calibration::exact);
+  auto model = make(m, model::Criterion::conventional, Calibration::exact);
   int checked = 0;
   for (int e = 0; e < model->topology().n_edges(); ++e) {
     const Edge& ed = model->topology().edge(e);
@@ -116,7 +117,7 @@ TEST(FailureModel, ContactAreaIsTheBarycentricDualLength) {
 // (1e-12 relative).
 TEST(FailureModel, BreakingAnEdgeRemovesTheUnconventionalSpringsOfItsTriangles) {
   const mesh::Mesh m = block(mesh::Distribution::jitter, 0.004);
-  auto model = make(m, Criterion::particle_stress, Calibration::exact);
+  auto model = make(m, model::Criterion::particle_stress, Calibration::exact);
   int interior = -1, boundary = -1;
   for (int e = 0; e < model->topology().n_edges() && interior < 0; ++e)
     if (model->topology().edge(e).tri[1] >= 0) interior = e;
@@ -173,7 +174,7 @@ TEST(FailureModel, FemNodeModelHasTheFemStiffness) {
   opt.distribution = mesh::Distribution::mesh;
   opt.spacing = 0.004;
   const mesh::Mesh m = mesh::generate(mesh::Domain::dogbone(0.15, 0.05, 0.025, 0.05, 0.025), opt);
-  auto model = make(m, Criterion::particle_stress, Calibration::exact);
+  auto model = make(m, model::Criterion::particle_stress, Calibration::exact);
   const SpringModel cst(m, rock(), 1.0, StiffnessSource{true}, ForceKernel::element);
   const Eigen::SparseMatrix<double> k = cst.assemble_stiffness();
   Eigen::VectorXd u(k.rows());
@@ -266,4 +267,4 @@ TEST(FailureModel, OneAndTwoThreadsGiveTheSamePeak) {
 }
 
 } // namespace
-} // namespace psm::spring
+} // namespace psm::solver

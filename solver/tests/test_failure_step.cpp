@@ -2,17 +2,18 @@
 // unfused reference and on one and two threads, the force pass's stresses equal the ones the
 // check computes itself, and damage never decreases along a run.
 #include "common/mesh/distributions.h"
-#include "solver/src/failure_model.h"
-#include "solver/src/quasi_static.h"
-#include "solver/src/time_step.h"
+#include "solver/drivers/quasi_static.h"
+#include "solver/failure/failure_model.h"
+#include "solver/integrators/time_step.h"
 
 #include <cmath>
 #include <cstring>
-#include <gtest/gtest.h>
 #include <numbers>
+
+#include <gtest/gtest.h>
 #include <omp.h>
 
-namespace psm::spring {
+namespace psm::solver {
 namespace {
 
 model::Material rock() {
@@ -38,9 +39,10 @@ const mesh::Mesh& block() {
   return m;
 }
 
-std::unique_ptr<FailureModel> make(const mesh::Mesh& m, Criterion c, bool fused,
-                                   ParticleStressKind kind = ParticleStressKind::cst_average,
-                                   double sparse_screen_limit = FailureSettings{}.sparse_screen_limit) {
+std::unique_ptr<FailureModel>
+make(const mesh::Mesh& m, model::Criterion c, bool fused,
+     model::ParticleStress kind = model::ParticleStress::cst_average,
+     double sparse_screen_limit = FailureSettings{}.sparse_screen_limit) {
   FailureSettings fs;
   fs.sparse_screen_limit = sparse_screen_limit;
   fs.criterion = c;
@@ -54,13 +56,15 @@ std::unique_ptr<FailureModel> make(const mesh::Mesh& m, Criterion c, bool fused,
 // Bottom held (uy, and ux at the left corner), top moved at vy.
 model::Constraints pull_constraints(const mesh::Mesh& m, double vy) {
   model::Constraints c;
-  int corner = -1;  // the bottom-left particle
+  int corner = -1; // the bottom-left particle
   for (int p = 0; p < m.n_points(); ++p)
     if (m.points[p].y < 1e-12 && (corner < 0 || m.points[p].x < m.points[corner].x)) corner = p;
   for (int p = 0; p < m.n_points(); ++p) {
     if (p == corner) c.dofs.push_back(2 * p), c.velocities.push_back(0.0);
-    if (m.points[p].y < 1e-12) c.dofs.push_back(2 * p + 1), c.velocities.push_back(0.0);
-    else if (m.points[p].y > kHeight - 1e-12) c.dofs.push_back(2 * p + 1), c.velocities.push_back(vy);
+    if (m.points[p].y < 1e-12)
+      c.dofs.push_back(2 * p + 1), c.velocities.push_back(0.0);
+    else if (m.points[p].y > kHeight - 1e-12)
+      c.dofs.push_back(2 * p + 1), c.velocities.push_back(vy);
   }
   c.values.assign(c.dofs.size(), 0.0);
   return c;
@@ -72,8 +76,8 @@ struct Run {
   int n_damaged = 0;
 };
 
-Run pull(Criterion criterion, bool fused, int threads, double vy, double duration,
-         ParticleStressKind kind = ParticleStressKind::cst_average,
+Run pull(model::Criterion criterion, bool fused, int threads, double vy, double duration,
+         model::ParticleStress kind = model::ParticleStress::cst_average,
          double sparse_screen_limit = FailureSettings{}.sparse_screen_limit) {
   const int saved = omp_get_max_threads();
   omp_set_num_threads(threads);
@@ -99,7 +103,7 @@ bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
 }
 
 void expect_same_run(const Run& a, const Run& b) {
-  ASSERT_GT(a.breaks.size(), 20u);  // the run got through damage
+  ASSERT_GT(a.breaks.size(), 20u); // the run got through damage
   EXPECT_GT(a.n_damaged, 0);
   EXPECT_EQ(a.r.steps, b.r.steps);
   EXPECT_TRUE(same_bits(a.r.u, b.r.u));
@@ -110,7 +114,8 @@ void expect_same_run(const Run& a, const Run& b) {
     EXPECT_EQ(a.r.curve[i].broken, b.r.curve[i].broken) << i;
   }
   ASSERT_EQ(a.breaks.size(), b.breaks.size());
-  for (size_t i = 0; i < a.breaks.size(); ++i) EXPECT_EQ(a.breaks[i].edge, b.breaks[i].edge);
+  for (size_t i = 0; i < a.breaks.size(); ++i)
+    EXPECT_EQ(a.breaks[i].edge, b.breaks[i].edge);
 }
 
 // Requirement: the fused failure step (corner forces summed in the integrator's update, the
@@ -118,23 +123,24 @@ void expect_same_run(const Run& a, const Run& b) {
 // reference's run bit for bit: displacements, curve, breaks in order; in tension
 // (particle-stress, cst-average) and in compression (conventional, closed sliding pairs).
 TEST(FailureStep, FusedEqualsUnfusedBitForBit) {
-  expect_same_run(pull(Criterion::particle_stress, true, 1, 0.1, 0.0001),
-                  pull(Criterion::particle_stress, false, 1, 0.1, 0.0001));
-  expect_same_run(pull(Criterion::conventional, true, 1, -0.1, 0.0001),
-                  pull(Criterion::conventional, false, 1, -0.1, 0.0001));
+  expect_same_run(pull(model::Criterion::particle_stress, true, 1, 0.1, 0.0001),
+                  pull(model::Criterion::particle_stress, false, 1, 0.1, 0.0001));
+  expect_same_run(pull(model::Criterion::conventional, true, 1, -0.1, 0.0001),
+                  pull(model::Criterion::conventional, false, 1, -0.1, 0.0001));
 }
 
 // Requirement: with failure, two threads shall give the one-thread run bit for bit (fused), for
 // the particle measures that read the force pass's stresses (cst-average, intact-average,
 // element) and the conventional criterion.
 TEST(FailureStep, TwoThreadsEqualOneThreadBitForBit) {
-  expect_same_run(pull(Criterion::particle_stress, true, 1, 0.1, 0.0001),
-                  pull(Criterion::particle_stress, true, 2, 0.1, 0.0001));
-  expect_same_run(pull(Criterion::conventional, true, 1, -0.1, 0.0001),
-                  pull(Criterion::conventional, true, 2, -0.1, 0.0001));
-  for (ParticleStressKind k : {ParticleStressKind::intact_average, ParticleStressKind::element})
-    expect_same_run(pull(Criterion::particle_stress, true, 1, 0.1, 0.0001, k),
-                    pull(Criterion::particle_stress, true, 2, 0.1, 0.0001, k));
+  expect_same_run(pull(model::Criterion::particle_stress, true, 1, 0.1, 0.0001),
+                  pull(model::Criterion::particle_stress, true, 2, 0.1, 0.0001));
+  expect_same_run(pull(model::Criterion::conventional, true, 1, -0.1, 0.0001),
+                  pull(model::Criterion::conventional, true, 2, -0.1, 0.0001));
+  for (model::ParticleStress k :
+       {model::ParticleStress::intact_average, model::ParticleStress::element})
+    expect_same_run(pull(model::Criterion::particle_stress, true, 1, 0.1, 0.0001, k),
+                    pull(model::Criterion::particle_stress, true, 2, 0.1, 0.0001, k));
 }
 
 // Requirement: the fused check shall give the same run bit for bit whether it screens the
@@ -143,13 +149,13 @@ TEST(FailureStep, TwoThreadsEqualOneThreadBitForBit) {
 // and intact-average. (The sparse screen leans on the convexity of Eq. 30-31:
 // FailureCriteria.WideScreenNeverMissesAParticle.)
 TEST(FailureStep, SparseScreenEqualsTheFullScreenBitForBit) {
-  const ParticleStressKind cst = ParticleStressKind::cst_average;
-  const struct Run full = pull(Criterion::particle_stress, true, 1, 0.1, 0.0001, cst, 0.0);
-  expect_same_run(full, pull(Criterion::particle_stress, true, 2, 0.1, 0.0001, cst, 1.0));
-  expect_same_run(full, pull(Criterion::particle_stress, true, 1, 0.1, 0.0001, cst));
-  const ParticleStressKind intact = ParticleStressKind::intact_average;
-  expect_same_run(pull(Criterion::particle_stress, true, 1, 0.1, 0.0001, intact, 0.0),
-                  pull(Criterion::particle_stress, true, 1, 0.1, 0.0001, intact, 1.0));
+  const model::ParticleStress cst = model::ParticleStress::cst_average;
+  const struct Run full = pull(model::Criterion::particle_stress, true, 1, 0.1, 0.0001, cst, 0.0);
+  expect_same_run(full, pull(model::Criterion::particle_stress, true, 2, 0.1, 0.0001, cst, 1.0));
+  expect_same_run(full, pull(model::Criterion::particle_stress, true, 1, 0.1, 0.0001, cst));
+  const model::ParticleStress intact = model::ParticleStress::intact_average;
+  expect_same_run(pull(model::Criterion::particle_stress, true, 1, 0.1, 0.0001, intact, 0.0),
+                  pull(model::Criterion::particle_stress, true, 1, 0.1, 0.0001, intact, 1.0));
 }
 
 // Requirement: at a state with damaged triangles and closed broken pairs, the check after a
@@ -157,14 +163,14 @@ TEST(FailureStep, SparseScreenEqualsTheFullScreenBitForBit) {
 // in the same order, as the check that computes every stress itself.
 TEST(FailureStep, CheckAfterForcesEqualsTheFullCheck) {
   const mesh::Mesh& m = block();
-  std::unique_ptr<FailureModel> a = make(m, Criterion::particle_stress, true);
-  std::unique_ptr<FailureModel> b = make(m, Criterion::particle_stress, true);
+  std::unique_ptr<FailureModel> a = make(m, model::Criterion::particle_stress, true);
+  std::unique_ptr<FailureModel> b = make(m, model::Criterion::particle_stress, true);
   for (int e = 0; e < a->topology().n_edges(); e += 37)
     a->break_edge(e, FailureMode::tension), b->break_edge(e, FailureMode::tension);
   std::vector<double> u(a->n_dofs()), f(a->n_dofs());
-  for (int p = 0; p < m.n_points(); ++p) {  // graded compression, a shear ripple
+  for (int p = 0; p < m.n_points(); ++p) { // graded compression, a shear ripple
     u[2 * p] = 5e-9 * std::sin(900.0 * m.points[p].y);
-    u[2 * p + 1] = -(1.5e-4 + 1.5e-4 * m.points[p].x / kWidth) * m.points[p].y;  // graded
+    u[2 * p + 1] = -(1.5e-4 + 1.5e-4 * m.points[p].x / kWidth) * m.points[p].y; // graded
   }
   a->internal_forces(u.data(), f.data());
   b->internal_forces(u.data(), f.data());
@@ -186,16 +192,19 @@ TEST(FailureStep, DamageNeverDecreases) {
   const int saved = omp_get_max_threads();
   omp_set_num_threads(1);
   const mesh::Mesh& m = block();
-  std::unique_ptr<FailureModel> model = make(m, Criterion::particle_stress, true);
+  std::unique_ptr<FailureModel> model = make(m, model::Criterion::particle_stress, true);
   const model::Constraints c = pull_constraints(m, 0.1);
   const std::vector<double> f_ext(model->n_dofs(), 0.0);
   std::vector<char> fixed(model->n_dofs(), 0);
-  for (int d : c.dofs) fixed[d] = 1;
-  const double dt = 0.9 / std::sqrt(1.7) * critical_time_step(estimate_max_eigenvalue(*model, fixed));
-  CentralDifference cd(*model, c, f_ext, Damping::local, 0.7, dt, {}, {});
+  for (int d : c.dofs)
+    fixed[d] = 1;
+  const double dt =
+      0.9 / std::sqrt(1.7) * critical_time_step(estimate_max_eigenvalue(*model, fixed));
+  CentralDifference cd(*model, c, f_ext, model::Damping::local, 0.7, dt, {}, {});
   cd.set_prescribed_velocities([&] {
     std::vector<double> pv(model->n_dofs(), 0.0);
-    for (size_t k = 0; k < c.dofs.size(); ++k) pv[c.dofs[k]] = c.velocities[k];
+    for (size_t k = 0; k < c.dofs.size(); ++k)
+      pv[c.dofs[k]] = c.velocities[k];
     return pv;
   }());
   std::vector<char> broken(model->topology().n_edges(), 0), damaged(m.n_triangles(), 0);
@@ -216,13 +225,14 @@ TEST(FailureStep, DamageNeverDecreases) {
       damaged[t] = model->state().is_damaged(t);
     }
     const std::vector<double> now = particle_damage(model->topology(), model->state());
-    for (int p = 0; p < m.n_points(); ++p) ASSERT_GE(now[p], damage[p]);
+    for (int p = 0; p < m.n_points(); ++p)
+      ASSERT_GE(now[p], damage[p]);
     damage = now;
   }
   omp_set_num_threads(saved);
-  EXPECT_GT(model->state().n_broken(), 50);  // the run reached damage
+  EXPECT_GT(model->state().n_broken(), 50); // the run reached damage
   EXPECT_GT(checks, 5);
 }
 
-}  // namespace
-}  // namespace psm::spring
+} // namespace
+} // namespace psm::solver

@@ -1,11 +1,12 @@
 // The explicit driver's smoothed force (force_window.h) on signals whose answer is known.
-#include "solver/src/force_window.h"
+#include "solver/integrators/force_window.h"
 
 #include <cmath>
-#include <gtest/gtest.h>
 #include <numbers>
 
-namespace psm::spring {
+#include <gtest/gtest.h>
+
+namespace psm::solver {
 namespace {
 
 // Requirement: on a ramp the mean over a full window shall lag by exactly half the window
@@ -40,5 +41,5 @@ TEST(ForceWindow, CancelsAnOscillationOfTheWindowsPeriod) {
   EXPECT_GT(worst_raw, 0.099);
 }
 
-}  // namespace
-}  // namespace psm::spring
+} // namespace
+} // namespace psm::solver

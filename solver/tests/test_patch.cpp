@@ -1,18 +1,18 @@
 // Patch test: a uniform strain imposed on the boundary of each distribution is reproduced inside
 // to round-off with the exact calibration (and, measured for contrast, not with Eq. 16).
+#include "common/mesh/distributions.h"
+#include "solver/integrators/static_solver.h"
+
 #include <cmath>
 #include <set>
 
 #include <gtest/gtest.h>
 
-#include "common/mesh/distributions.h"
-#include "solver/src/static_solver.h"
-
-namespace psm::spring {
+namespace psm::solver {
 namespace {
 
 struct PatchResult {
-  double max_error;  ///< max |u - eps x| over interior particles / max |eps x|
+  double max_error; ///< max |u - eps x| over interior particles / max |eps x|
   int n_interior;
 };
 
@@ -22,7 +22,7 @@ PatchResult patch_test(mesh::Distribution dist, Calibration cal) {
   opt.spacing = 0.01;
   opt.seed = 3;
   const mesh::Mesh m = mesh::generate(mesh::Domain::rectangle(0, 0, 0.1, 0.2), opt);
-  model::Material mat;  // rock-38, plane strain
+  model::Material mat; // rock-38, plane strain
   const SpringModel model(m, mat, 1.0, StiffnessSource{false, cal});
   // u = eps x with exx = 1e-4, eyy = -3e-5, gxy = 5e-5 (and a rotation, which must cost nothing).
   const auto exact = [](const mesh::Point& p) {
@@ -30,7 +30,8 @@ PatchResult patch_test(mesh::Distribution dist, Calibration cal) {
                                  -3e-5 * p.y + 2.5e-5 * p.x + 1e-5 * p.x};
   };
   std::set<int> boundary;
-  for (const mesh::BoundaryEdge& e : mesh::boundary_edges(m)) boundary.insert({e.a, e.b});
+  for (const mesh::BoundaryEdge& e : mesh::boundary_edges(m))
+    boundary.insert({e.a, e.b});
   model::Constraints c;
   for (int n : boundary) {
     const std::array<double, 2> u = exact(m.points[n]);
@@ -68,5 +69,5 @@ TEST(PatchTest, PaperCalibrationFailsOnIrregularMeshes) {
   EXPECT_GT(patch_test(mesh::Distribution::jitter, Calibration::paper).max_error, 1e-3);
 }
 
-}  // namespace
-}  // namespace psm::spring
+} // namespace
+} // namespace psm::solver

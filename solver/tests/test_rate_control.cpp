@@ -2,16 +2,17 @@
 // the fixed rate's step count and holds after a break, the servo's factor (halved above the
 // tolerance, grown by 1.25 below a quarter of it, 0 from a break until the ratio is below it),
 // and the refusal of a fixed rate that needs more than max_steps.
-#include "solver/src/quasi_static.h"
-#include "solver/src/rate_control.h"
+#include "solver/drivers/quasi_static.h"
+#include "solver/drivers/rate_control.h"
 
-#include <gtest/gtest.h>
 #include <stdexcept>
 
-namespace psm::spring {
+#include <gtest/gtest.h>
+
+namespace psm::solver {
 namespace {
 
-QuasiStaticOptions options(QuasiStaticOptions::RateControl rc) {
+QuasiStaticOptions options(model::RateControl rc) {
   QuasiStaticOptions o;
   o.rate_control = rc;
   o.duration = 1.0;
@@ -23,7 +24,7 @@ QuasiStaticOptions options(QuasiStaticOptions::RateControl rc) {
 }
 
 TEST(RateControl, FixedMovesEveryStepAndHoldsAfterABreakUntilBalanced) {
-  QuasiStaticOptions o = options(QuasiStaticOptions::RateControl::fixed);
+  QuasiStaticOptions o = options(model::RateControl::fixed);
   o.hold_tolerance = 1e-3;
   RateController rate(o, 0.1); // 10 steps
   const auto never = [] { return 1.0; };
@@ -60,7 +61,7 @@ TEST(RateControl, FixedMovesEveryStepAndHoldsAfterABreakUntilBalanced) {
 }
 
 TEST(RateControl, ServoHalvesGrowsAndHoldsFromABreak) {
-  RateController rate(options(QuasiStaticOptions::RateControl::servo), 0.01);
+  RateController rate(options(model::RateControl::servo), 0.01);
   double ratio = 0.0;
   const auto r = [&] { return ratio; };
   rate.begin_step();
@@ -95,10 +96,10 @@ TEST(RateControl, ServoHalvesGrowsAndHoldsFromABreak) {
 }
 
 TEST(RateControl, FixedRateNeedingMoreThanMaxStepsIsRefused) {
-  const QuasiStaticOptions o = options(QuasiStaticOptions::RateControl::fixed);
+  const QuasiStaticOptions o = options(model::RateControl::fixed);
   EXPECT_THROW(RateController(o, 1e-3), std::invalid_argument); // 1000 steps > 100
-  EXPECT_NO_THROW(RateController(options(QuasiStaticOptions::RateControl::servo), 1e-3));
+  EXPECT_NO_THROW(RateController(options(model::RateControl::servo), 1e-3));
 }
 
 } // namespace
-} // namespace psm::spring
+} // namespace psm::solver

@@ -1,13 +1,13 @@
 // The static solver and the global operator on tiny systems checked by hand.
+#include "common/mesh/distributions.h"
+#include "solver/integrators/static_solver.h"
+
 #include <cmath>
 
 #include <gtest/gtest.h>
 #include <omp.h>
 
-#include "common/mesh/distributions.h"
-#include "solver/src/static_solver.h"
-
-namespace psm::spring {
+namespace psm::solver {
 namespace {
 
 mesh::Mesh unit_square() {
@@ -33,8 +33,8 @@ TEST(Static, TwoTriangleSquareUnderUniaxialStress) {
   f[2] = 1.0, f[4] = 1.0;
   const StaticResult r = solve_static(model, c, f);
   EXPECT_EQ(r.factorization, "cholesky");
-  EXPECT_NEAR(r.u[2], 2.0 / 1000.0, 1e-15);  // node 1 (1, 0)
-  EXPECT_NEAR(r.u[4], 2.0 / 1000.0, 1e-15);  // node 2 (1, 1)
+  EXPECT_NEAR(r.u[2], 2.0 / 1000.0, 1e-15); // node 1 (1, 0)
+  EXPECT_NEAR(r.u[4], 2.0 / 1000.0, 1e-15); // node 2 (1, 1)
   EXPECT_NEAR(r.u[5], -0.25 * 2.0 / 1000.0, 1e-15);
   EXPECT_NEAR(r.u[7], -0.25 * 2.0 / 1000.0, 1e-15);
   // Reactions balance the load.
@@ -52,7 +52,8 @@ TEST(Static, OperatorInvariantsAndKernels) {
   const SpringModel model(m, model::Material{}, 1.0, StiffnessSource{false, Calibration::exact},
                           ForceKernel::element);
   std::vector<double> u(model.n_dofs()), f(model.n_dofs()), g(model.n_dofs());
-  for (int i = 0; i < model.n_dofs(); ++i) u[i] = 1e-5 * std::sin(12.9898 * i);
+  for (int i = 0; i < model.n_dofs(); ++i)
+    u[i] = 1e-5 * std::sin(12.9898 * i);
   model.internal_forces(u.data(), f.data());
   double fx = 0, fy = 0, moment = 0, scale = 0;
   for (int n = 0; n < m.n_points(); ++n) {
@@ -65,7 +66,8 @@ TEST(Static, OperatorInvariantsAndKernels) {
   EXPECT_LT(std::abs(moment), 1e-12 * scale * 0.2);
 
   for (ForceKernel k : {ForceKernel::springs, ForceKernel::cst}) {
-    const SpringModel other(m, model::Material{}, 1.0, StiffnessSource{false, Calibration::exact}, k);
+    const SpringModel other(m, model::Material{}, 1.0, StiffnessSource{false, Calibration::exact},
+                            k);
     other.internal_forces(u.data(), g.data());
     for (int i = 0; i < model.n_dofs(); ++i)
       ASSERT_NEAR(f[i], g[i], 1e-11 * scale / m.n_points()) << name_of(k) << " dof " << i;
@@ -73,7 +75,6 @@ TEST(Static, OperatorInvariantsAndKernels) {
   EXPECT_THROW(SpringModel(m, model::Material{}, 1.0, StiffnessSource{false, Calibration::paper},
                            ForceKernel::cst),
                std::invalid_argument);
-
 }
 
 // Requirement: one and two threads shall give the same internal forces bit for bit (the
@@ -84,21 +85,23 @@ TEST(Static, ThreadCountDoesNotChangeTheBits) {
   opt.spacing = 0.002;
   const mesh::Mesh m = mesh::generate(mesh::Domain::rectangle(0, 0, 0.1, 0.2), opt);
   std::vector<double> u(2 * m.n_points());
-  for (size_t i = 0; i < u.size(); ++i) u[i] = 1e-5 * std::sin(12.9898 * i);
+  for (size_t i = 0; i < u.size(); ++i)
+    u[i] = 1e-5 * std::sin(12.9898 * i);
   std::vector<double> by_schedule[2];
   for (const ForceSchedule schedule : {ForceSchedule::colours, ForceSchedule::gather}) {
     const SpringModel model(m, model::Material{}, 1.0, StiffnessSource{false, Calibration::exact},
                             ForceKernel::automatic, schedule);
-    ASSERT_GE(model.n_triangles(), kParallelThreshold);  // really runs on two threads
+    ASSERT_GE(model.n_triangles(), kParallelThreshold); // really runs on two threads
     ASSERT_EQ(model.schedule(), schedule);
-    std::vector<double> f(model.n_dofs(), 7.0), g(model.n_dofs(), -3.0);  // overwritten
+    std::vector<double> f(model.n_dofs(), 7.0), g(model.n_dofs(), -3.0); // overwritten
     const int threads = omp_get_max_threads();
     omp_set_num_threads(1);
     model.internal_forces(u.data(), g.data());
     omp_set_num_threads(2);
     model.internal_forces(u.data(), f.data());
     omp_set_num_threads(threads);
-    for (int i = 0; i < model.n_dofs(); ++i) ASSERT_EQ(f[i], g[i]) << "dof " << i;
+    for (int i = 0; i < model.n_dofs(); ++i)
+      ASSERT_EQ(f[i], g[i]) << "dof " << i;
     if (schedule == ForceSchedule::colours) {
       EXPECT_GT(model.n_colors(), 1);
     }
@@ -122,7 +125,8 @@ TEST(Static, AutomaticScheduleDependsOnTheMeshSizeOnly) {
   opt.distribution = mesh::Distribution::hex;
   opt.spacing = 0.01;
   const mesh::Mesh small = mesh::generate(mesh::Domain::rectangle(0, 0, 0.1, 0.2), opt);
-  const SpringModel model(small, model::Material{}, 1.0, StiffnessSource{false, Calibration::exact});
+  const SpringModel model(small, model::Material{}, 1.0,
+                          StiffnessSource{false, Calibration::exact});
   EXPECT_EQ(model.schedule(), ForceSchedule::gather);
   EXPECT_TRUE(model.has_corner_forces());
   const SpringModel coloured(small, model::Material{}, 1.0,
@@ -155,10 +159,10 @@ TEST(Static, IndefiniteStiffnessIsReportedAndSolved) {
   EXPECT_TRUE(solve_static(exact, c, f).positive_definite);
 }
 
-}  // namespace
-}  // namespace psm::spring
+} // namespace
+} // namespace psm::solver
 
-namespace psm::spring {
+namespace psm::solver {
 namespace {
 
 // Requirement: with region materials each triangle shall carry its own region's CST stiffness,
@@ -193,15 +197,19 @@ TEST(Static, RegionMaterialsGiveEachTriangleItsOwnStiffness) {
     mass_expected += (m.region[t] == 1 ? 3.0 : 1.0) * soft.density * 0.5 *
                      std::abs((q.x - p.x) * (r.y - p.y) - (r.x - p.x) * (q.y - p.y));
   }
-  for (int i = 0; i < element.n_dofs(); i += 2) mass += element.lumped_mass()[i];
-  EXPECT_NEAR(mass, mass_expected, 1e-12 * mass_expected);  // Eq. 7 with rho per region
+  for (int i = 0; i < element.n_dofs(); i += 2)
+    mass += element.lumped_mass()[i];
+  EXPECT_NEAR(mass, mass_expected, 1e-12 * mass_expected); // Eq. 7 with rho per region
   std::vector<double> u(cst.n_dofs()), f_cst(cst.n_dofs()), f_element(cst.n_dofs());
-  for (int i = 0; i < cst.n_dofs(); ++i) u[i] = 1e-6 * std::cos(3.7 * i);
+  for (int i = 0; i < cst.n_dofs(); ++i)
+    u[i] = 1e-6 * std::cos(3.7 * i);
   cst.internal_forces(u.data(), f_cst.data());
   element.internal_forces(u.data(), f_element.data());
   double scale = 0.0;
-  for (double v : f_element) scale = std::max(scale, std::abs(v));
-  for (int i = 0; i < cst.n_dofs(); ++i) EXPECT_NEAR(f_cst[i], f_element[i], 1e-11 * scale);
+  for (double v : f_element)
+    scale = std::max(scale, std::abs(v));
+  for (int i = 0; i < cst.n_dofs(); ++i)
+    EXPECT_NEAR(f_cst[i], f_element[i], 1e-11 * scale);
 
   model::Material other_nu = stiff;
   other_nu.poissons_ratio = 0.3;
@@ -211,10 +219,10 @@ TEST(Static, RegionMaterialsGiveEachTriangleItsOwnStiffness) {
   EXPECT_THROW(SpringModel(m, {soft, other_nu}, 1.0, StiffnessSource{false, Calibration::exact},
                            ForceKernel::cst),
                std::invalid_argument);
-  m.region[0] = 2;  // a region without a material
+  m.region[0] = 2; // a region without a material
   EXPECT_THROW(SpringModel(m, {soft, stiff}, 1.0, StiffnessSource{false, Calibration::exact}),
                std::invalid_argument);
 }
 
-}  // namespace
-}  // namespace psm::spring
+} // namespace
+} // namespace psm::solver

@@ -1,4 +1,8 @@
 // One triangle checked by hand: the calibrations against the CST (docs/spring-model.md).
+#include "solver/model/calibration.h"
+#include "solver/model/elasticity.h"
+#include "solver/model/triangle_springs.h"
+
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -6,11 +10,7 @@
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
 
-#include "solver/src/calibration.h"
-#include "solver/src/elasticity.h"
-#include "solver/src/triangle_springs.h"
-
-namespace psm::spring {
+namespace psm::solver {
 namespace {
 
 using model::PlaneState;
@@ -30,7 +30,8 @@ struct Rng {
 Corners random_triangle(Rng& rng) {
   while (true) {
     Corners x;
-    for (mesh::Point& p : x) p = {rng.next() * 2 - 1, rng.next() * 2 - 1};
+    for (mesh::Point& p : x)
+      p = {rng.next() * 2 - 1, rng.next() * 2 - 1};
     // Non-degenerate: every angle above 1 degree.
     bool ok = true;
     for (int i = 0; i < 3; ++i) {
@@ -41,13 +42,16 @@ Corners random_triangle(Rng& rng) {
   }
 }
 
-double rel_frobenius(const Matrix6& a, const Matrix6& b) { return (a - b).norm() / b.norm(); }
+double rel_frobenius(const Matrix6& a, const Matrix6& b) {
+  return (a - b).norm() / b.norm();
+}
 
 Corners equilateral(double side, double angle, bool clockwise) {
   Corners x;
   for (int i = 0; i < 3; ++i) {
     const double phi = angle + (clockwise ? -1 : 1) * 2.0 * M_PI * i / 3.0;
-    x[i] = {0.3 + side / std::sqrt(3.0) * std::cos(phi), -0.2 + side / std::sqrt(3.0) * std::sin(phi)};
+    x[i] = {0.3 + side / std::sqrt(3.0) * std::cos(phi),
+            -0.2 + side / std::sqrt(3.0) * std::sin(phi)};
   }
   return x;
 }
@@ -61,9 +65,10 @@ TEST(Triangle, ExactEqualsCstOnRandomTriangles) {
     double worst = 0.0;
     for (int k = 0; k < 1000; ++k) {
       Corners x = random_triangle(rng);
-      if (k % 2) std::swap(x[1], x[2]);  // clockwise half of the time
+      if (k % 2) std::swap(x[1], x[2]); // clockwise half of the time
       const double t = 0.5 + rng.next();
-      worst = std::max(worst, rel_frobenius(stiffness(calibrate_exact(x, d, t)), cst_stiffness(x, d, t)));
+      worst = std::max(worst,
+                       rel_frobenius(stiffness(calibrate_exact(x, d, t)), cst_stiffness(x, d, t)));
     }
     EXPECT_LT(worst, 1e-12) << model::to_string(state);
   }
@@ -76,8 +81,10 @@ TEST(Triangle, PaperIsExactOnEquilateralTriangles) {
   const Elasticity d = make_elasticity(38e9, 0.23, PlaneState::plane_strain);
   for (int k = 0; k < 50; ++k) {
     const Corners x = equilateral(0.01 + rng.next(), 2 * M_PI * rng.next(), k % 2 == 1);
-    EXPECT_LT(rel_frobenius(stiffness(calibrate_paper(x, d, 1.0)), cst_stiffness(x, d, 1.0)), 1e-12);
-    EXPECT_LT(rel_frobenius(stiffness(calibrate_paper_fit8(x, d, 1.0)), cst_stiffness(x, d, 1.0)), 1e-10);
+    EXPECT_LT(rel_frobenius(stiffness(calibrate_paper(x, d, 1.0)), cst_stiffness(x, d, 1.0)),
+              1e-12);
+    EXPECT_LT(rel_frobenius(stiffness(calibrate_paper_fit8(x, d, 1.0)), cst_stiffness(x, d, 1.0)),
+              1e-10);
   }
 }
 
@@ -162,7 +169,8 @@ TEST(Triangle, ForcesAreTheEnergyGradient) {
       const Corners x = random_triangle(rng);
       const TriangleSprings s = calibrate(c, x, d, 1.0);
       Vector6 u;
-      for (int i = 0; i < 6; ++i) u[i] = 1e-3 * (rng.next() - 0.5);
+      for (int i = 0; i < 6; ++i)
+        u[i] = 1e-3 * (rng.next() - 0.5);
       const Vector6 g = energy_gradient(s, u);
       EXPECT_LT((g - stiffness(s) * u).norm(), 1e-12 * g.norm() + 1e-300);
       const double h = 1e-7;
@@ -183,19 +191,27 @@ TEST(Triangle, PaperEquation16IsApproximate) {
   const Corners right = {mesh::Point{0, 0}, mesh::Point{1, 0}, mesh::Point{0, 1}};
   const double c30 = std::cos(M_PI / 6), s30 = std::sin(M_PI / 6);
   const Corners obtuse = {mesh::Point{0, 0}, mesh::Point{2 * c30, 0}, mesh::Point{c30, s30}};
-  const double err_right = rel_frobenius(stiffness(calibrate_paper(right, d, 1)), cst_stiffness(right, d, 1));
-  const double err_obtuse = rel_frobenius(stiffness(calibrate_paper(obtuse, d, 1)), cst_stiffness(obtuse, d, 1));
+  const double err_right =
+      rel_frobenius(stiffness(calibrate_paper(right, d, 1)), cst_stiffness(right, d, 1));
+  const double err_obtuse =
+      rel_frobenius(stiffness(calibrate_paper(obtuse, d, 1)), cst_stiffness(obtuse, d, 1));
   const double s5 = std::sin(M_PI / 36), c5 = std::cos(M_PI / 36);
   const Corners needle = {mesh::Point{0, 0}, mesh::Point{2 * s5, 0}, mesh::Point{s5, c5}};
-  const double err_needle = rel_frobenius(stiffness(calibrate_paper(needle, d, 1)), cst_stiffness(needle, d, 1));
+  const double err_needle =
+      rel_frobenius(stiffness(calibrate_paper(needle, d, 1)), cst_stiffness(needle, d, 1));
   EXPECT_NEAR(err_right, 0.26, 0.01);
   EXPECT_NEAR(err_obtuse, 0.61, 0.01);
   EXPECT_NEAR(err_needle, 1.97, 0.01);
-  std::printf("Eq. 16 relative Frobenius error: 45-45-90 %.3f, 30-30-120 %.3f\n", err_right, err_obtuse);
-  const Eigen::VectorXd ev = Eigen::SelfAdjointEigenSolver<Matrix6>(stiffness(calibrate_paper(obtuse, d, 1))).eigenvalues();
-  EXPECT_LT(ev[0], -1e-6);  // indefinite
+  std::printf("Eq. 16 relative Frobenius error: 45-45-90 %.3f, 30-30-120 %.3f\n", err_right,
+              err_obtuse);
+  const Eigen::VectorXd ev =
+      Eigen::SelfAdjointEigenSolver<Matrix6>(stiffness(calibrate_paper(obtuse, d, 1)))
+          .eigenvalues();
+  EXPECT_LT(ev[0], -1e-6); // indefinite
   // The exact calibration is positive semi-definite with exactly three zero modes.
-  const Eigen::VectorXd ee = Eigen::SelfAdjointEigenSolver<Matrix6>(stiffness(calibrate_exact(obtuse, d, 1))).eigenvalues();
+  const Eigen::VectorXd ee =
+      Eigen::SelfAdjointEigenSolver<Matrix6>(stiffness(calibrate_exact(obtuse, d, 1)))
+          .eigenvalues();
   EXPECT_GT(ee[0], -1e-12);
   EXPECT_GT(ee[3], 1e-3);
 }
@@ -206,12 +222,12 @@ TEST(Triangle, ExactSpringsOppositeObtuseAngleAreNegative) {
   const Elasticity d = make_elasticity(1.0, 0.25, PlaneState::plane_stress);
   const Corners obtuse = {mesh::Point{0, 0}, mesh::Point{2, 0}, mesh::Point{1, 0.3}};
   const TriangleSprings s = calibrate_exact(obtuse, d, 1);
-  EXPECT_LT(s.pair[0].kn, 0);  // edge 0-1 is opposite vertex 2, the obtuse one
+  EXPECT_LT(s.pair[0].kn, 0); // edge 0-1 is opposite vertex 2, the obtuse one
   EXPECT_LT(s.pair[0].ks, 0);
   EXPECT_LT(s.pair[0].ksh, 0);
   EXPECT_GT(s.pair[1].kn, 0);
   const Corners right = {mesh::Point{0, 0}, mesh::Point{1, 0}, mesh::Point{0, 1}};
-  EXPECT_NEAR(calibrate_exact(right, d, 1).pair[1].kn, 0.0, 1e-15);  // hypotenuse 1-2
+  EXPECT_NEAR(calibrate_exact(right, d, 1).pair[1].kn, 0.0, 1e-15); // hypotenuse 1-2
 }
 
 // paper-fit8 keeps rotation free of energy wherever its constraints are consistent, and is
@@ -219,11 +235,13 @@ TEST(Triangle, ExactSpringsOppositeObtuseAngleAreNegative) {
 TEST(Triangle, Fit8IsExactOnIsoscelesAndBetterThanEq16) {
   const Elasticity d = make_elasticity(38e9, 0.23, PlaneState::plane_strain);
   const Corners iso = {mesh::Point{0, 0}, mesh::Point{1, 0}, mesh::Point{0.5, 0.3}};
-  EXPECT_LT(rel_frobenius(stiffness(calibrate_paper_fit8(iso, d, 1)), cst_stiffness(iso, d, 1)), 1e-9);
+  EXPECT_LT(rel_frobenius(stiffness(calibrate_paper_fit8(iso, d, 1)), cst_stiffness(iso, d, 1)),
+            1e-9);
   Rng rng{5};
   for (int k = 0; k < 100; ++k) {
     const Corners x = random_triangle(rng);
-    const double e_fit = rel_frobenius(stiffness(calibrate_paper_fit8(x, d, 1)), cst_stiffness(x, d, 1));
+    const double e_fit =
+        rel_frobenius(stiffness(calibrate_paper_fit8(x, d, 1)), cst_stiffness(x, d, 1));
     const double e_16 = rel_frobenius(stiffness(calibrate_paper(x, d, 1)), cst_stiffness(x, d, 1));
     EXPECT_LE(e_fit, e_16 + 1e-12);
     const Matrix6 kf = stiffness(calibrate_paper_fit8(x, d, 1));
@@ -261,8 +279,9 @@ TEST(Triangle, Fit8IsIndefiniteOnSomeTrianglesAtHighPoissonsRatio) {
   EXPECT_EQ(rotation_free, 2000);
   const int at_045 = indefinite_fits(0.45, 2000, 11, rotation_free);
   EXPECT_EQ(rotation_free, 2000);
-  std::printf("paper-fit8 indefinite on %d (nu = 0.23) and %d (nu = 0.45) of 2000 random triangles\n",
-              at_023, at_045);
+  std::printf(
+      "paper-fit8 indefinite on %d (nu = 0.23) and %d (nu = 0.45) of 2000 random triangles\n",
+      at_023, at_045);
   EXPECT_EQ(at_023, 0);   // measured: 0 of 2000
   EXPECT_GT(at_045, 100); // measured: 336 of 2000
   // Isosceles triangles (apex angles 20 to 160 degrees): fit8 is the CST there, so never.
@@ -279,5 +298,5 @@ TEST(Triangle, Fit8IsIndefiniteOnSomeTrianglesAtHighPoissonsRatio) {
   }
 }
 
-}  // namespace
-}  // namespace psm::spring
+} // namespace
+} // namespace psm::solver

@@ -57,7 +57,7 @@
 
 namespace {
 
-using namespace psm::verify;
+using namespace psm::verification;
 namespace fs = std::filesystem;
 
 constexpr int kExitSkipped = 77; // CTest: SKIP_RETURN_CODE
@@ -139,7 +139,8 @@ Args parse(int argc, char** argv) {
         throw std::invalid_argument("--ranks " + std::string(e.what()));
       }
       if (a.ranks > 1 && std::string(PSM_MPIEXEC).empty())
-        throw std::invalid_argument("--ranks " + v + ": no MPI launcher (mpirun was not found "
+        throw std::invalid_argument("--ranks " + v +
+                                    ": no MPI launcher (mpirun was not found "
                                     "when psm_verify was built; scripts/setup.sh installs it)");
     } else if (s == "--reuse")
       a.reuse = true;
@@ -275,7 +276,10 @@ std::string keys_table(const std::vector<Check>& checks, const SummarySchema& sc
     const bool required =
         std::find(schema.required.begin(), schema.required.end(), key) != schema.required.end();
     out << "| " << c.id << " | " << solver << " | " << key << " | "
-        << (required ? "required" : declared ? "optional" : "no: the solver's own") << " |\n";
+        << (required   ? "required"
+            : declared ? "optional"
+                       : "no: the solver's own")
+        << " |\n";
   };
   for (const Check& c : checks) {
     std::vector<std::string> run_solvers, ref_solvers;
@@ -307,7 +311,8 @@ std::string compact_run_names(std::string detail, const Check& c) {
     if (id.rfind(head, 0) != 0) continue;
     const std::string rest = id.substr(head.size());
     const std::string name = r.solver + (rest.size() > 2 ? " " + rest.substr(2) : "");
-    for (std::size_t at = detail.find(id); at != std::string::npos; at = detail.find(id, at + name.size())) {
+    for (std::size_t at = detail.find(id); at != std::string::npos;
+         at = detail.find(id, at + name.size())) {
       const std::size_t end = at + id.size();
       if (end < detail.size() && detail[end] != ':' && detail[end] != ' ') continue; // a longer id
       detail.replace(at, id.size(), name);
@@ -525,12 +530,14 @@ int run_studies(const Args& a) {
         std::cerr << "study " << s.id << ": run " << r.effective.id() << " " << why << "\n";
         failed += "- " + s.id + ": run " + r.effective.id() + " " + why + "\n";
       }
-    psm::io::write_file_atomic(a.out + "/" + s.id + ".failed.md", failed.empty() ? "none\n" : failed);
+    psm::io::write_file_atomic(a.out + "/" + s.id + ".failed.md",
+                               failed.empty() ? "none\n" : failed);
     psm::io::write_file_atomic(a.out + "/" + s.id + ".title.txt", s.title + "\n");
     psm::io::write_file_atomic(a.out + "/" + s.id + ".csv", study_csv(s, mine));
     std::cout << a.out << "/" << s.id << ".csv: " << s.runs.size() << " runs\n";
     for (size_t t = 0; t < s.tables.size(); ++t) { // study_tables.h
-      const std::string base = a.out + "/" + s.id + (s.tables[t].name.empty() ? "" : "." + s.tables[t].name);
+      const std::string base =
+          a.out + "/" + s.id + (s.tables[t].name.empty() ? "" : "." + s.tables[t].name);
       psm::io::write_file_atomic(base + ".table.csv", table_csv(s, mine, t));
       psm::io::write_file_atomic(base + ".table.md", table_markdown(s, mine, t));
     }
@@ -538,15 +545,15 @@ int run_studies(const Args& a) {
       psm::io::write_file_atomic(a.out + "/" + s.id + ".facts.md", facts_markdown(s, mine));
       psm::io::write_file_atomic(a.out + "/" + s.id + ".facts.csv", facts_csv(s, mine));
     }
-    if (s.curves) psm::io::write_file_atomic(a.out + "/" + s.id + ".curves.dat", curves_dat(s, mine));
+    if (s.curves)
+      psm::io::write_file_atomic(a.out + "/" + s.id + ".curves.dat", curves_dat(s, mine));
     for (const auto& [from, to] : export_files(s, mine, a.out))
       fs::copy_file(from, to, fs::copy_options::overwrite_existing);
     if (s.lines) { // the figure's data and the prose's tables (study_lines.h)
       const std::vector<Line> lines = study_lines(s, mine);
       psm::io::write_file_atomic(a.out + "/" + s.id + ".lines.dat", lines_dat(lines));
       psm::io::write_file_atomic(a.out + "/" + s.id + ".md", lines_markdown(s, lines));
-      std::cout << a.out << "/" << s.id << ".lines.dat, .md: " << lines.size()
-                << " lines\n";
+      std::cout << a.out << "/" << s.id << ".lines.dat, .md: " << lines.size() << " lines\n";
     }
   }
   return n_failed > 0 ? 1 : 0;

@@ -1,13 +1,13 @@
 // libFuzzer target for the case loader: any text must either load or be rejected with a
 // CaseError; anything else (a crash, another exception, a sanitizer report) is a bug.
 //   scripts/fuzz.sh [SECONDS]     (builds with clang in build-fuzz/, seeds with cases/*.yaml)
+#include "common/cases/case_spec.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
-
-#include "common/case/case_spec.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -10,9 +10,10 @@
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
+
 #include <yaml-cpp/yaml.h>
 
-namespace psm::verify {
+namespace psm::verification {
 
 namespace fs = std::filesystem;
 
@@ -123,8 +124,9 @@ std::vector<BaselineFile> load_baseline(const std::string& dir) {
         bad(f, "ranks", e.what());
       }
       if (!solver_registry().at(b.spec.solver).mpi)
-        bad(f, "ranks", "only a solver with mpi: true in " + solver_registry().file +
-                            " runs on MPI ranks (" + b.spec.solver + " has not)");
+        bad(f, "ranks",
+            "only a solver with mpi: true in " + solver_registry().file + " runs on MPI ranks (" +
+                b.spec.solver + " has not)");
     }
     b.status = n["status"].Scalar();
     b.build = n["build"] ? n["build"].Scalar() : "";
@@ -323,4 +325,4 @@ std::string format_differences(const std::vector<Difference>& diffs, bool only_c
   return out.str();
 }
 
-} // namespace psm::verify
+} // namespace psm::verification

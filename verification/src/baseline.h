@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace psm::verify {
+namespace psm::verification {
 
 struct Tolerance {
   double rel = 0.0;
@@ -73,4 +73,4 @@ std::string format_differences(const std::vector<Difference>& d, bool only_chang
 double curve_difference(const std::vector<double>& d_base, const std::vector<double>& f_base,
                         const std::vector<double>& d_now, const std::vector<double>& f_now);
 
-} // namespace psm::verify
+} // namespace psm::verification

@@ -1,17 +1,17 @@
 #include "verification/src/checks.h"
 
 #include "verification/src/solvers.h"
+#include "verification/src/yaml_file.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
+
 #include <yaml-cpp/yaml.h>
 
-#include "verification/src/yaml_file.h"
-
-namespace psm::verify {
+namespace psm::verification {
 
 std::string RunSpec::id() const {
   std::string s = solver + "__" + case_name;
@@ -148,9 +148,8 @@ const std::vector<std::string> kCheckKeys = {"id",       "requirement", "label",
                                              "case",     "solver",      "set",    "ranks",
                                              "for_each", "quantity",    "expect", "timeout"};
 /// The comparisons; a check has exactly one.
-const std::vector<std::string> kComparisons = {"at_most",      "at_least",  "between",
-                                               "near",         "greater_than", "less_than",
-                                               "fails_with",   "rate"};
+const std::vector<std::string> kComparisons = {"at_most",      "at_least",  "between",    "near",
+                                               "greater_than", "less_than", "fails_with", "rate"};
 const std::vector<std::string> kExpectKeys = {
     "at_most",    "at_least", "between", "near",    "greater_than", "less_than",
     "fails_with", "rate",     "rel_tol", "abs_tol", "reference",    "reference_quantity"};
@@ -218,8 +217,8 @@ Expectation expectation_of(const YAML::Node& e, const std::string& file, const s
     x.value = real(b[0], file, id, "expect.rate.0");
     x.upper = real(b[1], file, id, "expect.rate.1");
     if (!(x.value < x.upper))
-      fail(file, id, "expect.rate", "lo must be below hi (got [" + b[0].Scalar() + ", " +
-                                        b[1].Scalar() + "])");
+      fail(file, id, "expect.rate",
+           "lo must be below hi (got [" + b[0].Scalar() + ", " + b[1].Scalar() + "])");
   } else if (kind == "near") {
     x.kind = Expectation::Kind::near;
     if (e["near"].IsScalar() && e["near"].Scalar() == "reference") {
@@ -462,4 +461,4 @@ Verdict judge(const Check& check, const std::vector<RunSummary>& runs,
   return v;
 }
 
-} // namespace psm::verify
+} // namespace psm::verification

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace psm::verify {
+namespace psm::verification {
 
 /// The most MPI ranks a run may ask for (`ranks:`, `--ranks`).
 inline constexpr int kMaxRanks = 64;
@@ -97,4 +97,4 @@ struct Verdict {
 Verdict judge(const Check& check, const std::vector<RunSummary>& runs,
               const std::vector<RunSummary>& references);
 
-} // namespace psm::verify
+} // namespace psm::verification

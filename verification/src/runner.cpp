@@ -10,21 +10,22 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
-#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
 #include <sstream>
+#include <thread>
+
+#include <fcntl.h>
 #include <sys/file.h>
 #include <sys/prctl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
-#include <thread>
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
-namespace psm::verify {
+namespace psm::verification {
 
 namespace fs = std::filesystem;
 
@@ -59,8 +60,8 @@ std::string run_key(const RunSpec& spec, const std::vector<std::string>& program
   for (const std::string& exe : programs) { // the executable, then the programs it requires
     struct stat st {};
     if (::stat(exe.c_str(), &st) == 0)
-      key << "executable " << exe << " size " << st.st_size << " mtime " << st.st_mtim.tv_sec
-          << "." << st.st_mtim.tv_nsec << "\n";
+      key << "executable " << exe << " size " << st.st_size << " mtime " << st.st_mtim.tv_sec << "."
+          << st.st_mtim.tv_nsec << "\n";
     else
       key << "executable " << exe << " missing\n";
   }
@@ -269,8 +270,9 @@ RunOutcome run_one(const RunSpec& spec, const RunSpec& effective, double timeout
   }
   const SolverEntry* solver = solver_registry().find(effective.solver);
   if (!solver) { // checks and baselines are validated against the registry when loaded
-    r.summary = {{"status", "failed"}, {"error", "'" + effective.solver + "' is not a solver of " +
-                                                     solver_registry().file}};
+    r.summary = {
+        {"status", "failed"},
+        {"error", "'" + effective.solver + "' is not a solver of " + solver_registry().file}};
     return r;
   }
   std::vector<std::string> args =
@@ -395,4 +397,4 @@ std::vector<RunOutcome> run_all(const std::vector<RunSpec>& specs,
   return out;
 }
 
-} // namespace psm::verify
+} // namespace psm::verification

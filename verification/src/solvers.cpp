@@ -1,6 +1,6 @@
 #include "verification/src/solvers.h"
 
-#include "common/case/case_spec.h"
+#include "common/cases/case_spec.h"
 #include "verification/src/checks.h"
 #include "verification/src/yaml_file.h"
 
@@ -11,6 +11,7 @@
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
+
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
@@ -18,7 +19,7 @@
 #error "PSM_SOURCE_DIR must be defined"
 #endif
 
-namespace psm::verify {
+namespace psm::verification {
 
 namespace fs = std::filesystem;
 
@@ -151,7 +152,8 @@ void use_solver_registry(const std::string& path) {
 
 const SolverRegistry& solver_registry() {
   std::lock_guard<std::mutex> lock(g_registry_mutex);
-  if (!g_registry) g_registry = std::make_unique<SolverRegistry>(load_solver_registry(g_registry_file));
+  if (!g_registry)
+    g_registry = std::make_unique<SolverRegistry>(load_solver_registry(g_registry_file));
   return *g_registry;
 }
 
@@ -178,8 +180,7 @@ std::string find_program(const std::string& name_or_path, const std::string& bui
   std::istringstream dirs(path ? path : "");
   for (std::string dir; std::getline(dirs, dir, ':');) {
     const std::string candidate = (dir.empty() ? "." : dir) + "/" + p;
-    if (fs::is_regular_file(candidate) && ::access(candidate.c_str(), X_OK) == 0)
-      return candidate;
+    if (fs::is_regular_file(candidate) && ::access(candidate.c_str(), X_OK) == 0) return candidate;
   }
   return "";
 }
@@ -215,4 +216,4 @@ std::string missing_features(const SolverEntry& s, const std::vector<std::string
   return joined(missing);
 }
 
-} // namespace psm::verify
+} // namespace psm::verification

@@ -1,13 +1,14 @@
 #pragma once
-// The solver registry (verification/solvers.yaml, docs/solver-contract.md): the programs the harness can
-// run, each with its command line as a template, the programs it needs beyond its own (missing:
-// the solver is not available, its checks are skipped) and the case features it supports (a case
-// with a feature it lacks is "not applicable" for it). Nothing in the harness names a solver.
+// The solver registry (verification/solvers.yaml, docs/solver-contract.md): the programs the
+// harness can run, each with its command line as a template, the programs it needs beyond its own
+// (missing: the solver is not available, its checks are skipped) and the case features it supports
+// (a case with a feature it lacks is "not applicable" for it). Nothing in the harness names a
+// solver.
 #include <map>
 #include <string>
 #include <vector>
 
-namespace psm::verify {
+namespace psm::verification {
 
 /// The placeholders of a command template: {build} (the build folder), {case} (the case file),
 /// {out} (the run folder), {threads} (the thread count of one run) and {set} (one `--set k=v`
@@ -21,10 +22,10 @@ inline const std::vector<std::string> kCaseFeatures = {"elastic", "failure", "di
 struct SolverEntry {
   std::string name;
   std::string description;
-  std::vector<std::string> command;  ///< argument templates; the first is the executable
+  std::vector<std::string> command;           ///< argument templates; the first is the executable
   std::vector<std::string> requires_programs; ///< a path (with '/') or a name looked up on PATH
-  std::vector<std::string> features; ///< of kCaseFeatures
-  std::string label;                 ///< an extra CTest label for its checks ("" none)
+  std::vector<std::string> features;          ///< of kCaseFeatures
+  std::string label;                          ///< an extra CTest label for its checks ("" none)
   bool mpi = false; ///< runs on MPI ranks (`ranks:` of a check, psm_verify --ranks)
 };
 
@@ -69,4 +70,4 @@ std::vector<std::string> case_features(const std::string& case_file,
 /// The features of `wanted` that s does not support ("" none), comma-separated.
 std::string missing_features(const SolverEntry& s, const std::vector<std::string>& wanted);
 
-} // namespace psm::verify
+} // namespace psm::verification

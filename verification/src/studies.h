@@ -5,24 +5,24 @@
 // run, a column per override and per quantity (docs/harness.md, "Studies"). A study may declare
 // `lines` (cost against error, a line per method over `along`: study_lines.h) and `repeat` (each
 // run that many times, for the spread of its timings).
+#include "verification/src/runner.h"
+
 #include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "verification/src/runner.h"
-
-namespace psm::verify {
+namespace psm::verification {
 
 /// `lines:` of a study: cost (x) against error (y), one line per run block's `line` label, over
 /// the values of the override `along`; what study_lines.h computes from them.
 struct LinesSpec {
-  std::string x;           ///< a summary quantity: the cost (solve_seconds)
-  std::string y;           ///< a summary quantity: the error (energy_error_relative)
-  std::string along;       ///< the override key a line runs over (particles.spacing)
-  std::string x_label;     ///< axis titles of the figure and the tables
+  std::string x;       ///< a summary quantity: the cost (solve_seconds)
+  std::string y;       ///< a summary quantity: the error (energy_error_relative)
+  std::string along;   ///< the override key a line runs over (particles.spacing)
+  std::string x_label; ///< axis titles of the figure and the tables
   std::string y_label;
-  std::string along_label; ///< the tables' name for `along` ("h [mm]")
+  std::string along_label;  ///< the tables' name for `along` ("h [mm]")
   double along_scale = 1.0; ///< the tables show along values times this (1e3: m to mm)
   /// A line name: the error is |q / q_ref - 1|, q the y quantity and q_ref the named line's at
   /// the same `along` value (median over repetitions). Empty: the error is the y quantity.
@@ -41,7 +41,7 @@ struct CellSpec {
   std::string title;  ///< "" : the quantity's name
   std::string format; ///< "" : the table's
   std::optional<double> scale;
-  std::string line;   ///< "" : every line
+  std::string line; ///< "" : every line
 };
 
 /// `table:` of a study (a map, or a list of maps each with its `name`): a row per distinct value
@@ -49,7 +49,7 @@ struct CellSpec {
 /// out), a column group per value of `columns` (one such key, or none), a cell per entry of
 /// `cells`; what study_tables.h writes (ID.table.csv, ID.table.md; ID.NAME.table.* if named).
 struct TableSpec {
-  std::string name;                        ///< "" : the study's one table
+  std::string name; ///< "" : the study's one table
   std::vector<std::string> rows;
   std::string columns;                     ///< "" : one column group
   std::vector<CellSpec> cells;             ///< quantities per row and column value
@@ -100,10 +100,10 @@ struct FactSpec {
   std::string per;      ///< "" : one item
   double value = 0.0;   ///< crossing
   std::string format = "%.3g";
-  double scale = 1.0;   ///< the value times this before formatting
-  std::string expect;   ///< "" | between | at_most | at_least | abs_below
+  double scale = 1.0; ///< the value times this before formatting
+  std::string expect; ///< "" | between | at_most | at_least | abs_below
   double lo = 0.0, hi = 0.0;
-  std::string other;    ///< abs_below: the other fact's name
+  std::string other; ///< abs_below: the other fact's name
 };
 
 struct Study {
@@ -139,4 +139,4 @@ std::vector<Study> load_studies(const std::string& path);
 /// Values as the summaries wrote them.
 std::string study_csv(const Study& study, const std::vector<RunOutcome>& outcomes);
 
-}  // namespace psm::verify
+} // namespace psm::verification

@@ -1,15 +1,17 @@
 #include "verification/src/study_derived.h"
 
+#include "verification/src/checks.h"
+
 #include <cstdio>
 #include <optional>
 
-#include "verification/src/checks.h"
-
-namespace psm::verify {
+namespace psm::verification {
 
 namespace {
 
-bool ok(const RunOutcome& r) { return r.summary.count("status") && r.summary.at("status") == "ok"; }
+bool ok(const RunOutcome& r) {
+  return r.summary.count("status") && r.summary.at("status") == "ok";
+}
 
 std::string text_of(double v) {
   char buf[40];
@@ -23,7 +25,8 @@ std::optional<size_t> reference_of(const Study& s, const std::vector<RunOutcome>
   for (size_t j = 0; j < s.runs.size() && j < out.size(); ++j) {
     if (s.run_lines[j] != d.line || s.runs[j].repetition != 0 || !ok(out[j])) continue;
     bool same = true;
-    for (const std::string& k : d.match) same = same && run_key(s, j, k) == run_key(s, i, k);
+    for (const std::string& k : d.match)
+      same = same && run_key(s, j, k) == run_key(s, i, k);
     if (same) return j;
   }
   return std::nullopt;
@@ -60,4 +63,4 @@ void apply_derived(const Study& s, std::vector<RunOutcome>& out) {
     }
 }
 
-} // namespace psm::verify
+} // namespace psm::verification

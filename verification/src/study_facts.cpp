@@ -1,5 +1,8 @@
 #include "verification/src/study_facts.h"
 
+#include "verification/src/checks.h"
+#include "verification/src/study_derived.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -7,14 +10,13 @@
 #include <optional>
 #include <sstream>
 
-#include "verification/src/checks.h"
-#include "verification/src/study_derived.h"
-
-namespace psm::verify {
+namespace psm::verification {
 
 namespace {
 
-bool ok(const RunOutcome& r) { return r.summary.count("status") && r.summary.at("status") == "ok"; }
+bool ok(const RunOutcome& r) {
+  return r.summary.count("status") && r.summary.at("status") == "ok";
+}
 
 std::string fmt(const std::string& format, double v) {
   char buf[64];
@@ -36,14 +38,19 @@ std::vector<size_t> runs_of(const Study& s, const std::vector<RunOutcome>& out, 
 FactValue reduce_runs(const Study& s, const std::vector<RunOutcome>& out, const FactSpec& f,
                       const std::vector<size_t>& runs) {
   FactValue v;
-  const auto set = [&](double x) { v.value = x * f.scale, v.has_value = true, v.text = fmt(f.format, v.value); };
+  const auto set = [&](double x) {
+    v.value = x * f.scale, v.has_value = true, v.text = fmt(f.format, v.value);
+  };
   if (f.reduce == "tally") {
     std::vector<std::pair<std::string, int>> n;
     for (size_t i : runs) {
       if (!out[i].summary.count(f.quantity)) continue;
       const std::string& t = out[i].summary.at(f.quantity);
       auto it = std::find_if(n.begin(), n.end(), [&](const auto& p) { return p.first == t; });
-      if (it == n.end()) n.emplace_back(t, 1); else ++it->second;
+      if (it == n.end())
+        n.emplace_back(t, 1);
+      else
+        ++it->second;
     }
     for (size_t k = 0; k < n.size(); ++k)
       v.text += (k ? ", " : "") + std::to_string(n[k].second) + " × " + n[k].first;
@@ -56,9 +63,13 @@ FactValue reduce_runs(const Study& s, const std::vector<RunOutcome>& out, const 
       const std::optional<double> q = number(out[i].summary, f.quantity);
       if (!q) continue;
       const double x = f.reduce == "max_abs" ? std::abs(*q) : *q;
-      if (v.run.empty() || (f.reduce == "min" ? x < best : x > best)) best = x, v.run = s.runs[i].id();
+      if (v.run.empty() || (f.reduce == "min" ? x < best : x > best))
+        best = x, v.run = s.runs[i].id();
     }
-    if (v.run.empty()) v.text = "no run"; else set(best);
+    if (v.run.empty())
+      v.text = "no run";
+    else
+      set(best);
     return v;
   }
   // Along an axis: (axis value, quantity) of repetition 0, in the runs' (declared) order.
@@ -76,17 +87,23 @@ FactValue reduce_runs(const Study& s, const std::vector<RunOutcome>& out, const 
   const auto [a0, q0] = p.front();
   const auto [an, qn] = p.back();
   if (f.reduce == "order") {
-    if (q0 > 0.0 && qn > 0.0 && a0 != an) set(std::log(q0 / qn) / std::log(a0 / an)); // observed order
-    else v.text = "n/a (the quantity is not > 0 at both ends)";
+    if (q0 > 0.0 && qn > 0.0 && a0 != an)
+      set(std::log(q0 / qn) / std::log(a0 / an)); // observed order
+    else
+      v.text = "n/a (the quantity is not > 0 at both ends)";
   } else if (f.reduce == "relative_change") {
-    if (q0 != 0.0) set(qn / q0 - 1.0); else v.text = "n/a (0 at the first value)";
+    if (q0 != 0.0)
+      set(qn / q0 - 1.0);
+    else
+      v.text = "n/a (0 at the first value)";
   } else if (f.reduce == "change") {
     v.text = fmt(f.format, q0 * f.scale) + " → " + fmt(f.format, qn * f.scale);
   } else { // crossing: linear between the two runs that bracket the value
     for (size_t k = 0; k + 1 < p.size() && !v.has_value; ++k) {
       const auto [a, q] = p[k];
       const auto [b, r] = p[k + 1];
-      if ((q - f.value) * (r - f.value) <= 0.0 && q != r) set(a + (f.value - q) * (b - a) / (r - q));
+      if ((q - f.value) * (r - f.value) <= 0.0 && q != r)
+        set(a + (f.value - q) * (b - a) / (r - q));
     }
     if (!v.has_value) v.text = "none in " + fmt("%g", a0) + " … " + fmt("%g", an);
   }
@@ -157,4 +174,4 @@ std::string facts_csv(const Study& s, const std::vector<RunOutcome>& out) {
   return csv.str();
 }
 
-} // namespace psm::verify
+} // namespace psm::verification

@@ -6,7 +6,7 @@
 #include <map>
 #include <sstream>
 
-namespace psm::verify {
+namespace psm::verification {
 
 namespace {
 
@@ -86,8 +86,9 @@ std::vector<Line> study_lines(const Study& study, const std::vector<RunOutcome>&
                              *std::min_element(r.x.begin(), r.x.end()),
                              *std::max_element(r.x.begin(), r.x.end()), std::abs(y)});
     }
-    std::stable_sort(line.points.begin(), line.points.end(),
-                     [](const LinePoint& a, const LinePoint& b) { return a.along_value > b.along_value; });
+    std::stable_sort(
+        line.points.begin(), line.points.end(),
+        [](const LinePoint& a, const LinePoint& b) { return a.along_value > b.along_value; });
     out.push_back(std::move(line));
   }
   return out;
@@ -115,7 +116,8 @@ Reach cost_to_reach(const Line& line, double target, bool extrapolate) {
   if (extrapolate && n >= 2 && p[n - 1].y > 0.0 && p[n - 1].y < p[n - 2].y &&
       p[n - 1].along_value > 0.0 && p[n - 2].along_value > 0.0) {
     r.kind = Reach::Kind::extrapolated;
-    r.along_value = log_lerp(p[n - 2].y, p[n - 1].y, p[n - 2].along_value, p[n - 1].along_value, target);
+    r.along_value =
+        log_lerp(p[n - 2].y, p[n - 1].y, p[n - 2].along_value, p[n - 1].along_value, target);
     r.x = p[n - 1].x * std::pow(p[n - 1].along_value / r.along_value, 2.0);
   }
   return r;
@@ -153,11 +155,14 @@ std::string lines_markdown(const Study& study, const std::vector<Line>& lines) {
   std::sort(values.rbegin(), values.rend());
   int n_rep = 0;
   for (const Line& l : lines)
-    for (const LinePoint& p : l.points) n_rep = std::max(n_rep, p.n);
+    for (const LinePoint& p : l.points)
+      n_rep = std::max(n_rep, p.n);
   out << "| method |";
-  for (double v : values) out << ' ' << spec.along_label << " = " << along(v) << " |";
+  for (double v : values)
+    out << ' ' << spec.along_label << " = " << along(v) << " |";
   out << "\n|---|";
-  for (size_t i = 0; i < values.size(); ++i) out << "---|";
+  for (size_t i = 0; i < values.size(); ++i)
+    out << "---|";
   out << '\n';
   for (const Line& l : lines) {
     out << "| " << l.name << " |";
@@ -176,19 +181,23 @@ std::string lines_markdown(const Study& study, const std::vector<Line>& lines) {
   if (n_rep > 1) out << ", median [range] over up to " << n_rep << " repetitions";
   out << "; — not run or failed.\n";
   for (const Line& l : lines)
-    for (const std::string& m : l.missing) out << "Missing: " << l.name << ", " << m << ".\n";
+    for (const std::string& m : l.missing)
+      out << "Missing: " << l.name << ", " << m << ".\n";
   if (!spec.targets.empty()) {
     out << "\n| method |";
-    for (double t : spec.targets) out << ' ' << spec.x_label << " to reach " << fmt("%.0e", t) << " |";
+    for (double t : spec.targets)
+      out << ' ' << spec.x_label << " to reach " << fmt("%.0e", t) << " |";
     out << "\n|---|";
-    for (size_t i = 0; i < spec.targets.size(); ++i) out << "---|";
+    for (size_t i = 0; i < spec.targets.size(); ++i)
+      out << "---|";
     out << '\n';
     for (const Line& l : lines) {
       out << "| " << l.name << " |";
       for (double t : spec.targets) {
         const Reach r = cost_to_reach(l, t);
         if (r.kind == Reach::Kind::reached)
-          out << ' ' << cost(r.x) << " (" << spec.along_label << " ≈ " << along(r.along_value) << ") |";
+          out << ' ' << cost(r.x) << " (" << spec.along_label << " ≈ " << along(r.along_value)
+              << ") |";
         else if (r.kind == Reach::Kind::at_coarsest)
           out << " ≤ " << cost(r.x) << " (the coarsest run, " << spec.along_label << " = "
               << along(r.along_value) << ") |";
@@ -202,7 +211,8 @@ std::string lines_markdown(const Study& study, const std::vector<Line>& lines) {
   }
   for (const auto& [cheap_name, accurate_name] : spec.match) {
     const auto find = [&](const std::string& name) {
-      return std::find_if(lines.begin(), lines.end(), [&](const Line& l) { return l.name == name; });
+      return std::find_if(lines.begin(), lines.end(),
+                          [&](const Line& l) { return l.name == name; });
     };
     const auto cheap = find(cheap_name), accurate = find(accurate_name);
     if (cheap == lines.end() || accurate == lines.end()) continue;
@@ -213,22 +223,23 @@ std::string lines_markdown(const Study& study, const std::vector<Line>& lines) {
           << ": " << fmt("%.2e", p.y) << " in " << cost(p.x) << " (" << spec.x_label << "); "
           << cheap_name;
       switch (r.kind) {
-        case Reach::Kind::reached:
-          out << " interpolated: " << cost(r.x) << " (" << fmt("%.2g", r.x / p.x) << " times) at "
-              << spec.along_label << " ≈ " << along(r.along_value);
-          break;
-        case Reach::Kind::at_coarsest:
-          out << " ≤ " << cost(r.x) << " (its coarsest run)";
-          break;
-        case Reach::Kind::extrapolated:
-          out << " would need " << spec.along_label << " ≈ " << fmt("%.3g", r.along_value * spec.along_scale)
-              << " (extrapolated on the order of its finest step) and at least " << cost(r.x)
-              << " (" << fmt("%.2g", r.x / p.x) << " times; its finest run's cost times the growth "
-              << "of the unknowns, (h_finest / h)^2)";
-          break;
-        case Reach::Kind::not_reached:
-          out << " not reached (and its finest step does not lower the error)";
-          break;
+      case Reach::Kind::reached:
+        out << " interpolated: " << cost(r.x) << " (" << fmt("%.2g", r.x / p.x) << " times) at "
+            << spec.along_label << " ≈ " << along(r.along_value);
+        break;
+      case Reach::Kind::at_coarsest:
+        out << " ≤ " << cost(r.x) << " (its coarsest run)";
+        break;
+      case Reach::Kind::extrapolated:
+        out << " would need " << spec.along_label << " ≈ "
+            << fmt("%.3g", r.along_value * spec.along_scale)
+            << " (extrapolated on the order of its finest step) and at least " << cost(r.x) << " ("
+            << fmt("%.2g", r.x / p.x) << " times; its finest run's cost times the growth "
+            << "of the unknowns, (h_finest / h)^2)";
+        break;
+      case Reach::Kind::not_reached:
+        out << " not reached (and its finest step does not lower the error)";
+        break;
       }
       out << ".\n";
     }
@@ -236,4 +247,4 @@ std::string lines_markdown(const Study& study, const std::vector<Line>& lines) {
   return out.str();
 }
 
-} // namespace psm::verify
+} // namespace psm::verification

@@ -5,25 +5,25 @@
 // (interpolated on the log-log line between the bracketing runs); and what a cheap method costs
 // at the errors an accurate one reaches. The report's figure plots `lines_dat`, its prose is
 // `lines_markdown`: no number is computed in the report's shell.
+#include "verification/src/studies.h"
+
 #include <string>
 #include <vector>
 
-#include "verification/src/studies.h"
-
-namespace psm::verify {
+namespace psm::verification {
 
 struct LinePoint {
-  std::string along;     ///< the value of the `along` override, as declared
+  std::string along; ///< the value of the `along` override, as declared
   double along_value = 0.0;
-  int n = 0;             ///< runs (repetitions) that gave both quantities
-  double x = 0.0;        ///< median cost
+  int n = 0;      ///< runs (repetitions) that gave both quantities
+  double x = 0.0; ///< median cost
   double x_min = 0.0, x_max = 0.0;
-  double y = 0.0;        ///< median error (>= 0)
+  double y = 0.0; ///< median error (>= 0)
 };
 
 struct Line {
   std::string name;
-  std::vector<LinePoint> points; ///< by `along` value, largest (coarsest) first
+  std::vector<LinePoint> points;    ///< by `along` value, largest (coarsest) first
   std::vector<std::string> missing; ///< `along` values with no usable run, and why
 };
 
@@ -55,4 +55,4 @@ std::string lines_dat(const std::vector<Line>& lines);
 /// cost_to_match pair; along values times lines.along_scale, under lines.along_label.
 std::string lines_markdown(const Study& study, const std::vector<Line>& lines);
 
-} // namespace psm::verify
+} // namespace psm::verification

@@ -8,11 +8,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <stdexcept>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 
-namespace psm::verify {
+namespace psm::verification {
 
 namespace {
 
@@ -41,7 +41,8 @@ Grid grid_of(const Study& s, const TableSpec& t, const std::vector<RunOutcome>& 
   for (size_t i = 0; i < s.runs.size(); ++i) {
     std::vector<std::string> r;
     bool any = false;
-    for (const std::string& k : t.rows) r.push_back(run_key(s, i, k)), any = any || !r.back().empty();
+    for (const std::string& k : t.rows)
+      r.push_back(run_key(s, i, k)), any = any || !r.back().empty();
     if (!any) continue; // a run that sets none of the row keys is not in the table
     auto it = std::find(g.rows.begin(), g.rows.end(), r);
     if (it == g.rows.end()) g.rows.push_back(r), it = g.rows.end() - 1;
@@ -56,7 +57,8 @@ Grid grid_of(const Study& s, const TableSpec& t, const std::vector<RunOutcome>& 
   g.row_q.assign(g.rows.size(), std::vector<std::string>(t.row_quantities.size()));
   // Repetition 0 first, then the others: a cell takes the first ok run that has its quantity.
   std::vector<size_t> order(s.runs.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  for (size_t i = 0; i < order.size(); ++i)
+    order[i] = i;
   std::stable_sort(order.begin(), order.end(),
                    [&](size_t a, size_t b) { return s.runs[a].repetition < s.runs[b].repetition; });
   for (size_t i : order) {
@@ -93,10 +95,12 @@ std::vector<std::string> header(const TableSpec& t, const Grid& g) {
 void drop_empty_columns(std::vector<std::string>& h, Grid& g, size_t n_keys) {
   for (size_t c = h.size(); c-- > n_keys;) {
     bool empty = true;
-    for (size_t r = 0; r < g.rows.size(); ++r) empty = empty && g.cells[r][c - n_keys].empty();
+    for (size_t r = 0; r < g.rows.size(); ++r)
+      empty = empty && g.cells[r][c - n_keys].empty();
     if (!empty) continue;
     h.erase(h.begin() + static_cast<long>(c));
-    for (auto& row : g.cells) row.erase(row.begin() + static_cast<long>(c - n_keys));
+    for (auto& row : g.cells)
+      row.erase(row.begin() + static_cast<long>(c - n_keys));
   }
 }
 
@@ -110,7 +114,8 @@ std::vector<std::string> row(const Grid& g, size_t r) {
 std::string csv_cell(const std::string& v) {
   if (v.find_first_of(",\"\n") == std::string::npos) return v;
   std::string q = "\"";
-  for (char c : v) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  for (char c : v)
+    q += c == '"' ? std::string("\"\"") : std::string(1, c);
   return q + "\"";
 }
 
@@ -136,11 +141,13 @@ std::string table_csv(const Study& study, const std::vector<RunOutcome>& outcome
   const std::vector<std::string>& h = b.header;
   std::ostringstream out;
   const auto line = [&](const std::vector<std::string>& cells) {
-    for (size_t i = 0; i < cells.size(); ++i) out << (i ? "," : "") << csv_cell(cells[i]);
+    for (size_t i = 0; i < cells.size(); ++i)
+      out << (i ? "," : "") << csv_cell(cells[i]);
     out << '\n';
   };
   line(h);
-  for (size_t r = 0; r < g.rows.size(); ++r) line(row(g, r));
+  for (size_t r = 0; r < g.rows.size(); ++r)
+    line(row(g, r));
   return out.str();
 }
 
@@ -152,23 +159,29 @@ std::string table_markdown(const Study& study, const std::vector<RunOutcome>& ou
   std::ostringstream out;
   const auto line = [&](const std::vector<std::string>& cells) {
     out << '|';
-    for (const std::string& c : cells) out << ' ' << (c.empty() ? "—" : c) << " |";
+    for (const std::string& c : cells)
+      out << ' ' << (c.empty() ? "—" : c) << " |";
     out << '\n';
   };
   line(h);
   out << '|';
-  for (size_t i = 0; i < h.size(); ++i) out << "---|";
+  for (size_t i = 0; i < h.size(); ++i)
+    out << "---|";
   out << '\n';
-  for (size_t r = 0; r < g.rows.size(); ++r) line(row(g, r));
+  for (size_t r = 0; r < g.rows.size(); ++r)
+    line(row(g, r));
   return out.str();
 }
 
 std::string file_safe(std::string label) {
   std::string out;
   for (char c : label) {
-    const bool safe = std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_';
-    if (safe) out += c;
-    else if (out.empty() || out.back() != '_') out += '_';
+    const bool safe =
+        std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-' || c == '_';
+    if (safe)
+      out += c;
+    else if (out.empty() || out.back() != '_')
+      out += '_';
   }
   return out;
 }
@@ -188,7 +201,8 @@ std::string curves_dat(const Study& study, const std::vector<RunOutcome>& outcom
     std::vector<std::string> names;
     {
       std::stringstream hs(line);
-      for (std::string f; std::getline(hs, f, ',');) names.push_back(f);
+      for (std::string f; std::getline(hs, f, ',');)
+        names.push_back(f);
     }
     const auto col = [&](const std::string& n) -> size_t {
       const auto it = std::find(names.begin(), names.end(), n);
@@ -207,16 +221,17 @@ std::string curves_dat(const Study& study, const std::vector<RunOutcome>& outcom
     while (std::getline(in, line)) {
       std::vector<std::string> f;
       std::stringstream ls(line);
-      for (std::string v; std::getline(ls, v, ',');) f.push_back(v);
+      for (std::string v; std::getline(ls, v, ',');)
+        f.push_back(v);
       if (f.size() > std::max(ix, iy)) out << f[ix] << ' ' << f[iy] << '\n';
     }
   }
   return out.str();
 }
 
-std::vector<std::pair<std::string, std::string>> export_files(const Study& study,
-                                                              const std::vector<RunOutcome>& outcomes,
-                                                              const std::string& out_dir) {
+std::vector<std::pair<std::string, std::string>>
+export_files(const Study& study, const std::vector<RunOutcome>& outcomes,
+             const std::string& out_dir) {
   std::vector<std::pair<std::string, std::string>> out;
   for (size_t i = 0; i < study.runs.size() && i < outcomes.size(); ++i) {
     if (study.runs[i].repetition != 0 || !ok(outcomes[i])) continue;
@@ -230,4 +245,4 @@ std::vector<std::pair<std::string, std::string>> export_files(const Study& study
   return out;
 }
 
-} // namespace psm::verify
+} // namespace psm::verification

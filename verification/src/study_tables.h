@@ -1,13 +1,13 @@
 #pragma once
 // A study's table, facts and exported files (`table`, `facts`, `export` of reports/studies.yaml,
 // docs/harness.md): what the report prints and plots, computed here, never in its shell.
+#include "verification/src/studies.h"
+
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "verification/src/studies.h"
-
-namespace psm::verify {
+namespace psm::verification {
 
 /// The table as CSV: the row keys, the row quantities, then a column per column value and cell
 /// quantity ("VALUE QUANTITY", or "VALUE" where there is one cell quantity, or "QUANTITY"
@@ -17,7 +17,8 @@ namespace psm::verify {
 /// `k`: which of the study's tables.
 std::string table_csv(const Study& study, const std::vector<RunOutcome>& outcomes, size_t k = 0);
 /// The same table in Markdown ("—" for an empty cell).
-std::string table_markdown(const Study& study, const std::vector<RunOutcome>& outcomes, size_t k = 0);
+std::string table_markdown(const Study& study, const std::vector<RunOutcome>& outcomes,
+                           size_t k = 0);
 
 /// For gnuplot (`curves:`): a block per line (two blank lines between blocks) from the file of
 /// its run (repetition 0, ok; a run without the file is left out), its header `"LINE" X Y` (so
@@ -31,8 +32,8 @@ std::string file_safe(std::string label);
 
 /// The files to export: (the run's file, OUT/ID.LINE.FILE) for each ok run of repetition 0
 /// whose folder has it; LINE made file-name safe.
-std::vector<std::pair<std::string, std::string>> export_files(const Study& study,
-                                                              const std::vector<RunOutcome>& outcomes,
-                                                              const std::string& out_dir);
+std::vector<std::pair<std::string, std::string>>
+export_files(const Study& study, const std::vector<RunOutcome>& outcomes,
+             const std::string& out_dir);
 
-} // namespace psm::verify
+} // namespace psm::verification

@@ -6,9 +6,10 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
 #include <yaml-cpp/yaml.h>
 
-namespace psm::verify {
+namespace psm::verification {
 
 namespace {
 
@@ -62,10 +63,14 @@ ValueSchema value_schema(const YAML::Node& n, const std::string& file, const std
 
 std::string type_name(const JsonScalar& v) {
   switch (v.type) {
-  case JsonScalar::Type::string: return "string";
-  case JsonScalar::Type::number: return "number";
-  case JsonScalar::Type::boolean: return "boolean";
-  case JsonScalar::Type::null: return "null";
+  case JsonScalar::Type::string:
+    return "string";
+  case JsonScalar::Type::number:
+    return "number";
+  case JsonScalar::Type::boolean:
+    return "boolean";
+  case JsonScalar::Type::null:
+    return "null";
   }
   return "?";
 }
@@ -85,15 +90,12 @@ std::string shown(const JsonScalar& v) {
 
 void check_value(const std::string& key, const JsonScalar& v, const ValueSchema& s,
                  std::vector<std::string>& out) {
-  if (!s.types.empty() &&
-      std::none_of(s.types.begin(), s.types.end(), [&](const std::string& t) {
-        return has_type(v, t);
-      })) {
+  if (!s.types.empty() && std::none_of(s.types.begin(), s.types.end(),
+                                       [&](const std::string& t) { return has_type(v, t); })) {
     std::string list;
     for (const std::string& t : s.types)
       list += (list.empty() ? "" : " or ") + t;
-    out.push_back("key '" + key + "': expected " + list + ", got " + type_name(v) + " " +
-                  shown(v));
+    out.push_back("key '" + key + "': expected " + list + ", got " + type_name(v) + " " + shown(v));
     return;
   }
   if (!s.enumeration.empty() &&
@@ -120,8 +122,9 @@ std::map<std::string, JsonScalar> read_typed_summary(const std::string& path) {
   for (const auto& kv : n) {
     const std::string key = kv.first.Scalar();
     if (!kv.second.IsScalar() && !kv.second.IsNull())
-      throw std::runtime_error(path + ": key '" + key + "': not a single value (the summary is a "
-                                                        "flat object)");
+      throw std::runtime_error(path + ": key '" + key +
+                               "': not a single value (the summary is a "
+                               "flat object)");
     JsonScalar v;
     v.text = kv.second.IsNull() ? "null" : kv.second.Scalar();
     if (kv.second.IsNull())
@@ -177,4 +180,4 @@ std::vector<std::string> validate_summary(const SummarySchema& schema,
   return out;
 }
 
-} // namespace psm::verify
+} // namespace psm::verification

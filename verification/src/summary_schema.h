@@ -1,7 +1,7 @@
 #pragma once
-// The summary contract (docs/summary.schema.json, docs/solver-contract.md): a JSON Schema, draft 2020-12
-// in form, of the flat object every solver writes as summary.json, and a validator for the part
-// of JSON Schema that the file uses: `type` (one name or a list), `required`, `properties`,
+// The summary contract (docs/summary.schema.json, docs/solver-contract.md): a JSON Schema, draft
+// 2020-12 in form, of the flat object every solver writes as summary.json, and a validator for the
+// part of JSON Schema that the file uses: `type` (one name or a list), `required`, `properties`,
 // `additionalProperties` (a schema), `enum`, `minimum`, and the annotations `title`,
 // `description`, `unit`, `$schema`, `$id`, `$comment`. A keyword outside that set is an error
 // when the schema is loaded, so that nothing in the file is silently not checked. (No C++ JSON
@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace psm::verify {
+namespace psm::verification {
 
 /// A JSON value of a flat summary: its JSON type and its text.
 struct JsonScalar {
@@ -45,4 +45,4 @@ SummarySchema load_summary_schema(const std::string& path);
 std::vector<std::string> validate_summary(const SummarySchema& schema,
                                           const std::map<std::string, JsonScalar>& summary);
 
-} // namespace psm::verify
+} // namespace psm::verification

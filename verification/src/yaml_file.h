@@ -6,7 +6,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-namespace psm::verify {
+namespace psm::verification {
 
 /// The YAML (or JSON) file `path`. Throws std::runtime_error naming the file: unreadable, not
 /// YAML.
@@ -31,4 +31,4 @@ inline YAML::Node load_list(const std::string& path, const std::string& list) {
   return root[list];
 }
 
-}  // namespace psm::verify
+} // namespace psm::verification

@@ -1,15 +1,16 @@
 #pragma once
 // For the tests of studies files: a studies file written to a temporary path, and the loader's
 // error for a text (empty if it loads).
+#include "verification/src/studies.h"
+
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string>
+
 #include <unistd.h>
 
-#include "verification/src/studies.h"
-
-namespace psm::verify::testing {
+namespace psm::verification::testing {
 
 /// Writes `text` to the temporary file `name` (made unique to this process: CTest runs the
 /// tests of one file as parallel processes) and returns its path.
@@ -32,4 +33,4 @@ inline std::string load_error(const std::string& text,
   return "";
 }
 
-} // namespace psm::verify::testing
+} // namespace psm::verification::testing

@@ -1,5 +1,8 @@
 // The harness itself: checks are parsed strictly, judged right, and a change of the method is
 // caught by `baseline compare`.
+#include "verification/src/baseline.h"
+#include "verification/src/checks.h"
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -8,13 +11,10 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
-#include "verification/src/baseline.h"
-#include "verification/src/checks.h"
-
-namespace psm::verify {
+namespace psm::verification {
 namespace {
 
 namespace fs = std::filesystem;
@@ -50,14 +50,15 @@ const char* kValid = R"(checks:
 TEST(Checks, MalformedChecksAreRejected) {
   EXPECT_EQ(load_error(kValid), "");
   std::string t = kValid;
-  EXPECT_NE(load_error(std::string(kValid) + "    colour: red\n").find("check 'a': colour: unknown key"),
-            std::string::npos);
+  EXPECT_NE(
+      load_error(std::string(kValid) + "    colour: red\n").find("check 'a': colour: unknown key"),
+      std::string::npos);
   EXPECT_NE(load_error(std::regex_replace(t, std::regex("shall be"), "is")).find("requirement"),
             std::string::npos);
   EXPECT_NE(load_error(std::regex_replace(t, std::regex("quick"), "slow")).find("label"),
             std::string::npos);
-  EXPECT_NE(load_error(std::regex_replace(t, std::regex("at_most: 1.0e-6"), "near: 1")).find(
-                "near needs rel_tol"),
+  EXPECT_NE(load_error(std::regex_replace(t, std::regex("at_most: 1.0e-6"), "near: 1"))
+                .find("near needs rel_tol"),
             std::string::npos);
   EXPECT_NE(load_error(std::regex_replace(t, std::regex("1.0e-6"), "small")).find("not a number"),
             std::string::npos);
@@ -70,12 +71,13 @@ TEST(Checks, JudgeComparesAndFailsMissingValues) {
   ASSERT_EQ(c.size(), 1u);
   EXPECT_TRUE(judge(c[0], {{{"E2_error", "1e-7"}}}, std::vector<RunSummary>{}).passed);
   EXPECT_FALSE(judge(c[0], {{{"E2_error", "2e-6"}}}, std::vector<RunSummary>{}).passed);
-  const Verdict missing = judge(c[0], {{{"status", "failed"}, {"error", "boom"}}}, std::vector<RunSummary>{});
+  const Verdict missing =
+      judge(c[0], {{{"status", "failed"}, {"error", "boom"}}}, std::vector<RunSummary>{});
   EXPECT_FALSE(missing.passed);
   EXPECT_NE(missing.detail.find("boom"), std::string::npos);
 
-  const std::string near = std::regex_replace(std::string(kValid), std::regex("\\{at_most: 1.0e-6\\}"),
-                                              "{near: 10.392e6, rel_tol: 0.005}");
+  const std::string near = std::regex_replace(
+      std::string(kValid), std::regex("\\{at_most: 1.0e-6\\}"), "{near: 10.392e6, rel_tol: 0.005}");
   c = load_checks(write_temp("n.yaml", near));
   EXPECT_TRUE(judge(c[0], {{{"E2_error", "10.40e6"}}}, std::vector<RunSummary>{}).passed);
   EXPECT_FALSE(judge(c[0], {{{"E2_error", "10.50e6"}}}, std::vector<RunSummary>{}).passed);
@@ -84,13 +86,17 @@ TEST(Checks, JudgeComparesAndFailsMissingValues) {
 // Requirement: a check that expects a guard to fire shall pass only when the run failed with
 // that message.
 TEST(Checks, ExpectedFailures) {
-  const std::string text = std::regex_replace(std::string(kValid), std::regex("\\{at_most: 1.0e-6\\}"),
-                                              "{fails_with: unstable at step}");
+  const std::string text = std::regex_replace(
+      std::string(kValid), std::regex("\\{at_most: 1.0e-6\\}"), "{fails_with: unstable at step}");
   const std::vector<Check> c = load_checks(write_temp("f.yaml", text));
   EXPECT_TRUE(judge(c[0], {{{"status", "failed"}, {"error", "psm: x: unstable at step 100"}}},
-                    std::vector<RunSummary>{}).passed);
-  EXPECT_FALSE(judge(c[0], {{{"status", "failed"}, {"error", "psm: x: other"}}}, std::vector<RunSummary>{}).passed);
-  EXPECT_FALSE(judge(c[0], {{{"status", "ok"}, {"E2_error", "0"}}}, std::vector<RunSummary>{}).passed);
+                    std::vector<RunSummary>{})
+                  .passed);
+  EXPECT_FALSE(
+      judge(c[0], {{{"status", "failed"}, {"error", "psm: x: other"}}}, std::vector<RunSummary>{})
+          .passed);
+  EXPECT_FALSE(
+      judge(c[0], {{{"status", "ok"}, {"E2_error", "0"}}}, std::vector<RunSummary>{}).passed);
 }
 
 // Requirement: an ordering check shall compare against its reference run.
@@ -105,8 +111,9 @@ TEST(Checks, OrderingAgainstAReference) {
   EXPECT_FALSE(judge(c[0], {{{"E2_error", "1"}}}, {RunSummary{{"peak", "2"}}}).passed);
   EXPECT_FALSE(judge(c[0], {{{"E2_error", "3"}}}, {RunSummary{}}).passed);
   // With for_each, each run is compared with the reference of the same variant.
-  const std::string each = std::regex_replace(text, std::regex("quantity: E2_error"),
-                                              "for_each: {particles.distribution: [hex, grid]}\n    quantity: E2_error");
+  const std::string each =
+      std::regex_replace(text, std::regex("quantity: E2_error"),
+                         "for_each: {particles.distribution: [hex, grid]}\n    quantity: E2_error");
   const std::vector<Check> e = load_checks(write_temp("e.yaml", each));
   ASSERT_EQ(e[0].references.size(), 2u);
   EXPECT_EQ(e[0].references[1].overrides.back().second, "grid");
@@ -129,9 +136,9 @@ TEST(Checks, RanksAreValidatedAndPartOfTheRunId) {
   for (const char* bad : {"0", "65", "2.5", "two", "-1"}) {
     const std::string e =
         load_error(std::regex_replace(fem, std::regex("ranks: 2"), std::string("ranks: ") + bad));
-    EXPECT_NE(e.find("check 'a': ranks: '" + std::string(bad) +
-                     "' (valid: a whole number from 1 to 64)"),
-              std::string::npos)
+    EXPECT_NE(
+        e.find("check 'a': ranks: '" + std::string(bad) + "' (valid: a whole number from 1 to 64)"),
+        std::string::npos)
         << e;
   }
   EXPECT_NE(load_error(std::regex_replace(fem, std::regex("ranks: 2"), "ranks: [2, 4]"))
@@ -169,7 +176,8 @@ TEST(Checks, TheCatalogueOfChecksLoads) {
 
 int run(const std::string& args, std::string* output = nullptr) {
   const std::string out = (fs::temp_directory_path() / "psm_verify_test_out.txt").string();
-  const int status = std::system((std::string(PSM_VERIFY_EXE) + " " + args + " > " + out + " 2>&1").c_str());
+  const int status =
+      std::system((std::string(PSM_VERIFY_EXE) + " " + args + " > " + out + " 2>&1").c_str());
   if (output) {
     std::ifstream in(out);
     std::stringstream s;
@@ -195,5 +203,5 @@ TEST(Baseline, ADeliberateChangeOfTheMethodIsCaught) {
   EXPECT_NE(out.find("REGRESSION"), std::string::npos) << out;
 }
 
-}  // namespace
-}  // namespace psm::verify
+} // namespace
+} // namespace psm::verification

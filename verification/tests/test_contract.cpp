@@ -9,12 +9,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <gtest/gtest.h>
 #include <sstream>
+
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-namespace psm::verify {
+namespace psm::verification {
 namespace {
 
 namespace fs = std::filesystem;
@@ -47,13 +48,20 @@ int verify(const std::string& args, std::string* out) {
 /// A summary with every required key of the schema, as a solver writes it.
 std::string good_summary(const std::string& replace_key = "", const std::string& with = "") {
   const std::vector<std::pair<std::string, std::string>> keys = {
-      {"status", "\"ok\""},       {"case", "\"five-distributions\""},
-      {"variant", "\"base\""},    {"solver_code", "\"particle-spring\""},
-      {"build", "\"commit x\""},  {"method", "\"static\""},
-      {"plane_state", "\"plane-strain\""}, {"n_particles", "12"},
-      {"n_triangles", "14"},      {"setup_seconds", "0.1"},
-      {"solve_seconds", "0.2"},   {"wall_seconds", "0.3"},
-      {"E2", "4.01e10"},          {"explicit_converged", "true"}};
+      {"status", "\"ok\""},
+      {"case", "\"five-distributions\""},
+      {"variant", "\"base\""},
+      {"solver_code", "\"particle-spring\""},
+      {"build", "\"commit x\""},
+      {"method", "\"static\""},
+      {"plane_state", "\"plane-strain\""},
+      {"n_particles", "12"},
+      {"n_triangles", "14"},
+      {"setup_seconds", "0.1"},
+      {"solve_seconds", "0.2"},
+      {"wall_seconds", "0.3"},
+      {"E2", "4.01e10"},
+      {"explicit_converged", "true"}};
   std::string s = "{\n";
   bool first = true;
   for (const auto& [k, v] : keys) {
@@ -124,13 +132,14 @@ const char* kRegistry = R"(solvers:
 TEST(SolverRegistry, ExpandsTheTemplate) {
   const SolverRegistry r = load_solver_registry(spit("solvers.yaml", kRegistry));
   ASSERT_EQ(r.names(), "psm, ghost");
-  const std::vector<std::string> args = expand_command(
-      *r.find("psm"), {"/b", "/c/x.yaml", "/o", 1, {{"a.b", "1"}, {"c", "[0,1]"}}});
-  const std::vector<std::string> expected = {"/b/solver/psm", "run",   "/c/x.yaml", "--out",
-                                             "/o",            "--threads", "1",     "--set",
-                                             "a.b=1",         "--set", "c=[0,1]"};
+  const std::vector<std::string> args =
+      expand_command(*r.find("psm"), {"/b", "/c/x.yaml", "/o", 1, {{"a.b", "1"}, {"c", "[0,1]"}}});
+  const std::vector<std::string> expected = {"/b/solver/psm", "run", "/c/x.yaml", "--out", "/o",
+                                             "--threads",     "1",   "--set",     "a.b=1", "--set",
+                                             "c=[0,1]"};
   EXPECT_EQ(args, expected);
-  EXPECT_EQ(expand_command(*r.find("ghost"), {"/b", "/c/x.yaml", "/o", 1, {}})[1], "--in=/c/x.yaml");
+  EXPECT_EQ(expand_command(*r.find("ghost"), {"/b", "/c/x.yaml", "/o", 1, {}})[1],
+            "--in=/c/x.yaml");
   EXPECT_EQ(unavailable_reason(*r.find("ghost"), "/b"),
             "no-such-program-psm-contract not found on PATH");
   EXPECT_EQ(unavailable_reason(*r.find("psm"), "/b"), "");
@@ -167,10 +176,12 @@ TEST(SolverRegistry, OtherInputErrors) {
     return std::string("accepted");
   };
   std::string t = kRegistry;
-  EXPECT_NE(error_of(t.replace(t.find("[elastic]\n"), 9, "[elastc]")).find("'elastc' is not a case feature"),
+  EXPECT_NE(error_of(t.replace(t.find("[elastic]\n"), 9, "[elastc]"))
+                .find("'elastc' is not a case feature"),
             std::string::npos);
   t = kRegistry;
-  EXPECT_NE(error_of(t.replace(t.find("\"{set}\""), 7, "\"x{set}\"")).find("{set} must be an argument of its own"),
+  EXPECT_NE(error_of(t.replace(t.find("\"{set}\""), 7, "\"x{set}\""))
+                .find("{set} must be an argument of its own"),
             std::string::npos);
   t = kRegistry;
   EXPECT_NE(error_of(t.replace(t.find("name: ghost"), 11, "name: psm")).find("used twice"),
@@ -182,11 +193,13 @@ TEST(SolverRegistry, OtherInputErrors) {
 
 TEST(SolverRegistry, CaseFeatures) {
   const std::string cases = PSM_SOURCE_DIR "/cases/";
-  EXPECT_EQ(case_features(cases + "five-distributions.yaml", {}), std::vector<std::string>{"elastic"});
+  EXPECT_EQ(case_features(cases + "five-distributions.yaml", {}),
+            std::vector<std::string>{"elastic"});
   const std::vector<std::string> dogbone = case_features(cases + "dogbone-tension.yaml", {});
   EXPECT_EQ(dogbone[0], "failure");
   EXPECT_NE(std::find(dogbone.begin(), dogbone.end(), "displacement-control"), dogbone.end());
-  const std::vector<std::string> inclusion = case_features(cases + "hard-stiffness-contrast.yaml", {});
+  const std::vector<std::string> inclusion =
+      case_features(cases + "hard-stiffness-contrast.yaml", {});
   EXPECT_NE(std::find(inclusion.begin(), inclusion.end(), "inclusions"), inclusion.end());
 }
 
@@ -195,10 +208,10 @@ TEST(SolverRegistry, CaseFeatures) {
 std::string fake_setup(const std::string& summary, const std::string& features,
                        const std::string& check_case, std::string* checks) {
   const std::string sfile = spit("summary.in.json", summary);
-  const std::string registry = spit(
-      "fake-solvers.yaml",
-      std::string(kRegistry) + "  - name: fake\n    command: [/bin/sh, -c, 'cp " + sfile +
-          " \"$0\"/summary.json', \"{out}\"]\n    features: " + features + "\n");
+  const std::string registry =
+      spit("fake-solvers.yaml",
+           std::string(kRegistry) + "  - name: fake\n    command: [/bin/sh, -c, 'cp " + sfile +
+               " \"$0\"/summary.json', \"{out}\"]\n    features: " + features + "\n");
   *checks = spit("fake-checks.yaml", R"(checks:
   - id: fake.e2
     requirement: the fake solver shall report E2
@@ -234,12 +247,16 @@ TEST(PsmVerify, ASummaryThatDoesNotValidateIsAFailedRunNamingTheKey) {
 
 TEST(PsmVerify, ASolverLackingAFeatureIsNotApplicable) {
   std::string checks, out;
-  const std::string registry =
-      fake_setup(good_summary(), "[elastic]", "dogbone-tension", &checks);
+  const std::string registry = fake_setup(good_summary(), "[elastic]", "dogbone-tension", &checks);
   EXPECT_EQ(verify("check fake.e2 --checks " + checks + " --solvers " + registry + " --out " +
-                       (kTmp / "v2").string(), &out), 77) << out;
+                       (kTmp / "v2").string(),
+                   &out),
+            77)
+      << out;
   EXPECT_NE(out.find("N/A  fake.e2: not applicable: fake does not support failure, "
-                     "displacement-control"), std::string::npos) << out;
+                     "displacement-control"),
+            std::string::npos)
+      << out;
   EXPECT_NE(out.find("0 passed, 0 failed, 0 skipped, 1 not applicable"), std::string::npos) << out;
   EXPECT_NE(slurp(kTmp / "v2" / "fake.e2" / "checks.md").find("| n/a |"), std::string::npos);
 }
@@ -251,23 +268,31 @@ TEST(PsmVerify, ASolverWhoseProgramIsMissingIsSkipped) {
   text.replace(text.find("solver: fake"), 12, "solver: ghost");
   spit("fake-checks.yaml", text);
   EXPECT_EQ(verify("check fake.e2 --checks " + checks + " --solvers " + registry + " --out " +
-                       (kTmp / "v3").string(), &out), 77) << out;
+                       (kTmp / "v3").string(),
+                   &out),
+            77)
+      << out;
   EXPECT_NE(out.find("SKIP fake.e2: ghost is not available: no-such-program-psm-contract not "
-                     "found on PATH"), std::string::npos) << out;
+                     "found on PATH"),
+            std::string::npos)
+      << out;
 }
 
 TEST(PsmVerify, KeysEachCheckNeeds) {
   std::string checks, out;
-  const std::string registry = fake_setup(good_summary(), "[elastic]", "five-distributions", &checks);
+  const std::string registry =
+      fake_setup(good_summary(), "[elastic]", "five-distributions", &checks);
   EXPECT_EQ(verify("keys --checks " + checks + " --solvers " + registry, &out), 0) << out;
   EXPECT_NE(out.find("| fake.e2 | fake | status | required |"), std::string::npos) << out;
   EXPECT_NE(out.find("| fake.e2 | fake | E2 | optional |"), std::string::npos) << out;
   // The committed checks: every check names its keys, each declared or marked as a solver's own.
   EXPECT_EQ(verify("keys", &out), 0) << out;
   EXPECT_NE(out.find("| lammps.five-distributions.E2 | lammps | E2 | optional |"),
-            std::string::npos) << out;
+            std::string::npos)
+      << out;
   EXPECT_NE(out.find("| lammps.five-distributions.E2 | psm (reference) | E2 | optional |"),
-            std::string::npos) << out;
+            std::string::npos)
+      << out;
 }
 
 // The report's LAMMPS study (reports/lammps_section.sh) names cases that exist and solvers of
@@ -279,9 +304,10 @@ TEST(PsmVerify, TheLammpsStudyOfTheReport) {
   for (const RunSpec& r : studies[0].runs) {
     EXPECT_TRUE(fs::exists(PSM_SOURCE_DIR "/cases/" + r.case_name + ".yaml")) << r.id();
     EXPECT_NE(solver_registry().find(r.solver), nullptr) << r.id();
-    const bool dem_normal = std::find(r.overrides.begin(), r.overrides.end(),
-                                      std::pair<std::string, std::string>(
-                                          "model.calibration", "dem-normal")) != r.overrides.end();
+    const bool dem_normal =
+        std::find(r.overrides.begin(), r.overrides.end(),
+                  std::pair<std::string, std::string>("model.calibration", "dem-normal")) !=
+        r.overrides.end();
     n_lammps += r.solver == "lammps";
     n_dem_normal += r.solver == "psm" && dem_normal;
   }
@@ -290,4 +316,4 @@ TEST(PsmVerify, TheLammpsStudyOfTheReport) {
 }
 
 } // namespace
-} // namespace psm::verify
+} // namespace psm::verification

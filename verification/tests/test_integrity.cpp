@@ -9,14 +9,15 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <gtest/gtest.h>
 #include <regex>
 #include <sstream>
-#include <sys/wait.h>
 #include <thread>
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
-namespace psm::verify {
+namespace psm::verification {
 namespace {
 
 namespace fs = std::filesystem;
@@ -482,9 +483,9 @@ TEST(Integrity, RunsOnMpiRanksAreTheirOwnRuns) {
   EXPECT_EQ(verify("check stated-none" + common + " --reuse --ranks 1", &out), 1) << out;
   EXPECT_NE(out.find("ok (reused) " + id + "\n"), std::string::npos) << out;
   // a baseline holds the runs as their checks state them
-  EXPECT_EQ(verify("baseline save x --ranks 2 --baselines " + (kTmp / "ranks").string() + common,
-                   &out),
-            2)
+  EXPECT_EQ(
+      verify("baseline save x --ranks 2 --baselines " + (kTmp / "ranks").string() + common, &out),
+      2)
       << out;
   EXPECT_NE(out.find("no --ranks"), std::string::npos) << out;
 #endif
@@ -500,8 +501,7 @@ TEST(Integrity, ARunOnRanksOverItsTimeoutEndsEveryRank) {
   const std::string store = (kTmp / "ranks-timeout" / "runs").string();
   fs::remove_all(store);
   // 5e5 dofs: tens of seconds on 2 ranks, killed after 2
-  spit(f, std::regex_replace(std::string(kRanksCheck),
-                             std::regex("particles.spacing: \"0.004\""),
+  spit(f, std::regex_replace(std::string(kRanksCheck), std::regex("particles.spacing: \"0.004\""),
                              "particles.spacing: \"0.0004\""));
   std::string text = slurp(f);
   text = std::regex_replace(text, std::regex("    source: summary.json\n"),
@@ -519,8 +519,9 @@ TEST(Integrity, ARunOnRanksOverItsTimeoutEndsEveryRank) {
          std::chrono::steady_clock::now() - t0 < std::chrono::seconds(5))
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   EXPECT_FALSE(process_with_argument_alive(store)) << "a rank outlived its run";
-  EXPECT_NE(slurp(fs::path(store) / "psm_fem__five-distributions__particles.spacing-0.0004__fem."
-                                    "linear_solver-cg-amg__ranks-2" /
+  EXPECT_NE(slurp(fs::path(store) /
+                  "psm_fem__five-distributions__particles.spacing-0.0004__fem."
+                  "linear_solver-cg-amg__ranks-2" /
                   "outcome.yaml")
                 .find("status: timeout"),
             std::string::npos);
@@ -528,4 +529,4 @@ TEST(Integrity, ARunOnRanksOverItsTimeoutEndsEveryRank) {
 }
 
 } // namespace
-} // namespace psm::verify
+} // namespace psm::verification

@@ -1,17 +1,16 @@
 // Declared studies (reports/studies.yaml): parsed as strictly as a case file, expanded into the
 // cartesian product of their for_each axes, and written as one tidy CSV per study.
+#include "common/cases/case_spec.h"
+#include "verification/src/studies.h"
+#include "verification/tests/study_test_files.h"
+
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
 
-#include "verification/tests/study_test_files.h"
-
-#include "common/case/case_spec.h"
-#include "verification/src/studies.h"
-
-namespace psm::verify {
+namespace psm::verification {
 namespace {
 
 namespace fs = std::filesystem;
@@ -63,7 +62,8 @@ TEST(Studies, TidyCsvHasOneRowPerRunAndEmptyCellsForWhatARunLacks) {
   std::istringstream in(csv);
   std::string line;
   std::vector<std::string> lines;
-  while (std::getline(in, line)) lines.push_back(line);
+  while (std::getline(in, line))
+    lines.push_back(line);
   ASSERT_EQ(lines.size(), 1u + s.runs.size());
   EXPECT_EQ(lines[0], "solver,case,sweeps,particles.spacing,solver.method,model.particle_stress,"
                       "status,peak_force,n_events");
@@ -88,7 +88,8 @@ TEST(Studies, MalformedFilesNameTheStudyAndTheKey) {
   bad.replace(bad.find("[\"0.004\", \"0.002\"]"), 18, "[]");
   e = load_error(bad);
   EXPECT_NE(e.find("runs.0.for_each.particles.spacing: must be a non-empty list"),
-            std::string::npos) << e;
+            std::string::npos)
+      << e;
   e = load_error(std::string(kStudy) + "    label: nightly\n");
   EXPECT_NE(e.find("label: 'nightly' (valid: report, full)"), std::string::npos) << e;
   e = load_error(std::string(kStudy) + "    timeout: -1\n");
@@ -109,14 +110,14 @@ TEST(Studies, EveryRunOfTheReportsStudiesIsAValidCase) {
     ASSERT_FALSE(s.runs.empty()) << s.id;
     for (const RunSpec& r : s.runs) {
       std::vector<cases::Override> overrides;
-      for (const auto& [k, v] : r.overrides) overrides.push_back({k, v});
+      for (const auto& [k, v] : r.overrides)
+        overrides.push_back({k, v});
       EXPECT_NO_THROW(cases::load_case(PSM_SOURCE_DIR "/cases/" + r.case_name + ".yaml", overrides,
                                        cases::Registries{}))
           << s.id << " " << r.id();
     }
   }
 }
-
 
 // shall declare what the report's shell reads by name (reports/*_section.sh, fig_peak_psi.gp):
 // the tables, the fact and the files it pastes and plots; a rename breaks this test, not the report
@@ -129,7 +130,8 @@ TEST(Studies, TheReportsSectionsFindWhatTheyRead) {
   };
   const auto table_names = [](const Study& s) {
     std::vector<std::string> n;
-    for (const TableSpec& t : s.tables) n.push_back(t.name);
+    for (const TableSpec& t : s.tables)
+      n.push_back(t.name);
     return n;
   };
   using V = std::vector<std::string>;
@@ -145,5 +147,5 @@ TEST(Studies, TheReportsSectionsFindWhatTheyRead) {
   EXPECT_FALSE(find("dogbone-variants").facts.empty());
 }
 
-}  // namespace
-}  // namespace psm::verify
+} // namespace
+} // namespace psm::verification

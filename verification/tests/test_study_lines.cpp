@@ -1,28 +1,31 @@
 // Cost against error from a study (study_lines.h): medians over repetitions, errors relative to
 // a reference line, the cost to reach a target interpolated on the log-log line (hand-computed
 // values), and the loader's refusals of a malformed `lines`.
+#include "verification/src/study_lines.h"
+#include "verification/tests/study_test_files.h"
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
-#include "verification/tests/study_test_files.h"
-
-#include "verification/src/study_lines.h"
-
-namespace psm::verify {
+namespace psm::verification {
 namespace {
 
 namespace fs = std::filesystem;
 
 const std::string kFile = "psm_verify_test_study_lines.yaml";
-std::string write_temp(const std::string& text) { return testing::write_temp(text, kFile); }
-std::string load_error(const std::string& text) { return testing::load_error(text, kFile); }
+std::string write_temp(const std::string& text) {
+  return testing::write_temp(text, kFile);
+}
+std::string load_error(const std::string& text) {
+  return testing::load_error(text, kFile);
+}
 
 const char* kLines = R"(studies:
   - id: speed
@@ -74,7 +77,7 @@ TEST(StudyLines, CostToReachInterpolatesOnTheLogLogLine) {
   r = cost_to_reach(l, 1e-3, true);
   EXPECT_EQ(r.kind, Reach::Kind::extrapolated);
   EXPECT_NEAR(r.along_value, 0.01, 1e-12); // error ~ h^2: h = 0.1 sqrt(1e-3 / 0.1)
-  EXPECT_NEAR(r.x, 4.0 * 25.0, 1e-9);       // the finest cost times (0.05 / 0.01)^2
+  EXPECT_NEAR(r.x, 4.0 * 25.0, 1e-9);      // the finest cost times (0.05 / 0.01)^2
   EXPECT_EQ(cost_to_reach(l, 0.025).kind, Reach::Kind::reached); // exactly the finest point
   EXPECT_NEAR(cost_to_reach(l, 0.025).x, 4.0, 1e-12);
 }
@@ -121,14 +124,15 @@ TEST(StudyLines, PointsAreMediansOverRepetitionsWithTheirRange) {
   EXPECT_DOUBLE_EQ(lines[0].points[0].x_min, 1.0);
   EXPECT_DOUBLE_EQ(lines[0].points[0].x_max, 3.0);
   EXPECT_DOUBLE_EQ(lines[1].points[1].x, 80.0); // 40, 80, 120
-  out[1].summary["status"] = "timeout"; // cheap, h = 0.05, repetition 0
+  out[1].summary["status"] = "timeout";         // cheap, h = 0.05, repetition 0
   const std::vector<Line> with_failure = study_lines(s, out);
   EXPECT_EQ(with_failure[0].points[1].n, 2);
   EXPECT_DOUBLE_EQ(with_failure[0].points[1].x, 10.0); // median of 8 and 12
   ASSERT_EQ(with_failure[0].missing.size(), 1u);
   EXPECT_NE(with_failure[0].missing[0].find("0.05: timeout"), std::string::npos);
   const std::string md = lines_markdown(s, lines);
-  EXPECT_NE(md.find("| cheap | 1.00e-01: 2 [1, 3] | 2.50e-02: 8 [4, 12] |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| cheap | 1.00e-01: 2 [1, 3] | 2.50e-02: 8 [4, 12] |"), std::string::npos)
+      << md;
   EXPECT_NE(md.find("≤ 2 (the coarsest run, h [mm] = 100)"), std::string::npos) << md;
   EXPECT_NE(md.find("not reached"), std::string::npos) << md;
   EXPECT_NE(md.find("extrapolated on the order of its finest step"), std::string::npos) << md;
@@ -154,11 +158,14 @@ TEST(StudyLines, MalformedLinesNameTheKey) {
   bad.replace(bad.find("y: energy_error_relative"), 24, "y: l2_error");
   std::string e = load_error(bad);
   EXPECT_NE(e.find("psm_verify_test_study_lines.yaml: study 'speed': lines.y: 'l2_error' is not "
-                   "one of the study's columns"), std::string::npos) << e;
+                   "one of the study's columns"),
+            std::string::npos)
+      << e;
   bad = kLines;
   bad.replace(bad.find("[[cheap, accurate]]"), 19, "[[cheap, p3]]");
   e = load_error(bad);
-  EXPECT_NE(e.find("lines.cost_to_match: 'p3' is not the line of any run block"), std::string::npos) << e;
+  EXPECT_NE(e.find("lines.cost_to_match: 'p3' is not the line of any run block"), std::string::npos)
+      << e;
   bad = kLines;
   bad.replace(bad.find("repeat: 3"), 9, "repeat: 0");
   e = load_error(bad);
@@ -170,7 +177,8 @@ TEST(StudyLines, MalformedLinesNameTheKey) {
   bad = kLines;
   bad.replace(bad.find("along: particles.spacing"), 24, "along: particles.seed");
   e = load_error(bad);
-  EXPECT_NE(e.find("lines.along: 'particles.seed' is set by none of the runs"), std::string::npos) << e;
+  EXPECT_NE(e.find("lines.along: 'particles.seed' is set by none of the runs"), std::string::npos)
+      << e;
   bad = kLines;
   bad.replace(bad.find("targets: [5.0e-2"), 16, "targets: [-1");
   e = load_error(bad);
@@ -189,7 +197,8 @@ TEST(StudyLines, TheCommandRefusesAMalformedStudiesFileWithExit2) {
   const fs::path out = fs::temp_directory_path() / "psm_verify_study_lines_out";
   fs::remove_all(out);
   const int status = std::system((std::string(PSM_VERIFY_EXE) + " study " + file + " --out " +
-                                  out.string() + " > " + log + " 2>&1").c_str());
+                                  out.string() + " > " + log + " 2>&1")
+                                     .c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 2);
   std::ifstream in(log);
@@ -200,5 +209,5 @@ TEST(StudyLines, TheCommandRefusesAMalformedStudiesFileWithExit2) {
   EXPECT_FALSE(fs::exists(out / "runs"));
 }
 
-}  // namespace
-}  // namespace psm::verify
+} // namespace
+} // namespace psm::verification

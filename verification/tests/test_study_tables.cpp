@@ -1,24 +1,27 @@
 // A study's table, facts and exports (study_tables.h): the pivot by rows and column values with
 // hand-checked cells, a fact reduced over one line's runs, and the loader's refusals.
+#include "verification/src/study_facts.h"
+#include "verification/src/study_tables.h"
+#include "verification/tests/study_test_files.h"
+
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
 
-#include "verification/tests/study_test_files.h"
-
-#include "verification/src/study_facts.h"
-#include "verification/src/study_tables.h"
-
-namespace psm::verify {
+namespace psm::verification {
 namespace {
 
 namespace fs = std::filesystem;
 
 const std::string kFile = "psm_verify_test_study_tables.yaml";
-std::string write_temp(const std::string& text) { return testing::write_temp(text, kFile); }
-std::string load_error(const std::string& text) { return testing::load_error(text, kFile); }
+std::string write_temp(const std::string& text) {
+  return testing::write_temp(text, kFile);
+}
+std::string load_error(const std::string& text) {
+  return testing::load_error(text, kFile);
+}
 
 const char* kTable = R"(studies:
   - id: table1
@@ -46,9 +49,12 @@ const char* kTable = R"(studies:
 
 std::vector<RunOutcome> outcomes() {
   std::vector<RunOutcome> out(4);
-  out[0].summary = {{"status", "ok"}, {"E2_error", "1e-15"}, {"nu2_error", "2e-15"}, {"n_particles", "100"}};
-  out[1].summary = {{"status", "ok"}, {"E2_error", "3e-15"}, {"nu2_error", "4e-15"}, {"n_particles", "120"}};
-  out[2].summary = {{"status", "ok"}, {"E2_error", "-0.0058"}, {"nu2_error", "0.106"}, {"n_particles", "100"}};
+  out[0].summary = {
+      {"status", "ok"}, {"E2_error", "1e-15"}, {"nu2_error", "2e-15"}, {"n_particles", "100"}};
+  out[1].summary = {
+      {"status", "ok"}, {"E2_error", "3e-15"}, {"nu2_error", "4e-15"}, {"n_particles", "120"}};
+  out[2].summary = {
+      {"status", "ok"}, {"E2_error", "-0.0058"}, {"nu2_error", "0.106"}, {"n_particles", "100"}};
   out[3].summary = {{"status", "failed"}, {"E2_error", "0.5"}};
   return out;
 }
@@ -58,11 +64,10 @@ std::vector<RunOutcome> outcomes() {
 TEST(StudyTables, TheTableIsAPivotOfTheRuns) {
   const Study s = load_studies(write_temp(kTable))[0];
   const std::string csv = table_csv(s, outcomes());
-  EXPECT_EQ(csv,
-            "particles.distribution,n_particles,psm exact E2_error,psm exact nu2_error,"
-            "psm paper E2_error,psm paper nu2_error\n"
-            "hex,100,1.00e-13,2.00e-13,-5.80e-01,1.06e+01\n"
-            "grid,120,3.00e-13,4.00e-13,,\n");
+  EXPECT_EQ(csv, "particles.distribution,n_particles,psm exact E2_error,psm exact nu2_error,"
+                 "psm paper E2_error,psm paper nu2_error\n"
+                 "hex,100,1.00e-13,2.00e-13,-5.80e-01,1.06e+01\n"
+                 "grid,120,3.00e-13,4.00e-13,,\n");
   const std::string md = table_markdown(s, outcomes());
   EXPECT_NE(md.find("| grid | 120 | 3.00e-13 | 4.00e-13 | — | — |"), std::string::npos) << md;
   EXPECT_NE(md.find("|---|---|---|---|---|---|"), std::string::npos) << md;
@@ -72,7 +77,8 @@ TEST(StudyTables, TheTableIsAPivotOfTheRuns) {
 TEST(StudyTables, AFactIsReducedOverItsLine) {
   const Study s = load_studies(write_temp(kTable))[0];
   const std::string md = facts_markdown(s, outcomes());
-  EXPECT_EQ(md, "- largest E2 error of the paper calibration: 0.0058 (run " + s.runs[2].id() + ")\n");
+  EXPECT_EQ(md,
+            "- largest E2 error of the paper calibration: 0.0058 (run " + s.runs[2].id() + ")\n");
 }
 
 // shall export a file of each line's run under the line's name, and refuse two runs per line
@@ -108,17 +114,24 @@ TEST(StudyTables, MalformedTablesAndFactsNameTheKey) {
     return load_error(bad);
   };
   std::string e = error_with("rows: [particles.distribution]", "rows: [particles.seed]");
-  EXPECT_NE(e.find("study 'table1': table: 'particles.seed' is not line, solver, case or an override"),
-            std::string::npos) << e;
+  EXPECT_NE(
+      e.find("study 'table1': table: 'particles.seed' is not line, solver, case or an override"),
+      std::string::npos)
+      << e;
   e = error_with("cells: [E2_error", "cells: [E3_error");
-  EXPECT_NE(e.find("table.cells.0: 'E3_error' is not one of the study's columns"), std::string::npos) << e;
+  EXPECT_NE(e.find("table.cells.0: 'E3_error' is not one of the study's columns"),
+            std::string::npos)
+      << e;
   e = error_with("\"%.2e\"", "\"%s\"");
   EXPECT_NE(e.find("table.format: '%s' (valid: one printf conversion"), std::string::npos) << e;
   e = error_with("reduce: max_abs", "reduce: mean");
-  EXPECT_NE(e.find("facts.0.reduce: 'mean' (valid: max, min, max_abs, order, crossing"), std::string::npos) << e;
+  EXPECT_NE(e.find("facts.0.reduce: 'mean' (valid: max, min, max_abs, order, crossing"),
+            std::string::npos)
+      << e;
   e = error_with("line: psm paper}", "line: lammps}");
-  EXPECT_NE(e.find("facts.0.line: 'lammps' is not the line of any run block"), std::string::npos) << e;
+  EXPECT_NE(e.find("facts.0.line: 'lammps' is not the line of any run block"), std::string::npos)
+      << e;
 }
 
-}  // namespace
-}  // namespace psm::verify
+} // namespace
+} // namespace psm::verification

@@ -6,7 +6,7 @@
 #include "adapters/lammps/src/run_lammps.h"
 #include "common/cli/cli.h"
 #include "common/io/atomic_file.h"
-#include "solver/src/run_case.h"
+#include "solver/drivers/run_case.h"
 
 #include <chrono>
 #include <iostream>
@@ -32,7 +32,7 @@ int run(int argc, char** argv) {
   if (a.command == "data" && a.out.empty()) throw std::invalid_argument("data needs --out DIR");
   const auto t0 = std::chrono::steady_clock::now();
   const cases::CaseSpec spec =
-      cases::load_case(a.case_file, a.overrides, spring::solver_registries());
+      cases::load_case(a.case_file, a.overrides, solver::solver_registries());
   io::Summary summary;
   cli::run_into_folder(
       a.out, spec.name,
@@ -41,8 +41,7 @@ int run(int argc, char** argv) {
         lammps::run_case(spec, dir, a.command == "data", summary);
         summary.set("wall_seconds",
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-        if (a.command == "run")
-          io::write_file_atomic(dir + "/summary.json", summary.to_json());
+        if (a.command == "run") io::write_file_atomic(dir + "/summary.json", summary.to_json());
       },
       [&] { return summary; });
   std::cout << spec.name << " -> " << a.out << "\n";

@@ -1,8 +1,8 @@
 #include "adapters/lammps/src/network.h"
 
-#include "common/case/scene.h"
-#include "solver/src/calibration.h"
-#include "solver/src/elasticity.h"
+#include "common/cases/scene.h"
+#include "solver/model/calibration.h"
+#include "solver/model/elasticity.h"
 
 #include <algorithm>
 #include <cmath>
@@ -24,15 +24,17 @@ std::string num(double v) {
 
 void refuse(const cases::CaseSpec& spec, const std::string& key, const std::string& value,
             const std::string& problem) {
-  throw cases::CaseError(spec.file, key, value, problem + " (the LAMMPS adapter models a static "
-                                                          "elastic scene: docs/solver-contract.md)");
+  throw cases::CaseError(spec.file, key, value,
+                         problem + " (the LAMMPS adapter models a static "
+                                   "elastic scene: docs/solver-contract.md)");
 }
 
 } // namespace
 
 Network build_network(const cases::CaseSpec& spec, const mesh::Mesh& mesh) {
   if (spec.model.features != model::Features::elastic)
-    refuse(spec, "model.features", std::string(model::name_of(spec.model.features)), "not supported: valid: elastic");
+    refuse(spec, "model.features", std::string(model::name_of(spec.model.features)),
+           "not supported: valid: elastic");
   if (spec.model.calibration != "dem-normal")
     refuse(spec, "model.calibration", spec.model.calibration,
            "not supported: harmonic bonds are central springs; valid: dem-normal");
@@ -57,18 +59,17 @@ Network build_network(const cases::CaseSpec& spec, const mesh::Mesh& mesh) {
   }
   net.type.resize(n);
   for (int i = 0; i < n; ++i)
-    net.type[i] = held[2 * i] ? (held[2 * i + 1] ? kHoldXY : kHoldX)
-                              : (held[2 * i + 1] ? kHoldY : kFree);
+    net.type[i] =
+        held[2 * i] ? (held[2 * i + 1] ? kHoldXY : kHoldX) : (held[2 * i + 1] ? kHoldY : kFree);
   net.force = cases::build_load_vector(spec, mesh);
   // The springs of psm's dem-normal calibration, triangle by triangle, summed per edge.
   std::map<std::pair<int, int>, double> k_of_edge;
   for (int t = 0; t < mesh.n_triangles(); ++t) {
     const std::array<int, 3>& tri = mesh.triangles[t];
-    const spring::Corners x = {mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]]};
-    const spring::Elasticity d =
-        spring::make_elasticity(cases::material_of_region(spec, mesh.region[t]));
-    const spring::TriangleSprings s =
-        spring::calibrate_dem_normal(x, d, spec.geometry.thickness);
+    const solver::Corners x = {mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]]};
+    const solver::Elasticity d =
+        solver::make_elasticity(cases::material_of_region(spec, mesh.region[t]));
+    const solver::TriangleSprings s = solver::calibrate_dem_normal(x, d, spec.geometry.thickness);
     for (int i = 0; i < 3; ++i) {
       const int a = tri[i], b = tri[(i + 1) % 3];
       k_of_edge[{std::min(a, b), std::max(a, b)}] += s.pair[i].kn; // pair i is edge (i, i+1)
@@ -178,8 +179,8 @@ std::vector<double> read_displacements(const std::string& dump_path, const Netwo
     if (!(s >> id >> x >> y) || id < 1 || id > n || seen[id - 1] || !std::isfinite(x) ||
         !std::isfinite(y))
       throw std::runtime_error(dump_path + ": atom row " + std::to_string(row) + " '" + line +
-                               "': expected 'id x y' with a new id from 1 to " +
-                               std::to_string(n) + " and finite positions");
+                               "': expected 'id x y' with a new id from 1 to " + std::to_string(n) +
+                               " and finite positions");
     seen[id - 1] = 1, ++n_seen;
     u[2 * (id - 1)] = x - net.reference[id - 1].x;
     u[2 * (id - 1) + 1] = y - net.reference[id - 1].y;
@@ -210,8 +211,8 @@ MinimizeReport read_log(const std::string& log_path) {
       s >> r.force_norm_initial >> r.force_norm_final;
     }
   }
-  while (!r.stopping_criterion.empty() && std::isspace(static_cast<unsigned char>(
-                                              r.stopping_criterion.back())))
+  while (!r.stopping_criterion.empty() &&
+         std::isspace(static_cast<unsigned char>(r.stopping_criterion.back())))
     r.stopping_criterion.pop_back();
   return r;
 }

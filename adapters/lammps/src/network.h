@@ -6,7 +6,7 @@
 // `fix setforce` (with a prescribed displacement already applied to the atom's position) and its
 // loads as per-atom forces (`fix addforce` on atom-style variables). Written as a LAMMPS data
 // file and input script; the displacements read back from a dump.
-#include "common/case/case_spec.h"
+#include "common/cases/case_spec.h"
 #include "common/mesh/mesh.h"
 
 #include <string>
@@ -16,9 +16,9 @@ namespace psm::lammps {
 
 /// One harmonic bond: LAMMPS energy E = K (r - r0)^2, so K = k / 2 for a spring of stiffness k.
 struct Bond {
-  int a = 0, b = 0;  ///< particle indices (atom ids a + 1, b + 1), a < b
-  double k = 0.0;    ///< spring stiffness [N/m] (thickness included): the sum of dem-normal kn
-  double r0 = 0.0;   ///< rest length [m]: the distance in the reference mesh
+  int a = 0, b = 0; ///< particle indices (atom ids a + 1, b + 1), a < b
+  double k = 0.0;   ///< spring stiffness [N/m] (thickness included): the sum of dem-normal kn
+  double r0 = 0.0;  ///< rest length [m]: the distance in the reference mesh
 };
 
 /// Atom types: which displacement components are held (fix setforce).
@@ -49,8 +49,8 @@ struct MinimizeSettings {
 /// The force tolerance the adapter uses: 1e-6 of the load's 2-norm (docs/solver-contract.md).
 MinimizeSettings default_settings(const Network& net);
 
-/// The LAMMPS input script: reads `data_path`, minimises (cg, the forcezero line search, etol 0) and
-/// writes the final positions to `dump_path` (id x y, 17 significant digits).
+/// The LAMMPS input script: reads `data_path`, minimises (cg, the forcezero line search, etol 0)
+/// and writes the final positions to `dump_path` (id x y, 17 significant digits).
 std::string input_script(const Network& net, const MinimizeSettings& s,
                          const std::string& data_path, const std::string& dump_path);
 

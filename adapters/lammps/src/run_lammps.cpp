@@ -1,21 +1,22 @@
 #include "adapters/lammps/src/run_lammps.h"
-#include "common/case/scene_summary.h"
 
 #include "adapters/lammps/src/network.h"
-#include "common/case/exact.h"
-#include "common/measure/apparent_moduli.h"
-#include "common/case/scene.h"
+#include "common/cases/exact.h"
+#include "common/cases/scene.h"
+#include "common/cases/scene_summary.h"
 #include "common/io/atomic_file.h"
 #include "common/io/build_info.h"
+#include "common/measure/apparent_moduli.h"
 #include "common/mesh/mesh.h"
 
 #include <chrono>
 #include <cstdlib>
-#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -43,8 +44,8 @@ std::string lammps_error(const std::string& path) {
 /// Runs `lmp -in script -log log -screen none -nocite` in `dir`, its output into `out`; the exit
 /// status (-1: not started, 128 + n: signal n).
 int run_lmp(const std::string& lmp, const std::string& dir, const std::string& out) {
-  std::vector<std::string> args = {lmp, "-in", "in.lammps", "-log", "lammps.log", "-screen",
-                                   "none", "-nocite"};
+  std::vector<std::string> args = {lmp,          "-in",     "in.lammps", "-log",
+                                   "lammps.log", "-screen", "none",      "-nocite"};
   std::vector<char*> argv;
   for (std::string& a : args)
     argv.push_back(a.data());

@@ -1,9 +1,9 @@
 #pragma once
 // One run of a case through LAMMPS (docs/solver-contract.md, "The LAMMPS adapter"): the network
 // written into the run folder (network.data, in.lammps), `lmp` run there to static equilibrium,
-// the displacements read back and measured with the same functions as psm (common/case), the
+// the displacements read back and measured with the same functions as psm (common/cases), the
 // contract's files written (summary.json, field.csv).
-#include "common/case/case_spec.h"
+#include "common/cases/case_spec.h"
 #include "common/io/summary.h"
 
 #include <string>

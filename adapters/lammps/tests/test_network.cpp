@@ -2,17 +2,18 @@
 // refusals, and psm_lammps's exit codes.
 #include "adapters/lammps/src/network.h"
 #include "adapters/lammps/src/run_lammps.h"
-#include "common/case/case_spec.h"
-#include "solver/src/run_case.h"
+#include "common/cases/case_spec.h"
+#include "solver/drivers/run_case.h"
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <gtest/gtest.h>
 #include <sstream>
 #include <string>
+
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 namespace {
@@ -40,7 +41,7 @@ outputs: {fields: false}
 
 cases::CaseSpec two_triangle_case(const std::vector<cases::Override>& set = {}) {
   return cases::load_case_from_string(kCase, "two-triangles.yaml", set,
-                                      spring::solver_registries());
+                                      solver::solver_registries());
 }
 
 /// Nodes 0 (0,0), 1 (1,0), 2 (1,1), 3 (0,1); triangles 0-1-2 and 0-2-3 (the diagonal 0-2).
@@ -136,7 +137,8 @@ TEST(LammpsNetwork, TwoTrianglesByHand) {
     EXPECT_EQ(f[4], y0[i]);
   }
   // The fixes: held components by atom type, after the loads; the loads with their energy.
-  const std::string in = lammps::input_script(net, lammps::default_settings(net), "n.data", "p.dump");
+  const std::string in =
+      lammps::input_script(net, lammps::default_settings(net), "n.data", "p.dump");
   const size_t load = in.find("fix load all addforce v_fx v_fy 0.0 energy v_e");
   ASSERT_NE(load, std::string::npos) << in;
   EXPECT_NE(in.find("fix_modify load energy yes"), std::string::npos);
@@ -160,7 +162,8 @@ TEST(LammpsNetwork, EachTriangleItsOwnMaterial) {
   const lammps::Network net = lammps::build_network(spec, m);
   const double unit = 1e9 * 0.5 / 0.75;
   for (const lammps::Bond& b : net.bonds) {
-    const bool diagonal = b.a == 0 && b.b == 2, upper = (b.a == 2 && b.b == 3) || (b.a == 0 && b.b == 3);
+    const bool diagonal = b.a == 0 && b.b == 2,
+               upper = (b.a == 2 && b.b == 3) || (b.a == 0 && b.b == 3);
     const double k = diagonal ? unit / 6.0 + 3.0 * unit / 6.0
                               : (upper ? 3.0 : 1.0) * unit * std::sqrt(5.0) / 6.0;
     EXPECT_NEAR(b.k, k, 1e-9 * k) << b.a << "-" << b.b;
@@ -187,8 +190,8 @@ TEST(LammpsNetwork, RefusesWhatItDoesNotModel) {
 
 TEST(LammpsNetwork, MalformedDumpNamesTheFile) {
   const lammps::Network net = lammps::build_network(two_triangle_case(), two_triangles());
-  const std::string path = (fs::temp_directory_path() / ("psm_lammps_dump_" +
-                                                          std::to_string(::getpid()))).string();
+  const std::string path =
+      (fs::temp_directory_path() / ("psm_lammps_dump_" + std::to_string(::getpid()))).string();
   {
     std::ofstream out(path);
     out << "ITEM: TIMESTEP\n0\nITEM: ATOMS id x y\n1 0 0\n2 1 0\n2 1 1\n";
@@ -210,9 +213,10 @@ TEST(LammpsNetwork, MalformedDumpNamesTheFile) {
 }
 
 int run_adapter(const std::string& args, std::string& output) {
-  const std::string log = (fs::temp_directory_path() / ("psm_lammps_cli_" +
-                                                         std::to_string(::getpid()))).string();
-  const int rc = std::system((std::string(PSM_LAMMPS_BINARY) + " " + args + " > " + log + " 2>&1").c_str());
+  const std::string log =
+      (fs::temp_directory_path() / ("psm_lammps_cli_" + std::to_string(::getpid()))).string();
+  const int rc =
+      std::system((std::string(PSM_LAMMPS_BINARY) + " " + args + " > " + log + " 2>&1").c_str());
   std::ifstream in(log);
   std::stringstream s;
   s << in.rdbuf();
@@ -230,8 +234,10 @@ TEST(LammpsCli, ExitCodes) {
   EXPECT_NE(text.find("model.calibration = exact"), std::string::npos) << text;
   EXPECT_NE(text.find("five-distributions.yaml"), std::string::npos) << text;
   EXPECT_EQ(run_adapter("frobnicate " + c, text), 2) << text;
-  EXPECT_EQ(run_adapter("data " + c + " --set model.calibration=dem-normal --out " + out.string(),
-                        text), 0) << text;
+  EXPECT_EQ(
+      run_adapter("data " + c + " --set model.calibration=dem-normal --out " + out.string(), text),
+      0)
+      << text;
   EXPECT_TRUE(fs::exists(out / "network.data"));
   EXPECT_TRUE(fs::exists(out / "in.lammps"));
   EXPECT_FALSE(fs::exists(out / "summary.json")); // not a run
