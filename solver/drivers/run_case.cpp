@@ -99,60 +99,69 @@ void CaseRun::solve() {
   // for the explicit solver, whose oracle is then the static solve (timed apart: oracle_seconds).
   const bool use_explicit = spec_.solver.method == model::SolverMethod::explicit_;
   double oracle_seconds = 0.0;
-  const auto solve_static_timed = [&](bool oracle) {
-    const auto t0 = std::chrono::steady_clock::now();
-    StaticResult r = solve_static(*model_, constraints_, f_ext_);
-    (oracle ? oracle_seconds : solve_seconds_) += seconds_since(t0);
-    summary_.set("factorization", r.factorization);
-    summary_.set("static_relative_residual", r.relative_residual);
-    summary_.set("static_assemble_seconds", r.assemble_seconds);
-    summary_.set("static_solve_seconds", r.solve_seconds);
-    return r;
-  };
   if (use_explicit) {
-    const cases::ExplicitSettings& es = spec_.solver.explicit_settings;
-    ExplicitOptions opt;
-    opt.damping = es.damping;
-    opt.damping_coefficient = es.damping_coefficient;
-    opt.time_step = es.time_step;
-    opt.time_step_safety = es.time_step_safety;
-    opt.max_steps = es.max_steps;
-    opt.tolerance = es.tolerance;
-    opt.check_interval = es.check_interval;
-    ExplicitResult ex;
-    const auto t0 = std::chrono::steady_clock::now();
-    try {
-      ex = run_explicit(*model_, constraints_, f_ext_, opt);
-    } catch (const StabilityError& e) {
-      throw StabilityError(spec_.file + ": " + e.what());
-    }
-    solve_seconds_ += seconds_since(t0);
-    const StaticResult st = solve_static_timed(true);
-
-    u_ = ex.u;
-    summary_.set("method", std::string("explicit"));
-    summary_.set("explicit_steps", ex.steps);
-    summary_.set("explicit_time_step", ex.time_step);
-    summary_.set("explicit_critical_time_step", ex.critical_time_step);
-    summary_.set("explicit_converged", ex.converged);
-    summary_.set("explicit_residual_ratio", ex.residual_ratio);
-    summary_.set("explicit_seconds", ex.seconds);
-    summary_.set("explicit_triangle_updates_per_second",
-                 ex.seconds > 0 ? static_cast<double>(ex.steps) * model_->n_triangles() / ex.seconds
-                                : 0.0);
-    summary_.set("explicit_vs_static", max_relative_difference(ex.u, st.u));
-    if (!ex.converged) {
-      std::ostringstream msg;
-      msg << spec_.file << ": explicit solver did not reach equilibrium: unbalanced-force ratio "
-          << ex.residual_ratio << " > solver.explicit.tolerance = " << es.tolerance << " after "
-          << "solver.explicit.max_steps = " << es.max_steps
-          << " steps (raise max_steps, or use solver.method: static for an elastic scene)";
-      throw std::runtime_error(msg.str());
-    }
+    solve_explicit_elastic(oracle_seconds);
   } else {
-    u_ = solve_static_timed(false).u;
+    u_ = solve_static_timed(solve_seconds_).u;
     summary_.set("method", std::string("static"));
   }
+  measure_elastic(use_explicit, oracle_seconds);
+}
+
+StaticResult CaseRun::solve_static_timed(double& seconds) {
+  const auto t0 = std::chrono::steady_clock::now();
+  StaticResult r = solve_static(*model_, constraints_, f_ext_);
+  seconds += seconds_since(t0);
+  summary_.set("factorization", r.factorization);
+  summary_.set("static_relative_residual", r.relative_residual);
+  summary_.set("static_assemble_seconds", r.assemble_seconds);
+  summary_.set("static_solve_seconds", r.solve_seconds);
+  return r;
+}
+
+void CaseRun::solve_explicit_elastic(double& oracle_seconds) {
+  const cases::ExplicitSettings& es = spec_.solver.explicit_settings;
+  ExplicitOptions opt;
+  opt.damping = es.damping;
+  opt.damping_coefficient = es.damping_coefficient;
+  opt.time_step = es.time_step;
+  opt.time_step_safety = es.time_step_safety;
+  opt.max_steps = es.max_steps;
+  opt.tolerance = es.tolerance;
+  opt.check_interval = es.check_interval;
+  ExplicitResult ex;
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    ex = run_explicit(*model_, constraints_, f_ext_, opt);
+  } catch (const StabilityError& e) {
+    throw StabilityError(spec_.file + ": " + e.what());
+  }
+  solve_seconds_ += seconds_since(t0);
+  const StaticResult st = solve_static_timed(oracle_seconds);
+
+  u_ = ex.u;
+  summary_.set("method", std::string("explicit"));
+  summary_.set("explicit_steps", ex.steps);
+  summary_.set("explicit_time_step", ex.time_step);
+  summary_.set("explicit_critical_time_step", ex.critical_time_step);
+  summary_.set("explicit_converged", ex.converged);
+  summary_.set("explicit_residual_ratio", ex.residual_ratio);
+  summary_.set("explicit_seconds", ex.seconds);
+  summary_.set("explicit_triangle_updates_per_second",
+               ex.seconds > 0 ? static_cast<double>(ex.steps) * model_->n_triangles() / ex.seconds
+                              : 0.0);
+  summary_.set("explicit_vs_static", max_relative_difference(ex.u, st.u));
+  if (!ex.converged) {
+    std::ostringstream msg;
+    msg << spec_.file << ": explicit solver did not reach equilibrium: unbalanced-force ratio "
+        << ex.residual_ratio << " > solver.explicit.tolerance = " << es.tolerance << " after "
+        << "solver.explicit.max_steps = " << es.max_steps
+        << " steps (raise max_steps, or use solver.method: static for an elastic scene)";
+    throw std::runtime_error(msg.str());
+  }
+}
+
+void CaseRun::measure_elastic(bool use_explicit, double oracle_seconds) {
   if (spec_.outputs.apparent_moduli) {
     const measure::ApparentModuli a = measure::apparent_moduli(spec_, mesh_, u_); // Eq. 34
     for (const auto& [key, value] : measure::apparent_moduli_quantities(spec_, a))

@@ -10,6 +10,7 @@
 #include "solver/drivers/event_driven.h"
 #include "solver/drivers/quasi_static.h"
 #include "solver/failure/failure_model.h"
+#include "solver/integrators/static_solver.h"
 #include "solver/model/spring_model.h"
 
 #include <chrono>
@@ -60,6 +61,13 @@ private:
   std::vector<BreakEvent> breaks_;
   /// The curve side's dofs (outputs.curve, else the moving dofs) and the side's length [m].
   std::vector<int> curve_dofs(double& side_length) const;
+  /// An elastic scene: the explicit solve with its static oracle (the oracle's time in
+  /// oracle_seconds), then what the outputs measure on u (apparent moduli, probes, the CST
+  /// comparison, the norms).
+  void solve_explicit_elastic(double& oracle_seconds);
+  void measure_elastic(bool use_explicit, double oracle_seconds);
+  /// The static solve, its time added to `seconds`, its summary keys set.
+  StaticResult solve_static_timed(double& seconds);
   void solve_quasi_static();
   double wave_round_trip() const; ///< 2 L / c_p along the curve's direction [s]
   void solve_event_driven();

@@ -82,50 +82,8 @@ SpringModel::SpringModel(const mesh::Mesh& mesh,
   springs_.resize(n_tri);
   packed_.resize(21 * static_cast<size_t>(n_tri));
   mass_.assign(2 * static_cast<size_t>(n_nodes_), 0.0);
-  for (int t = 0; t < n_tri; ++t) {
-    const std::array<int, 3>& tri = triangles_[t];
-    const Corners x = {mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]]};
-    const double area = triangle_area(x);
-    const int region = region_of(t);
-    const Elasticity& d = region_d[region];
-    const double rho = region_materials[region].density;
-    Matrix6 k;
-    if (source.cst_oracle) {
-      k = cst_stiffness(x, d, thickness);
-      springs_[t] = calibrate_exact(x, d, thickness); // same stiffness, kept for the kernel
-    } else {
-      springs_[t] = calibrate(source.calibration, x, d, thickness);
-      k = stiffness(springs_[t]);
-    }
-    if (kernel_ == ForceKernel::cst) {
-      const double two_a =
-          (x[1].x - x[0].x) * (x[2].y - x[0].y) - (x[2].x - x[0].x) * (x[1].y - x[0].y);
-      for (int i = 0; i < 3; ++i) {
-        const mesh::Point& p = x[(i + 1) % 3];
-        const mesh::Point& q = x[(i + 2) % 3];
-        gradient_.push_back((p.y - q.y) / two_a); // b_i = dN_i/dx
-      }
-      for (int i = 0; i < 3; ++i) {
-        const mesh::Point& p = x[(i + 1) % 3];
-        const mesh::Point& q = x[(i + 2) % 3];
-        gradient_.push_back((q.x - p.x) / two_a); // c_i = dN_i/dy
-      }
-      // t A, with the region's D = (E_r / E_0) D_0 folded in (one nu: checked above).
-      const double scale = region_materials[region].youngs_modulus / material.youngs_modulus;
-      gradient_.push_back(thickness * area * scale); // scale = 1 exactly in region 0
-    }
-    double* p = &packed_[21 * static_cast<size_t>(t)];
-    for (int i = 0, n = 0; i < 6; ++i)
-      for (int j = i; j < 6; ++j)
-        p[n++] = k(i, j);
-    if (Eigen::SelfAdjointEigenSolver<Matrix6>(k, Eigen::EigenvaluesOnly).eigenvalues()[0] <
-        -1e-10 * k.diagonal().cwiseAbs().maxCoeff())
-      ++n_indefinite_;
-    for (int c = 0; c < 3; ++c) { // Eq. 7: m_i = sum_j rho_j S_j t / 3
-      mass_[2 * tri[c]] += rho * area * thickness / 3.0;
-      mass_[2 * tri[c] + 1] += rho * area * thickness / 3.0;
-    }
-  }
+  for (int t = 0; t < n_tri; ++t)
+    add_triangle(t, mesh, region_materials, region_d, region_of(t), thickness, source);
   // The gather schedule at every size: at 1e6 triangles it ran 2.1-2.9x the colour schedule on one
   // thread (psm_bench, README.md "Benchmarks"), whose scattered sums into f cost more than the
   // corner buffer's traffic.
@@ -136,6 +94,54 @@ SpringModel::SpringModel(const mesh::Mesh& mesh,
     build_colours(128);
   inactive_.assign(n_tri, 0);
   block_inactive_.assign((n_tri + kBlock - 1) / kBlock, 0);
+}
+
+void SpringModel::add_triangle(int t, const mesh::Mesh& mesh,
+                               const std::vector<model::Material>& region_materials,
+                               const std::vector<Elasticity>& region_d, int region,
+                               double thickness, const StiffnessSource& source) {
+  const model::Material& material = region_materials[0];
+  const std::array<int, 3>& tri = triangles_[t];
+  const Corners x = {mesh.points[tri[0]], mesh.points[tri[1]], mesh.points[tri[2]]};
+  const double area = triangle_area(x);
+  const Elasticity& d = region_d[region];
+  const double rho = region_materials[region].density;
+  Matrix6 k;
+  if (source.cst_oracle) {
+    k = cst_stiffness(x, d, thickness);
+    springs_[t] = calibrate_exact(x, d, thickness); // same stiffness, kept for the kernel
+  } else {
+    springs_[t] = calibrate(source.calibration, x, d, thickness);
+    k = stiffness(springs_[t]);
+  }
+  if (kernel_ == ForceKernel::cst) {
+    const double two_a =
+        (x[1].x - x[0].x) * (x[2].y - x[0].y) - (x[2].x - x[0].x) * (x[1].y - x[0].y);
+    for (int i = 0; i < 3; ++i) {
+      const mesh::Point& p = x[(i + 1) % 3];
+      const mesh::Point& q = x[(i + 2) % 3];
+      gradient_.push_back((p.y - q.y) / two_a); // b_i = dN_i/dx
+    }
+    for (int i = 0; i < 3; ++i) {
+      const mesh::Point& p = x[(i + 1) % 3];
+      const mesh::Point& q = x[(i + 2) % 3];
+      gradient_.push_back((q.x - p.x) / two_a); // c_i = dN_i/dy
+    }
+    // t A, with the region's D = (E_r / E_0) D_0 folded in (one nu: checked above).
+    const double scale = region_materials[region].youngs_modulus / material.youngs_modulus;
+    gradient_.push_back(thickness * area * scale); // scale = 1 exactly in region 0
+  }
+  double* p = &packed_[21 * static_cast<size_t>(t)];
+  for (int i = 0, n = 0; i < 6; ++i)
+    for (int j = i; j < 6; ++j)
+      p[n++] = k(i, j);
+  if (Eigen::SelfAdjointEigenSolver<Matrix6>(k, Eigen::EigenvaluesOnly).eigenvalues()[0] <
+      -1e-10 * k.diagonal().cwiseAbs().maxCoeff())
+    ++n_indefinite_;
+  for (int c = 0; c < 3; ++c) { // Eq. 7: m_i = sum_j rho_j S_j t / 3
+    mass_[2 * tri[c]] += rho * area * thickness / 3.0;
+    mass_[2 * tri[c] + 1] += rho * area * thickness / 3.0;
+  }
 }
 
 void SpringModel::build_gather() {

@@ -155,6 +155,12 @@ public:
   Eigen::SparseMatrix<double> assemble_stiffness() const;
 
 private:
+  /// Triangle t's springs (or the CST's stiffness), its packed stiffness, its shape gradients
+  /// for the cst kernel, its lumped masses (Eq. 7); counts it if indefinite.
+  void add_triangle(int t, const mesh::Mesh& mesh,
+                    const std::vector<model::Material>& region_materials,
+                    const std::vector<Elasticity>& region_d, int region, double thickness,
+                    const StiffnessSource& source);
   void build_colours(int chunk_size);
   void build_gather();
   // The kernels hand each corner force to a sink: sink(t, corner, fx, fy).
