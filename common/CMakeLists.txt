@@ -75,7 +75,7 @@ add_executable(psm_model_tests tests/test_events.cpp)
 target_link_libraries(psm_model_tests PRIVATE psm_model GTest::gtest_main)
 gtest_discover_tests(psm_model_tests PROPERTIES LABELS "unit")
 
-add_executable(psm_cases_tests tests/test_case_loader.cpp tests/test_case_names.cpp tests/test_case_expressions.cpp tests/test_scene.cpp
+add_executable(psm_cases_tests tests/test_case_loader.cpp tests/test_case_files.cpp tests/test_case_names.cpp tests/test_case_expressions.cpp tests/test_scene.cpp
                               tests/test_scene_geometry.cpp tests/test_scene_gmsh.cpp tests/test_results.cpp)
 target_link_libraries(psm_cases_tests PRIVATE psm_cases psm_measure GTest::gtest_main)
 psm_export_headers(psm_cases_tests PRIVATE common/tests)
