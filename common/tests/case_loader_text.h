@@ -92,7 +92,7 @@ inline void expect_parts(const CaseError& e, std::initializer_list<std::string> 
 
 /// The message of a file error: file, "key = value", and the expected parts.
 inline void expect_error(const std::string& text, const std::string& key, const std::string& value,
-                  std::initializer_list<std::string> parts) {
+                         std::initializer_list<std::string> parts) {
   const CaseError e = error_of(text);
   EXPECT_EQ(e.file(), file);
   EXPECT_EQ(e.key(), key);

@@ -22,7 +22,6 @@ CaseSpec load_real(const std::string& name, const std::vector<Override>& overrid
   return load_case(std::string(PSM_CASES_DIR) + "/" + name + ".yaml", overrides, registries());
 }
 
-
 TEST(CaseFiles, FiveDistributions) {
   const CaseSpec s = load_real("five-distributions");
   EXPECT_EQ(s.name, "five-distributions");

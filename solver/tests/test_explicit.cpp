@@ -13,15 +13,16 @@
 namespace psm::solver {
 namespace {
 
-struct Scene {
+/// A 50 x 100 mm block of particles: its model, the bottom fixed, a load on the top.
+struct LoadedBlock {
   mesh::Mesh mesh;
   std::unique_ptr<SpringModel> model;
   model::Constraints fixed_bottom;
   std::vector<double> load_top;
 };
 
-Scene make_scene(mesh::Distribution d, double h) {
-  Scene s;
+LoadedBlock make_block(mesh::Distribution d, double h) {
+  LoadedBlock s;
   mesh::ParticleOptions opt;
   opt.distribution = d;
   opt.spacing = h;
@@ -40,7 +41,7 @@ Scene make_scene(mesh::Distribution d, double h) {
   return s;
 }
 
-std::vector<double> disturbance(const Scene& s) {
+std::vector<double> disturbance(const LoadedBlock& s) {
   std::vector<double> u(s.model->n_dofs());
   for (int i = 0; i < s.model->n_dofs(); ++i)
     u[i] = 1e-6 * std::sin(78.233 * i + 0.5);
@@ -51,7 +52,7 @@ std::vector<double> disturbance(const Scene& s) {
 // neither grow nor decay over 1e4 steps at 0.95 of the estimated critical step: its maximum over
 // the last tenth within 1 % of its maximum over the first tenth.
 TEST(Explicit, UndampedEnergyIsConservedBelowTheCriticalStep) {
-  const Scene s = make_scene(mesh::Distribution::jitter, 0.005);
+  const LoadedBlock s = make_block(mesh::Distribution::jitter, 0.005);
   ExplicitOptions opt;
   opt.damping = model::Damping::none;
   opt.time_step_safety = 0.95;
@@ -76,7 +77,7 @@ TEST(Explicit, UndampedEnergyIsConservedBelowTheCriticalStep) {
 // Requirement: at 1.05 of the estimated critical step the solver shall detect the growth and stop
 // with a clear message naming the time step and the key to change, never a NaN.
 TEST(Explicit, AboveTheCriticalStepTheGuardFires) {
-  const Scene s = make_scene(mesh::Distribution::jitter, 0.005);
+  const LoadedBlock s = make_block(mesh::Distribution::jitter, 0.005);
   ExplicitOptions opt;
   opt.damping = model::Damping::none;
   opt.time_step_safety = 1.05;
@@ -125,7 +126,7 @@ TEST(Explicit, OneTimeStepChoiceAndOneGuard) {
 // The Lanczos estimate is close to the true largest eigenvalue (dense check on a small mesh) and
 // never below it by more than round-off.
 TEST(Explicit, EigenvalueEstimateMatchesDenseSolve) {
-  const Scene s = make_scene(mesh::Distribution::packed, 0.01);
+  const LoadedBlock s = make_block(mesh::Distribution::packed, 0.01);
   std::vector<char> fixed(s.model->n_dofs(), 0);
   for (int d : s.fixed_bottom.dofs)
     fixed[d] = 1;
@@ -148,7 +149,7 @@ TEST(Explicit, EigenvalueEstimateMatchesDenseSolve) {
 // 1e-4 relative.
 TEST(Explicit, DampedExplicitEqualsStatic) {
   for (mesh::Distribution d : {mesh::Distribution::hex, mesh::Distribution::packed}) {
-    const Scene s = make_scene(d, 0.005);
+    const LoadedBlock s = make_block(d, 0.005);
     const StaticResult st = solve_static(*s.model, s.fixed_bottom, s.load_top);
     for (model::Damping damping : {model::Damping::local, model::Damping::viscous}) {
       ExplicitOptions opt;
@@ -173,7 +174,7 @@ TEST(Explicit, DampedExplicitEqualsStatic) {
 // and two; f() after them shall equal the operator's forces at u bit for bit. (Regression: the
 // fusion must not reorder a sum.)
 TEST(Explicit, FusedStepGivesTheSameBitsAsTheGatheredStep) {
-  Scene s = make_scene(mesh::Distribution::packed, 0.001);
+  LoadedBlock s = make_block(mesh::Distribution::packed, 0.001);
   ASSERT_TRUE(s.model->has_corner_forces());
   ASSERT_TRUE(s.model->use_threads());
   std::vector<double> pv(s.model->n_dofs(), 0.0);
@@ -229,7 +230,7 @@ TEST(Explicit, FusedStepGivesTheSameBitsAsTheGatheredStep) {
 // half triangles at the sides set the limit instead (measured 0.50 h / c_p).
 TEST(Explicit, CriticalStepOfTheEquilateralLatticeInterior) {
   const double h = 0.005;
-  Scene s = make_scene(mesh::Distribution::hex, h);
+  LoadedBlock s = make_block(mesh::Distribution::hex, h);
   std::vector<char> fixed(s.model->n_dofs(), 0);
   for (const mesh::BoundaryEdge& e : mesh::boundary_edges(s.mesh))
     for (const int n : {e.a, e.b})
