@@ -88,9 +88,7 @@ private:
   std::vector<PairSprings> pair_springs_; ///< per broken pair of the model, as in k_
   std::vector<double> u_;                 ///< the reference state
   double sign_ = 1.0;
-
-public:
-  long n_refactor_fallbacks_ = 0;
+  long n_refactor_fallbacks_ = 0; ///< downdates replaced by a factorization (the result's count)
 };
 
 EventDriver::EventDriver(FailureModel& model, const model::Constraints& c,
