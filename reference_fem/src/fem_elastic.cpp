@@ -43,6 +43,10 @@ void FemProblem::Impl::finish_elastic(const std::vector<double>& f_int) {
   if (!curve_nodes().empty())
     out.curve = {curve_point_nodal(1, input.spec.loading.duration, out.u_node, out.f_int_node)};
   record_peak();
+  record_field_measures();
+}
+
+void FemProblem::Impl::record_field_measures() {
   if (input.spec.outputs.apparent_moduli) {
     const measure::ApparentModuli a =
         measure::apparent_moduli(input.spec, disc.mesh, out.u_node); // Eq. 34 (docs/cases.md)

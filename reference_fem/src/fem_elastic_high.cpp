@@ -8,7 +8,6 @@
 // from the solve to the reactions, is finish_high_order.
 #include "common/cases/case_expressions.h"
 #include "common/cases/exact.h"
-#include "common/measure/apparent_moduli.h"
 #include "reference_fem/src/fem_problem_impl.h"
 
 #include <algorithm>
@@ -300,14 +299,7 @@ void FemProblem::Impl::finish_high_order(const dealii::SparseMatrix<double>& sti
   }
   out.cell_state.assign(out.cell_stress.size(), 0.0);
   nodal_from(sys.solution);
-  if (input.spec.outputs.apparent_moduli) {
-    const measure::ApparentModuli a =
-        measure::apparent_moduli(input.spec, disc.mesh, out.u_node); // Eq. 34 (docs/cases.md)
-    for (const auto& [key, value] : measure::apparent_moduli_quantities(input.spec, a))
-      out.summary.set(key, value);
-  }
-  for (const auto& [key, value] : cases::probe_quantities(input.spec, disc.mesh, out.u_node))
-    out.summary.set(key, value);
+  record_field_measures();
 }
 
 std::vector<std::pair<std::string, double>> FemProblem::Impl::high_order_norms() const {

@@ -243,6 +243,9 @@ struct FemProblem::Impl {
   /// After the elastic solve, from u_node and the internal forces in node order (2 per node):
   /// the residual, the curve point, the peak and the apparent moduli.
   void finish_elastic(const std::vector<double>& f_int);
+  /// The quantities measured on the nodal field u_node: the apparent moduli (Eq. 34) and the
+  /// probes (elastic runs at every degree).
+  void record_field_measures();
   /// mesh.vtu through cases::write_results_vtu, the particle-spring solver's fields and names:
   /// the nodal displacements, `failed` (cell_state), `rank` (distributed), the stresses.
   void write_vtu(const std::vector<cases::StressState>& triangle,
