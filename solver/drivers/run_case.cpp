@@ -122,13 +122,8 @@ StaticResult CaseRun::solve_static_timed(double& seconds) {
 void CaseRun::solve_explicit_elastic(double& oracle_seconds) {
   const cases::ExplicitSettings& es = spec_.solver.explicit_settings;
   ExplicitOptions opt;
-  opt.damping = es.damping;
-  opt.damping_coefficient = es.damping_coefficient;
-  opt.time_step = es.time_step;
-  opt.time_step_safety = es.time_step_safety;
-  opt.max_steps = es.max_steps;
+  set_explicit_options(es, opt);
   opt.tolerance = es.tolerance;
-  opt.check_interval = es.check_interval;
   ExplicitResult ex;
   const auto t0 = std::chrono::steady_clock::now();
   try {

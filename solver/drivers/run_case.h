@@ -23,6 +23,19 @@ namespace psm::solver {
 /// The calibration registry as the case loader wants it.
 cases::Registries solver_registries();
 
+/// solver.explicit.* into the options of an explicit driver (the elastic relaxation's
+/// ExplicitOptions, the failure scene's QuasiStaticOptions): damping, time step, step limit and
+/// the guard's interval.
+template <class Options>
+void set_explicit_options(const cases::ExplicitSettings& es, Options& opt) {
+  opt.damping = es.damping;
+  opt.damping_coefficient = es.damping_coefficient;
+  opt.time_step = es.time_step;
+  opt.time_step_safety = es.time_step_safety;
+  opt.max_steps = es.max_steps;
+  opt.check_interval = es.check_interval;
+}
+
 class CaseRun {
 public:
   /// out_dir empty: nothing is written.

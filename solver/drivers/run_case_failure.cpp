@@ -63,12 +63,7 @@ double CaseRun::wave_round_trip() const {
 void CaseRun::solve_quasi_static() {
   const cases::ExplicitSettings& es = spec_.solver.explicit_settings;
   QuasiStaticOptions opt;
-  opt.damping = es.damping;
-  opt.damping_coefficient = es.damping_coefficient;
-  opt.time_step = es.time_step;
-  opt.time_step_safety = es.time_step_safety;
-  opt.max_steps = es.max_steps;
-  opt.check_interval = es.check_interval;
+  set_explicit_options(es, opt);
   opt.duration = spec_.loading.duration;
   opt.stop_after_drop = spec_.loading.stop_after_drop;
   opt.hold_tolerance = spec_.loading.hold_tolerance;
