@@ -493,7 +493,9 @@ studies:
       dogbone-tension (paper 3.3), packed D4 seed 1, exact calibration, particle-stress criterion
       (cst-average), G = 0: wall time against the peak force's error relative to the rate-free
       (event-driven) peak at the same h, a line per explicit driver setting (fixed 10, 5, 2.5
-      mm/s over h = 4, 2, 1 mm; servo, tolerance 3e-3, over h = 4, 2 mm), psm on one thread; the FEM (Rankine SLA
+      mm/s over h = 4, 2, 1 mm; servo, tolerance 3e-3, over h = 4, 2 mm; from the elastic start at
+      0.9 of the first-failure load: servo 3e-3, and servo 1e-3 with the sequential cascade, over
+      h = 4, 2, 1 mm), psm on one thread; the FEM (Rankine SLA
       on the same triangles) against the same reference
     runs:
       - case: dogbone-tension
@@ -512,6 +514,14 @@ studies:
         line: explicit, servo 3e-3
         set: {sweeps: "[]", loading.rate_control: servo}
         for_each: {particles.spacing: ["0.004", "0.002"]}
+      - case: dogbone-tension
+        line: explicit, servo 3e-3, elastic start 0.9
+        set: {sweeps: "[]", loading.rate_control: servo, loading.elastic_start: "0.9"}
+        for_each: {particles.spacing: ["0.004", "0.002", "0.001"]}
+      - case: dogbone-tension
+        line: explicit, servo 1e-3, sequential, elastic start 0.9
+        set: {sweeps: "[]", loading.rate_control: servo, loading.servo_tolerance: "1e-3", loading.cascade: sequential, loading.elastic_start: "0.9"}
+        for_each: {particles.spacing: ["0.004", "0.002", "0.001"]}
       - case: dogbone-tension
         line: event-driven (the reference)
         set: {sweeps: "[]", solver.method: event-driven}
@@ -543,7 +553,8 @@ studies:
       dogbone-tension (paper 3.3), packed D4 seed 1, exact calibration, particle-stress criterion
       (cst-average), G = 0: wall time against the peak force's error relative to the rate-free
       (event-driven) peak at the same h (the servo at h = 1 mm as well: 463 s of wall time at load 10), a line per explicit driver setting (fixed 10, 5, 2.5
-      mm/s; servo, tolerance 3e-3) over h = 4, 2, 1 mm, psm on one thread; the FEM (Rankine SLA
+      mm/s; servo, tolerance 3e-3; from the elastic start at 0.9: servo 3e-3, and servo 1e-3 with
+      the sequential cascade) over h = 4, 2, 1 mm, psm on one thread; the FEM (Rankine SLA
       on the same triangles) against the same reference
     runs:
       - case: dogbone-tension
@@ -561,6 +572,14 @@ studies:
       - case: dogbone-tension
         line: explicit, servo 3e-3
         set: {sweeps: "[]", loading.rate_control: servo}
+        for_each: {particles.spacing: ["0.004", "0.002", "0.001"]}
+      - case: dogbone-tension
+        line: explicit, servo 3e-3, elastic start 0.9
+        set: {sweeps: "[]", loading.rate_control: servo, loading.elastic_start: "0.9"}
+        for_each: {particles.spacing: ["0.004", "0.002", "0.001"]}
+      - case: dogbone-tension
+        line: explicit, servo 1e-3, sequential, elastic start 0.9
+        set: {sweeps: "[]", loading.rate_control: servo, loading.servo_tolerance: "1e-3", loading.cascade: sequential, loading.elastic_start: "0.9"}
         for_each: {particles.spacing: ["0.004", "0.002", "0.001"]}
       - case: dogbone-tension
         line: event-driven (the reference)

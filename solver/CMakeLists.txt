@@ -21,6 +21,7 @@ add_library(psm_solver
   failure/particle_stress.cpp
   failure/contact.cpp
   drivers/rate_control.cpp
+  drivers/elastic_start.cpp
   drivers/quasi_static.cpp
   drivers/event_driven.cpp
   integrators/updatable_cholesky.cpp
@@ -70,6 +71,8 @@ add_executable(psm_solver_tests
   tests/test_failure_step.cpp
   tests/test_force_window.cpp
   tests/test_rate_control.cpp
+  tests/test_elastic_start.cpp
+  tests/test_cascade.cpp
   tests/test_event_driven.cpp)
 target_link_libraries(psm_solver_tests PRIVATE psm_solver GTest::gtest_main)
 psm_export_headers(psm_solver_tests PRIVATE common/tests)

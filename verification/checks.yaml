@@ -267,6 +267,27 @@ checks:
       reference: {case: dogbone-tension, set: {sweeps: "[]", particles.spacing: "0.002", solver.method: event-driven}}
     source: "docs/failure.md, Rate control (measured 67.33 against 67.49 kN, -0.24 %; at the fixed 2.5 mm/s 70.56 kN, +4.5 %)"
 
+  - id: failure.explicit.sequential.dogbone-peak
+    requirement: with the elastic start (0.9), servo rate control (tolerance 1e-3) and the sequential cascade the explicit dog-bone peak at h = 2 mm shall be the rate-free (event-driven) peak within 1 %
+    label: quick
+    case: dogbone-tension
+    set: {sweeps: "[]", particles.spacing: "0.002", loading.rate_control: servo, loading.servo_tolerance: "1e-3", loading.cascade: sequential, loading.elastic_start: "0.9"}
+    quantity: peak_force
+    expect:
+      near: reference
+      rel_tol: 0.01
+      reference: {case: dogbone-tension, set: {sweeps: "[]", particles.spacing: "0.002", solver.method: event-driven}}
+    source: "docs/failure.md, Cascade (measured 67.60 against 67.49 kN, +0.16 %, 97 828 steps; at h = 1 mm 62.43 against 62.67 kN, -0.39 %, where the simultaneous cascade gives +1.4 % at the same tolerance)"
+
+  - id: failure.explicit.elastic-start.ucs-peak
+    requirement: started at 0.9 of the first-failure load from the static state, the explicit UCS peak at h = 2 mm (psi = 20 deg, servo 3e-3) shall be the Mohr-Coulomb strength 2 c tan(45 + phi/2) = 10.392 MPa within 1 %, through the drop to 80 % of it
+    label: quick
+    case: ucs-compression
+    set: {sweeps: "[]", particles.spacing: "0.002", material.sliding_friction_angle: "20", loading.rate_control: servo, loading.elastic_start: "0.9", loading.stop_after_drop: "0.8"}
+    quantity: peak_stress
+    expect: {near: 10.392304845e6, rel_tol: 0.01}
+    source: "docs/failure.md, Elastic start (measured 10.3934 MPa, +0.011 %, 694 steps; from rest 10.321 MPa, -0.69 %, 307 490 steps)"
+
   - id: hard.snap-back.drop
     requirement: under displacement control the snap-back shall show as a vertical drop, the run ending past the peak within 5 % more displacement
     label: quick

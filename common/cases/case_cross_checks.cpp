@@ -164,6 +164,43 @@ bool check_conditions(const YAML::Node& n, const Fail& fail) {
   return controlled;
 }
 
+/// loading.elastic_start: an explicit failure run under displacement control, without loads and
+/// with prescribed displacements that start at 0 (the static part scales the velocities only).
+void check_elastic_start(const YAML::Node& n, bool controlled, const Fail& fail) {
+  const YAML::Node value = n["loading"]["elastic_start"];
+  if (number(value) == 0.0) return;
+  const std::string why = "starts an explicit failure run from the static state at a fraction of "
+                          "its first-failure load: ";
+  if (enumerated<model::Features>(n["model"]["features"]) != model::Features::failure ||
+      enumerated<model::SolverMethod>(n["solver"]["method"]) == model::SolverMethod::event_driven)
+    fail("loading.elastic_start", value.Scalar(),
+         why + "needs model.features = failure and solver.method auto or explicit (0 otherwise)");
+  if (!controlled)
+    fail("loading.elastic_start", value.Scalar(),
+         why + "needs displacement control (a boundary condition with vx or vy)");
+  if (n["loads"].size() > 0)
+    fail("loading.elastic_start", value.Scalar(),
+         why + "needs a scene without loads (it scales the prescribed displacements only)");
+  const YAML::Node bcs = n["boundary_conditions"];
+  for (std::size_t i = 0; i < bcs.size(); ++i)
+    for (const char* c : {"ux", "uy"})
+      if (bcs[i][c].IsDefined() && number(bcs[i][c]) != 0.0)
+        fail("loading.elastic_start", value.Scalar(),
+             why + "needs prescribed displacements that start at 0 (boundary_conditions." +
+                 std::to_string(i) + "." + c + " = " + bcs[i][c].Scalar() + ")");
+}
+
+/// loading.cascade = sequential holds after each break: it needs the servo's holds.
+void check_cascade(const YAML::Node& n, const Fail& fail) {
+  const YAML::Node cascade = n["loading"]["cascade"];
+  if (enumerated<model::Cascade>(cascade) != model::Cascade::sequential) return;
+  if (enumerated<model::RateControl>(n["loading"]["rate_control"]) != model::RateControl::servo)
+    fail("loading.cascade", cascade.Scalar(),
+         "breaks one edge at a time and holds the loading to equilibrium after each: needs "
+         "loading.rate_control = servo (it is " +
+             n["loading"]["rate_control"].Scalar() + ")");
+}
+
 /// The solver method, the failure model and the outputs against the scene.
 void check_choices(const YAML::Node& n, bool controlled, const Fail& fail) {
   const model::Features features = enumerated<model::Features>(n["model"]["features"]);
@@ -218,6 +255,8 @@ void check_cross(YAML::Node norm, const YAML::Node& raw, const Source& src) {
   check_geometry(norm, fail, src);
   const bool controlled = check_conditions(norm, fail);
   check_choices(norm, controlled, fail);
+  check_elastic_start(norm, controlled, fail);
+  check_cascade(norm, fail);
 }
 
 } // namespace psm::cases::loader

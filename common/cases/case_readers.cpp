@@ -207,6 +207,8 @@ Loading read_loading(const YAML::Node& l) {
   loading.force_window = number(l["force_window"]);
   loading.rate_control = enumerated<model::RateControl>(l["rate_control"]);
   loading.servo_tolerance = number(l["servo_tolerance"]);
+  loading.cascade = enumerated<model::Cascade>(l["cascade"]);
+  loading.elastic_start = number(l["elastic_start"]);
   return loading;
 }
 

@@ -181,6 +181,9 @@ struct Loading {
                                 ///< round trips 2 L / c_p (0: the per-step reaction)
   model::RateControl rate_control = model::RateControl::fixed; ///< particle-spring explicit
   double servo_tolerance = 3e-3; ///< servo: the unbalanced-force ratio it keeps below
+  model::Cascade cascade = model::Cascade::simultaneous; ///< particle-spring explicit, servo
+  double elastic_start = 0.0; ///< particle-spring explicit: start at the static state at this
+                              ///< fraction of the first-failure load (0: from rest)
 
   bool operator==(const Loading&) const = default;
 };

@@ -307,8 +307,17 @@ Key loading_key() {
                 "(the velocities scaled down while the unbalanced-force ratio is above "
                 "servo_tolerance, held from each break until it is below; docs/failure.md)"),
        real_key("servo_tolerance", l.servo_tolerance,
-                "servo: the unbalanced-force ratio the loading is kept below", positive,
-                below(1))});
+                "servo: the unbalanced-force ratio the loading is kept below", positive, below(1)),
+       enum_key("cascade", l.cascade,
+                "particle-spring explicit: simultaneous (every edge that fails in a step breaks in "
+                "it) | sequential (servo only: one edge at a time, the most critical, each break "
+                "held to equilibrium before the next check; docs/failure.md)"),
+       real_key("elastic_start", l.elastic_start,
+                "particle-spring explicit, scenes without loads: start at the static equilibrium "
+                "of the intact model at this fraction of its first-failure load, moving at the "
+                "quasi-static velocity (the linear part solved statically; 0: from rest); "
+                "docs/failure.md",
+                at_least(0), below(1))});
   return loading;
 }
 

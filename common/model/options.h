@@ -59,6 +59,14 @@ constexpr std::array<std::pair<RateControl, std::string_view>, 2> names_of(RateC
   return {{{RateControl::fixed, "fixed"}, {RateControl::servo, "servo"}}};
 }
 
+/// loading.cascade of the explicit driver (docs/failure.md, "Cascade"): simultaneous (every edge
+/// that fails in a step breaks in it, the paper's rule) or sequential (one edge at a time, the
+/// most critical, each break followed by a hold to equilibrium before the next check).
+enum class Cascade { simultaneous, sequential };
+constexpr std::array<std::pair<Cascade, std::string_view>, 2> names_of(Cascade) {
+  return {{{Cascade::simultaneous, "simultaneous"}, {Cascade::sequential, "sequential"}}};
+}
+
 /// solver.method (static_ and explicit_: the keywords' names).
 enum class SolverMethod { automatic, static_, explicit_, event_driven };
 constexpr std::array<std::pair<SolverMethod, std::string_view>, 4> names_of(SolverMethod) {

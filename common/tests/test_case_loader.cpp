@@ -360,6 +360,43 @@ TEST(CaseLoaderCross, BoundaryConditionNeedsAComponent) {
 
 // ---- overrides --------------------------------------------------------------------------------
 
+// Requirement: loading.elastic_start shall be refused outside an explicit failure run under
+// displacement control without loads, naming the key, the value and what it needs.
+TEST(CaseLoaderCross, ElasticStartNeedsAnUnloadedDisplacementControlledFailureRun) {
+  const std::string pulled = changed("loads:\n  - on: top\n    traction: [0, -1.0e6]\n",
+                                     "loading:\n  duration: 0.01\n  elastic_start: 0.9\n");
+  std::string failure = pulled;
+  failure.replace(failure.find("model:\n  calibration: exact\n"), 28,
+                  "model:\n  calibration: exact\n  features: failure\n");
+  failure.replace(failure.find("  - on: bottom-left\n    ux: 0\n"), 30,
+                  "  - on: bottom-left\n    ux: 0\n  - on: top\n    vy: 0.001\n");
+  EXPECT_NO_THROW(load(failure));
+  expect_error(pulled, "loading.elastic_start", "0.9", {"model.features = failure"});
+  expect_error(failure + "loads:\n  - on: top\n    traction: [0, 1.0e6]\n", "loading.elastic_start",
+               "0.9", {"without loads"});
+  std::string shifted = failure;
+  shifted.replace(shifted.find("uy: 0"), 5, "uy: 1e-6");
+  expect_error(shifted, "loading.elastic_start", "0.9",
+               {"start at 0", "boundary_conditions.0.uy = 1.0e-06"});
+  std::string driven = failure;
+  driven.replace(driven.find("method: auto"), 12, "method: event-driven");
+  expect_error(driven, "loading.elastic_start", "0.9", {"solver.method auto or explicit"});
+  std::string whole = failure;
+  whole.replace(whole.find("elastic_start: 0.9"), 18, "elastic_start: 1");
+  expect_error(whole, "loading.elastic_start", "1", {"[0, 1)"});
+}
+
+// Requirement: loading.cascade = sequential shall be refused without the servo's holds, naming
+// the key, the value and the rate control it needs.
+TEST(CaseLoaderCross, SequentialCascadeNeedsTheServo) {
+  const std::string text = changed("solver:\n", "loading:\n  cascade: sequential\nsolver:\n");
+  expect_error(text, "loading.cascade", "sequential", {"loading.rate_control = servo", "fixed"});
+  std::string servo = text;
+  servo.replace(servo.find("cascade: sequential"), 19,
+                "cascade: sequential\n  rate_control: servo");
+  EXPECT_NO_THROW(load(servo));
+}
+
 TEST(CaseLoaderOverrides, Parse) {
   EXPECT_EQ(parse_override("material.poissons_ratio=0.3"),
             (Override{"material.poissons_ratio", "0.3"}));

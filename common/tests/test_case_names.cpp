@@ -34,6 +34,7 @@ TEST(CaseNames, EveryTableNamesEachEnumeratorOnce) {
   expect_complete_table<model::ParticleStress>(4);
   expect_complete_table<model::Damping>(3);
   expect_complete_table<model::RateControl>(2);
+  expect_complete_table<model::Cascade>(2);
   expect_complete_table<model::SolverMethod>(4);
   expect_complete_table<model::FailureLaw>(4);
   expect_complete_table<model::LinearSolver>(3);
@@ -86,6 +87,7 @@ TEST(CaseNames, TheSchemaRefusesABadNameWithTheTable) {
   expect_refused<model::ParticleStress>("model.particle_stress", "average");
   expect_refused<model::Damping>("solver.explicit.damping", "cundall");
   expect_refused<model::RateControl>("loading.rate_control", "adaptive");
+  expect_refused<model::Cascade>("loading.cascade", "dynamic");
   expect_refused<model::SolverMethod>("solver.method", "implicit");
   expect_refused<model::FailureLaw>("fem.failure_model", "drucker-prager");
   expect_refused<model::LinearSolver>("fem.linear_solver", "gmres");

@@ -17,12 +17,9 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 case_file=$root/cases/dogbone-tension.yaml
 
-key() { sed -n "s/^  \"$2\": \\(.*\\),\$/\\1/p" "$1/summary.json" | tr -d '"'; }
-# stats: "median [min, max]" of the numbers on stdin, printf format $1.
-stats() { sort -g | awk -v f="$1" '{v[++n]=$1} END{m=(n%2)?v[(n+1)/2]:(v[n/2]+v[n/2+1])/2; printf f " [" f ", " f "]", m, v[1], v[n]}'; }
 
-echo "# bench_event_driven: $(date -u +%Y-%m-%dT%H:%MZ), $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
-echo "# load average before: $(cut -d' ' -f1-3 /proc/loadavg); $reps repetitions; median [min, max]"
+source "$root/solver/bench/bench_lib.sh"
+header bench_event_driven "$reps"
 echo "| h [mm] | driver | rate [mm/s] | peak [kN/m] | vs rate-free | time to peak [s] | whole run [s] | events/s or steps |"
 echo "|---|---|---|---|---|---|---|---|"
 for h in $spacings; do

@@ -3,6 +3,7 @@
 // run_quasi_static that steps the integrator and the failure check between them.
 #include "solver/drivers/quasi_static.h"
 
+#include "solver/drivers/elastic_start.h"
 #include "solver/drivers/rate_control.h"
 #include "solver/integrators/force_window.h"
 #include "solver/integrators/time_step.h"
@@ -21,8 +22,8 @@ namespace {
 class CurveSampler {
 public:
   CurveSampler(const QuasiStaticOptions& opt, const std::vector<double>& pv,
-               const std::vector<double>& f_ext, double dt)
-      : opt_(opt), f_ext_(f_ext), dt_(dt),
+               const std::vector<double>& f_ext, double dt, double t_start)
+      : opt_(opt), f_ext_(f_ext), dt_(dt), t_start_(t_start),
         inv_n_(1.0 / static_cast<double>(opt.curve_dofs.size())) {
     // Loading direction: the sign of the curve dofs' velocity (+1 if they do not move).
     double v_sum = 0.0;
@@ -33,7 +34,7 @@ public:
   io::CurvePoint sample(long step, const CentralDifference& cd, long n_broken) const {
     io::CurvePoint p;
     p.step = step;
-    p.time = step * dt_;
+    p.time = t_start_ + step * dt_;
     for (int d : opt_.curve_dofs)
       p.displacement += cd.u()[d], p.force += cd.force(d);
     p.displacement *= sign_ * inv_n_;
@@ -47,11 +48,12 @@ public:
     }
     return p;
   }
+  double sign() const { return sign_; } ///< the curve's loading direction, +1 or -1
 
 private:
   const QuasiStaticOptions& opt_;
   const std::vector<double>& f_ext_;
-  double dt_, inv_n_, sign_ = 1.0;
+  double dt_, t_start_, inv_n_, sign_ = 1.0;
 };
 
 /// The force measure (force_window.h): the mean reaction over the case's window, and the peaks
@@ -151,6 +153,41 @@ double norm2(const std::vector<double>& x, size_t n) {
   return s;
 }
 
+/// The failure check after step `step` (the forces were last evaluated at cd.u()): every failing
+/// edge breaks (simultaneous), or, sequential, only the most critical one, and none while a hold
+/// has not reached equilibrium. Returns how many broke.
+int check_failure(FailureModel& model, const CentralDifference& cd, const RateController& rate,
+                  model::Cascade cascade, long step, const std::function<double()>& ratio) {
+  if (cascade == model::Cascade::simultaneous)
+    return model.update_failure_after_forces(cd.u().data());
+  if (rate.held() && !rate.balanced(step, ratio)) return 0;
+  return model.break_most_critical_after_forces(cd.u().data());
+}
+
+/// The elastic start (elastic_start.h) of options opt, or none (from rest) for elastic_start 0.
+ElasticStart start_state(const FailureModel& model, const model::Constraints& c,
+                         const std::vector<double>& f_ext, const QuasiStaticOptions& opt, double dt,
+                         double curve_sign) {
+  if (opt.elastic_start == 0.0) return {};
+  ElasticStartInput in;
+  in.fraction = opt.elastic_start;
+  in.duration = opt.duration;
+  in.time_step = dt;
+  in.curve_points = opt.curve_points;
+  in.curve_dofs = opt.curve_dofs;
+  in.curve_sign = curve_sign;
+  in.reaction_dofs = opt.reaction_dofs;
+  return elastic_start(model, c, f_ext, in);
+}
+
+/// The constraints at loading time t0: the prescribed dofs at value + v t0.
+model::Constraints constraints_at(const model::Constraints& c, double t0) {
+  model::Constraints at = c;
+  for (size_t k = 0; k < at.dofs.size() && k < at.velocities.size(); ++k)
+    at.values[k] += at.velocities[k] * t0;
+  return at;
+}
+
 } // namespace
 
 QuasiStaticResult run_quasi_static(FailureModel& model, const model::Constraints& c,
@@ -171,15 +208,26 @@ QuasiStaticResult run_quasi_static(FailureModel& model, const model::Constraints
                                  opt.time_step_safety, opt.time_step);
   const double dt = r.time_step;
   RateController rate(opt, dt);
-  CentralDifference cd(model, c, f_ext, opt.damping, opt.damping_coefficient, dt, {}, {});
+  const double curve_sign = CurveSampler(opt, pv, f_ext, dt, 0.0).sign();
+  ElasticStart start = start_state(model, c, f_ext, opt, dt, curve_sign);
+  r.start_time = start.time;
+  r.first_failure_time = start.first_failure_time;
+  r.boundary_work = start.boundary_work;
+  rate.start_at(start.time);
+  CentralDifference cd(model, constraints_at(c, start.time), f_ext, opt.damping,
+                       opt.damping_coefficient, dt, std::move(start.u), std::move(start.v));
   cd.set_prescribed_velocities(pv);
-  const CurveSampler sampler(opt, pv, f_ext, dt);
+  const CurveSampler sampler(opt, pv, f_ext, dt, start.time);
   ForceMeasure measure(opt, dt);
   StoppingRule stopping_rule(opt.stop_after_drop);
   const std::vector<BreakRecord>& breaks = model.state().breaks();
-  r.curve.push_back(sampler.sample(0, cd, model.state().n_broken()));
   io::FirstPeak first_peak; // over every step: the sampled curve keeps its peak and first drop
-  first_peak.add(r.curve.front());
+  for (const io::CurvePoint& p : start.curve) // the static part (empty from rest)
+    r.curve.push_back(p), first_peak.add(p), stopping_rule.stops(p, 0, r);
+  if (r.curve.empty() || r.curve.back().time < start.time) {
+    r.curve.push_back(sampler.sample(0, cd, model.state().n_broken()));
+    first_peak.add(r.curve.back());
+  }
   // Unbalanced-force ratio over the free dofs against the largest of |f| (all dofs: in
   // equilibrium the free ones carry ~0, the reactions the load) and |f_ext|.
   const double f_ext_norm2 = norm2(f_ext, f_ext.size());
@@ -193,7 +241,7 @@ QuasiStaticResult run_quasi_static(FailureModel& model, const model::Constraints
     cd.pause_loading(rate.held());
     if (!rate.held()) r.boundary_work += boundary_work(cd, c, pv, moved_dt);
     stats = cd.step(rate.needs_ratio(step));
-    const int broke = model.update_failure_after_forces(cd.u().data()); // f was last at u
+    const int broke = check_failure(model, cd, rate, opt.cascade, step, unbalanced_ratio);
     r.steps = step;
     r.hold_steps += rate.held();
     if (const std::optional<double> speed = rate.end_step(step, broke, unbalanced_ratio)) {

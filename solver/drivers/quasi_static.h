@@ -39,7 +39,14 @@ struct QuasiStaticOptions {
   /// it, and is 0 (a hold) from a break until the ratio is below servo_tolerance again.
   model::RateControl rate_control = model::RateControl::fixed;
   double servo_tolerance = 3e-3;
-  long servo_interval = 10;    ///< steps between the servo's evaluations of the ratio
+  long servo_interval = 10; ///< steps between the servo's evaluations of the ratio
+  /// simultaneous: every edge that fails in a step breaks in it; sequential (servo only): the most
+  /// critical one breaks, the loading holds, and no edge is checked until the unbalanced-force
+  /// ratio is below servo_tolerance, so that every break happens at an equilibrium state.
+  model::Cascade cascade = model::Cascade::simultaneous;
+  /// In [0, 1): start at the static equilibrium of the intact model at this fraction of the
+  /// first-failure time, moving at the quasi-static velocity (elastic_start.h); 0: from rest.
+  double elastic_start = 0.0;
   std::vector<int> curve_dofs; ///< the side's dofs in the curve's direction
   /// Each constrained selector's dofs: every sample's reactions, sum of f_int - f_ext over each.
   std::vector<std::vector<int>> reaction_dofs;
@@ -60,10 +67,12 @@ struct QuasiStaticResult {
   double seconds = 0.0;
   double time_to_peak_seconds = 0.0; ///< wall time until the step of the first peak (io::FirstPeak)
   bool stopped_after_drop = false;
-  double boundary_work = 0.0; ///< work done by the prescribed displacements [J]
-  long hold_steps = 0;        ///< steps with the loading paused (hold_tolerance, servo)
-  double loading_time = 0.0;  ///< the prescribed dofs' time moved [s] (<= duration)
-  double min_speed = 1.0;     ///< servo: the smallest non-zero speed factor used
+  double boundary_work = 0.0;      ///< work done by the prescribed displacements [J]
+  long hold_steps = 0;             ///< steps with the loading paused (hold_tolerance, servo)
+  double start_time = 0.0;         ///< the loading time the explicit steps began at (elastic start)
+  double first_failure_time = 0.0; ///< elastic start: t1 of the intact model's static path [s]
+  double loading_time = 0.0;       ///< the prescribed dofs' time moved [s] (<= duration)
+  double min_speed = 1.0;          ///< servo: the smallest non-zero speed factor used
   long force_window_steps = 1;
   /// Largest (kinetic + strain energy) / (work put in) at the guard's checks: how far the run
   /// stayed from the guard's growth_limit (a snap-back turns strain into kinetic energy, but

@@ -30,6 +30,13 @@ RateController::RateController(const QuasiStaticOptions& opt, double dt)
   }
 }
 
+void RateController::start_at(double t0) {
+  moved_ = std::lround(t0 / dt_);
+  t_load_ = servo_ ? t0 : static_cast<double>(moved_) * dt_;
+  while (next_sample_ <= t_load_)
+    next_sample_ += sample_time_;
+}
+
 bool RateController::finished() const {
   return servo_ ? t_load_ >= duration_ * (1.0 - 1e-12) : moved_ >= n_steps_;
 }
@@ -49,6 +56,10 @@ bool RateController::servo_check(long step) const {
 
 bool RateController::needs_ratio(long step) const {
   return (held_ && hold_tolerance_ > 0.0) || servo_check(step);
+}
+
+bool RateController::balanced(long step, const std::function<double()>& ratio) const {
+  return servo_ && speed_ == 0.0 && servo_check(step) && ratio() < servo_tolerance_;
 }
 
 double RateController::set_speed(double s) {

@@ -20,6 +20,9 @@ public:
   /// Throws std::invalid_argument when the fixed rate needs more than opt.max_steps steps.
   RateController(const QuasiStaticOptions& opt, double dt);
 
+  /// The loading has already moved t0 (an elastic start, on the step grid): the clock, the step
+  /// count of the fixed rate and the next sample time start there.
+  void start_at(double t0);
   /// The loading is complete (the loop ends before the next step).
   bool finished() const;
   /// Starts a step: holds the prescribed dofs or moves them; returns the loading time moved
@@ -28,6 +31,9 @@ public:
   bool held() const { return held_; } ///< of the step begun last
   /// The step begun last needs the unbalanced-force ratio (end_step evaluates it).
   bool needs_ratio(long step) const;
+  /// Servo, during a hold: step `step` is one the ratio is evaluated on and the ratio is below
+  /// servo_tolerance (end_step would resume the loading after it).
+  bool balanced(long step, const std::function<double()>& ratio) const;
   /// Ends step `step` in which `broke` springs broke; ratio() is its unbalanced-force ratio.
   /// Returns the new speed factor on the prescribed velocities when it is set.
   std::optional<double> end_step(long step, int broke, const std::function<double()>& ratio);

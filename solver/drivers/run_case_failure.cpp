@@ -74,6 +74,8 @@ void CaseRun::solve_quasi_static() {
     opt.reaction_dofs.push_back(g.dofs);
   opt.rate_control = spec_.loading.rate_control;
   opt.servo_tolerance = spec_.loading.servo_tolerance;
+  opt.elastic_start = spec_.loading.elastic_start;
+  opt.cascade = spec_.loading.cascade;
   opt.round_trip_seconds = wave_round_trip();
   opt.force_window_seconds = spec_.loading.force_window * opt.round_trip_seconds;
   summary_.set("force_window_seconds", opt.force_window_seconds);
@@ -100,7 +102,13 @@ void CaseRun::solve_quasi_static() {
   summary_.set("wave_round_trip_seconds", opt.round_trip_seconds);
   summary_.set("force_window_steps", qs_.force_window_steps);
   summary_.set("rate_control", std::string(model::name_of(opt.rate_control)));
+  summary_.set("cascade", std::string(model::name_of(opt.cascade)));
   summary_.set("loading_time", qs_.loading_time);
+  if (opt.elastic_start > 0.0) {
+    summary_.set("elastic_start", opt.elastic_start);
+    summary_.set("elastic_start_time", qs_.start_time);
+    summary_.set("first_failure_time_static", qs_.first_failure_time);
+  }
   if (opt.rate_control == model::RateControl::servo) summary_.set("servo_min_speed", qs_.min_speed);
   summary_.set("explicit_steps", qs_.steps);
   summary_.set("explicit_time_step", qs_.time_step);

@@ -1,5 +1,7 @@
 #include "solver/failure/failure_model.h"
 
+#include "common/model/events.h"
+
 #include <cmath>
 
 namespace psm::solver {
@@ -59,13 +61,35 @@ int FailureModel::update_failure(const double* u) {
   return break_all(failing_);
 }
 
-int FailureModel::update_failure_after_forces(const double* u) {
-  if (!settings_.enabled) return 0;
+void FailureModel::find_failing_after_forces(const double* u) {
   if (!settings_.fused || (settings_.criterion == model::Criterion::particle_stress &&
                            settings_.particle_stress == model::ParticleStress::eq28))
-    return update_failure(u);
-  check_.failing_edges_after_forces(u, failing_);
+    check_.failing_edges(u, failing_);
+  else
+    check_.failing_edges_after_forces(u, failing_);
+}
+
+int FailureModel::update_failure_after_forces(const double* u) {
+  if (!settings_.enabled) return 0;
+  find_failing_after_forces(u);
   return break_all(failing_);
+}
+
+int FailureModel::break_most_critical_after_forces(const double* u) {
+  if (!settings_.enabled) return 0;
+  find_failing_after_forces(u);
+  if (failing_.empty()) return 0;
+  std::size_t pick = 0;
+  if (failing_.size() > 1) {
+    const std::vector<CriticalFactor> all = check_.edge_factors(u);
+    std::vector<double> factor(failing_.size());
+    for (std::size_t k = 0; k < failing_.size(); ++k)
+      factor[k] = all[failing_[k].first].factor;
+    pick = model::critical_event(factor); // failing_ is in edge order: ties go to the lowest
+    if (pick == factor.size()) pick = 0;
+  }
+  break_edge(failing_[pick].first, failing_[pick].second);
+  return 1;
 }
 
 void FailureModel::triangle_forces(int t, const double* u, double fe[6]) const {

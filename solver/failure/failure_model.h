@@ -67,6 +67,10 @@ public:
   /// ones evaluated (the explicit driver, right after a step): the intact triangles' stresses
   /// come from that force pass, the rest runs on the thread team; bitwise the same result.
   int update_failure_after_forces(const double* u);
+  /// The check of update_failure_after_forces(u), but of the failing edges only the most critical
+  /// breaks: the smallest load factor of FailureCheck::edge_factors at u (ties: the lowest edge
+  /// index within 1e-9, model::critical_event, as the event-driven driver); returns 0 or 1.
+  int break_most_critical_after_forces(const double* u);
   /// Breaks edge e in mode m (nothing if it is broken): its pair follows Eq. 33, its triangles
   /// are damaged, a particle left without an intact edge joins the contact search.
   void break_edge(int e, FailureMode mode);
@@ -78,6 +82,8 @@ private:
   /// SpringModel::TriangleHook: FailureCheck::screen_block.
   void stresses_written(int t0, int t1, const double* stress) const override;
   int break_all(const FailingEdges& failing);
+  /// The failing edges at u (into failing_), by the check update_failure_after_forces uses.
+  void find_failing_after_forces(const double* u);
 
   SpringModel elastic_;
   FailureSettings settings_;
