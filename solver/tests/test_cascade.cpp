@@ -17,9 +17,9 @@ namespace {
 CaseRun bar(std::vector<cases::Override> extra) {
   std::vector<cases::Override> o = {{"solver.threads", "1"}, {"loading.elastic_start", "0.9"}};
   o.insert(o.end(), extra.begin(), extra.end());
-  return CaseRun(cases::load_case(std::string(PSM_CASES_DIR) + "/hard-snap-back.yaml", o,
-                                  solver_registries()),
-                 "");
+  return CaseRun(
+      cases::load_case(std::string(PSM_CASES_DIR) + "/hard-snap-back.yaml", o, solver_registries()),
+      "");
 }
 
 // Requirement: the simultaneous cascade shall break several edges in the step the uniform
