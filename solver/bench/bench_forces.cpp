@@ -89,11 +89,13 @@ void run_steps_on(benchmark::State& state, solver::ForceKernel kernel, const mes
 }
 
 // The exact calibration with the cst kernel, to run on state.range(1) threads.
-solver::SpringModel cst_model_on_threads(const mesh::Mesh& m, const benchmark::State& state) {
+solver::SpringModel
+cst_model_on_threads(const mesh::Mesh& m, const benchmark::State& state,
+                     solver::ForceSchedule schedule = solver::ForceSchedule::automatic) {
   omp_set_num_threads(static_cast<int>(state.range(1)));
   return solver::SpringModel(m, model::Material{}, 1.0,
                              solver::StiffnessSource{false, solver::Calibration::exact},
-                             solver::ForceKernel::cst);
+                             solver::ForceKernel::cst, schedule);
 }
 
 // What run_explicit does between two equilibrium checks: 100 steps in one parallel region.
@@ -132,7 +134,7 @@ void BM_StepCstNoRenumbering(benchmark::State& s) {
 void BM_StepCstShuffled(benchmark::State& s) {
   run_steps_on(s, solver::ForceKernel::cst, shuffled_lattice(s.range(0)));
 }
-// The two force schedules forced (automatic is gather).
+// The three force schedules forced (automatic is gather).
 void BM_StepCstColours(benchmark::State& s) {
   run_steps_on(s, solver::ForceKernel::cst, lattice(s.range(0), mesh::Renumbering::hilbert),
                solver::ForceSchedule::colours);
@@ -140,6 +142,10 @@ void BM_StepCstColours(benchmark::State& s) {
 void BM_StepCstGather(benchmark::State& s) {
   run_steps_on(s, solver::ForceKernel::cst, lattice(s.range(0), mesh::Renumbering::hilbert),
                solver::ForceSchedule::gather);
+}
+void BM_StepCstScatter(benchmark::State& s) {
+  run_steps_on(s, solver::ForceKernel::cst, lattice(s.range(0), mesh::Renumbering::hilbert),
+               solver::ForceSchedule::scatter);
 }
 
 void thread_args(benchmark::internal::Benchmark* b) {
@@ -153,6 +159,7 @@ BENCHMARK(BM_StepSprings)->Apply(thread_args)->Unit(benchmark::kMicrosecond)->Us
 BENCHMARK(BM_AdvanceCst)->Apply(thread_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_StepCstColours)->Apply(thread_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_StepCstGather)->Apply(thread_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_StepCstScatter)->Apply(thread_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_StepCstNoRenumbering)
     ->Args({1000000, 1})
     ->Unit(benchmark::kMicrosecond)
@@ -160,9 +167,9 @@ BENCHMARK(BM_StepCstNoRenumbering)
 BENCHMARK(BM_StepCstShuffled)->Args({1000000, 1})->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 // The force evaluation alone (no integration), for comparison with the step.
-void BM_ForcesCst(benchmark::State& state) {
+void run_forces(benchmark::State& state, solver::ForceSchedule schedule) {
   const mesh::Mesh& m = lattice(state.range(0), mesh::Renumbering::hilbert);
-  const solver::SpringModel model = cst_model_on_threads(m, state);
+  const solver::SpringModel model = cst_model_on_threads(m, state, schedule);
   std::vector<double> u(model.n_dofs(), 1e-6), f(model.n_dofs());
   for (auto _ : state) {
     model.internal_forces(u.data(), f.data());
@@ -171,7 +178,14 @@ void BM_ForcesCst(benchmark::State& state) {
   state.counters["tri_updates_per_s"] = benchmark::Counter(
       static_cast<double>(model.n_triangles()), benchmark::Counter::kIsIterationInvariantRate);
 }
+void BM_ForcesCst(benchmark::State& s) {
+  run_forces(s, solver::ForceSchedule::automatic);
+}
+void BM_ForcesCstScatter(benchmark::State& s) {
+  run_forces(s, solver::ForceSchedule::scatter);
+}
 BENCHMARK(BM_ForcesCst)->Apply(thread_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_ForcesCstScatter)->Apply(thread_args)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
 // The integrator's update alone: an operator with the lattice's masses and no forces.
 class NoForces : public solver::ForceOperator {

@@ -1,6 +1,7 @@
 #include "solver/model/spring_model.h"
 
 #include <algorithm>
+#include <bit>
 #include <stdexcept>
 
 #include <Eigen/Eigenvalues>
@@ -90,8 +91,9 @@ SpringModel::SpringModel(const mesh::Mesh& mesh,
   if (schedule_ == ForceSchedule::automatic) schedule_ = ForceSchedule::gather;
   if (schedule_ == ForceSchedule::gather)
     build_gather();
-  else
+  else if (schedule_ == ForceSchedule::colours)
     build_colours(128);
+  // scatter: its plan depends on the team size, built on first use (scatter_plan)
   inactive_.assign(n_tri, 0);
   block_inactive_.assign((n_tri + kBlock - 1) / kBlock, 0);
 }
@@ -158,6 +160,84 @@ void SpringModel::build_gather() {
     for (int c = 0; c < 3; ++c)
       corner_slot_[3 * t + c] = next[triangles_[t][c]]++;
   corner_force_.assign(6 * static_cast<size_t>(n_tri), 0.0);
+}
+
+namespace {
+
+/// The contiguous ranges of triangles of a team's threads, n_threads + 1 offsets: whole blocks,
+/// split as `omp for schedule(static)` splits them (the first n_blocks % n_threads take one more).
+std::vector<int> team_ranges(int n_tri, int block, int n_threads) {
+  const int n_blocks = (n_tri + block - 1) / block;
+  const int q = n_blocks / n_threads, r = n_blocks % n_threads;
+  std::vector<int> begin(n_threads + 1);
+  for (int k = 0; k <= n_threads; ++k)
+    begin[k] = std::min(block * (k * q + std::min(k, r)), n_tri);
+  return begin;
+}
+
+} // namespace
+
+std::vector<int> SpringModel::seam_particles(const std::vector<int>& range_begin) const {
+  constexpr int kNoRange = -1, kShared = -2;
+  std::vector<int> owner(n_nodes_, kNoRange); // the one range holding all of a particle's corners
+  for (int k = 0; k + 1 < static_cast<int>(range_begin.size()); ++k)
+    for (int t = range_begin[k]; t < range_begin[k + 1]; ++t)
+      for (int v : triangles_[t])
+        owner[v] = owner[v] == kNoRange || owner[v] == k ? k : kShared;
+  std::vector<int> seam;
+  for (int i = 0; i < n_nodes_; ++i)
+    if (owner[i] < 0) seam.push_back(i); // shared, or of no triangle (no slot: f = 0, as gathered)
+  return seam;
+}
+
+SpringModel::ScatterPlan SpringModel::build_scatter_plan(int n_threads) const {
+  ScatterPlan p;
+  p.n_threads = n_threads;
+  p.range_begin = team_ranges(n_triangles(), kBlock, n_threads);
+  p.seam_particle = seam_particles(p.range_begin);
+  std::vector<int> seam_index(n_nodes_, -1);
+  for (size_t j = 0; j < p.seam_particle.size(); ++j)
+    seam_index[p.seam_particle[j]] = static_cast<int>(j);
+  p.seam_begin.assign(p.seam_particle.size() + 1, 0);
+  for (const std::array<int, 3>& tri : triangles_)
+    for (int v : tri)
+      if (seam_index[v] >= 0) ++p.seam_begin[seam_index[v] + 1];
+  for (size_t j = 0; j < p.seam_particle.size(); ++j)
+    p.seam_begin[j + 1] += p.seam_begin[j];
+  std::vector<int> next(p.seam_begin.begin(), p.seam_begin.end() - 1);
+  std::vector<char> seen(n_nodes_, 0);
+  p.code.assign(n_triangles(), ScatterPlan::Corners{});
+  p.seam_corner_begin.assign(n_threads + 1, 0);
+  for (int k = 0; k < n_threads; ++k) {
+    p.seam_corner_begin[k] = static_cast<int>(p.seam_slot.size());
+    for (int t = p.range_begin[k]; t < p.range_begin[k + 1]; ++t) // by increasing t: the order
+      for (int c = 0; c < 3; ++c) {                               // of the gather's sums
+        const int v = triangles_[t][c];
+        unsigned bits = static_cast<unsigned>(p.code[t]);
+        if (seam_index[v] >= 0) {
+          bits |= 8u << c;
+          p.seam_slot.push_back(next[seam_index[v]]++);
+        } else if (!seen[v]) {
+          bits |= 1u << c, seen[v] = 1;
+        }
+        p.code[t] = static_cast<ScatterPlan::Corners>(bits);
+      }
+  }
+  p.seam_corner_begin[n_threads] = static_cast<int>(p.seam_slot.size());
+  p.seam_force.assign(2 * p.seam_slot.size(), 0.0);
+  return p;
+}
+
+SpringModel::ScatterPlan& SpringModel::scatter_plan(int n_threads) const {
+  ScatterPlan* plan = scatter_plans_.last.load(std::memory_order_acquire);
+  if (plan != nullptr && plan->n_threads == n_threads) return *plan;
+  // A lock, not `omp single`: the threads of a team that find the plan built must not meet a
+  // construct the others wait in.
+  const std::lock_guard<std::mutex> lock(scatter_plans_.mutex);
+  std::unique_ptr<ScatterPlan>& slot = scatter_plans_.by_team_size[n_threads];
+  if (!slot) slot = std::make_unique<ScatterPlan>(build_scatter_plan(n_threads));
+  scatter_plans_.last.store(slot.get(), std::memory_order_release);
+  return *slot;
 }
 
 void SpringModel::build_colours(int chunk_size) {
@@ -335,7 +415,51 @@ void SpringModel::corner_forces_team(const double* u, const TriangleHook& hook,
   }
 }
 
+namespace {
+
+/// v, or +0.0 where keep is 0 (all of v's bits or none: whatever a stale v holds, NaN included).
+inline double kept_or_zero(double v, std::uint64_t keep) {
+  return std::bit_cast<double>(std::bit_cast<std::uint64_t>(v) & keep);
+}
+
+} // namespace
+
+void SpringModel::scatter_forces_team(const double* u, double* f) const {
+  ScatterPlan& plan = scatter_plan(omp_get_num_threads());
+  const int k = omp_get_thread_num();
+  const std::array<int, 3>* tri = triangles_.data();
+  const ScatterPlan::Corners* code = plan.code.data();
+  const int* seam_slot = plan.seam_slot.data() + plan.seam_corner_begin[k];
+  double* seam_force = plan.seam_force.data();
+  int n_seam_corners = 0; // this range's seam corners so far: they come in (t, c) order
+  const auto to_particles = [f, tri, code, seam_slot, seam_force,
+                             &n_seam_corners](int t, int c, double fx, double fy) {
+    const unsigned bits = static_cast<unsigned>(code[t]);
+    if (bits & (8u << c)) [[unlikely]] {
+      const size_t s = 2 * static_cast<size_t>(seam_slot[n_seam_corners++]);
+      seam_force[s] = fx, seam_force[s + 1] = fy;
+      return;
+    }
+    const std::uint64_t keep = static_cast<std::uint64_t>((bits >> c) & 1u) - 1u; // 0 if first
+    double* fp = f + 2 * static_cast<size_t>(tri[t][c]);
+    fp[0] = kept_or_zero(fp[0], keep) + fx; // f_p = (first ? 0 : f_p) + f_c: the gather's sum
+    fp[1] = kept_or_zero(fp[1], keep) + fy;
+  };
+  forces(plan.range_begin[k], plan.range_begin[k + 1], u, to_particles);
+#pragma omp barrier
+  const CornerForces seam{plan.seam_begin.data(), seam_force};
+  const int n_seam = static_cast<int>(plan.seam_particle.size());
+  const int* seam_particle = plan.seam_particle.data();
+#pragma omp for schedule(static)
+  for (int j = 0; j < n_seam; ++j)
+    gather_corner_forces(seam, j, f[2 * seam_particle[j]], f[2 * seam_particle[j] + 1]);
+}
+
 void SpringModel::internal_forces_team(const double* u, double* f) const {
+  if (schedule_ == ForceSchedule::scatter) {
+    scatter_forces_team(u, f);
+    return;
+  }
   if (schedule_ == ForceSchedule::gather) {
     corner_forces_team(u);
     const CornerForces c = corner_forces();

@@ -6,6 +6,11 @@
 #include "solver/model/calibration.h"
 
 #include <array>
+#include <atomic>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -82,13 +87,19 @@ struct StiffnessSource {
 /// cost more than they save. The schedule, and so the bits, are the same either way.
 inline constexpr int kParallelThreshold = 4096;
 
-/// How the force pass avoids two threads adding into one particle. Both sum each particle's
-/// forces in an order fixed by the mesh alone, so the bits never depend on the thread count.
+/// How the force pass avoids two threads adding into one particle. Each sums each particle's
+/// forces in an order fixed by the mesh alone, so the bits never depend on the thread count; gather
+/// and scatter form the same sums in the same order (increasing triangle), so they agree bit for
+/// bit.
 enum class ForceSchedule {
   automatic, ///< gather (at every size: measured faster than colours from 1e4 to 1e6 triangles)
   colours,   ///< chunks of triangles coloured conflict-free; one barrier per colour (5-6)
-  gather     ///< triangles write their corner forces to a buffer, then each particle sums its
+  gather,    ///< triangles write their corner forces to a buffer, then each particle sums its
              ///< corners: two balanced passes, two barriers, 48 B a triangle more traffic
+  scatter    ///< each thread's contiguous range of triangles adds its corner forces straight into
+             ///< f (a particle's first corner replaces the stale value); only the "seam"
+             ///< particles that two ranges share go through slots summed after a barrier. No
+             ///< corner buffer; the unfused step (one force pass, one update pass)
 };
 
 class SpringModel : public ForceOperator {
@@ -163,6 +174,39 @@ private:
                     const StiffnessSource& source);
   void build_colours(int chunk_size);
   void build_gather();
+  /// The scatter schedule for a team of n_threads (its seam depends on the team size).
+  struct ScatterPlan {
+    int n_threads = 1;
+    std::vector<int> range_begin; ///< n_threads + 1 offsets: thread k's triangles (whole blocks)
+    /// Per triangle: bit c, corner c is the first (smallest t) of a particle one range owns; bit
+    /// 3 + c, corner c belongs to a seam particle (its force goes to a slot). An enum, not a char
+    /// type: a store to f cannot alias it, so the kernel loads it once a triangle.
+    enum class Corners : std::uint8_t {};
+    std::vector<Corners> code;
+    std::vector<int> seam_corner_begin; ///< n_threads + 1 offsets into seam_slot by range
+    std::vector<int> seam_slot;         ///< the slot of each seam corner, in (t, c) order
+    std::vector<int> seam_particle;     ///< not owned by one range (or of no triangle), increasing
+    std::vector<int> seam_begin;    ///< seam particle k's slots: seam_begin[k] ... [k + 1] - 1 by t
+    std::vector<double> seam_force; ///< scratch of the force pass (fx, fy per slot)
+  };
+  /// The plans built so far, by team size; built on first use under a lock (several threads of a
+  /// team may ask at once), then found through `last` without one. A copy starts empty.
+  struct ScatterPlans {
+    ScatterPlans() = default;
+    ScatterPlans(const ScatterPlans&) {}
+    ScatterPlans& operator=(const ScatterPlans&) {
+      by_team_size.clear(), last = nullptr; // the plans were of the old triangles
+      return *this;
+    }
+    std::mutex mutex;
+    std::map<int, std::unique_ptr<ScatterPlan>> by_team_size;
+    std::atomic<ScatterPlan*> last{nullptr};
+  };
+  /// The particles not all of whose triangles lie in one of the ranges, and those of none.
+  std::vector<int> seam_particles(const std::vector<int>& range_begin) const;
+  ScatterPlan build_scatter_plan(int n_threads) const;
+  ScatterPlan& scatter_plan(int n_threads) const; ///< thread-safe
+  void scatter_forces_team(const double* u, double* f) const;
   // The kernels hand each corner force to a sink: sink(t, corner, fx, fy).
   template <class Sink> void forces(int t_begin, int t_end, const double* u, Sink sink) const;
   template <class Sink>
@@ -198,7 +242,8 @@ private:
   std::vector<int> corner_slot_;
   mutable std::vector<double> corner_force_; ///< scratch of the force pass (not reentrant)
   std::vector<char> inactive_;               ///< per triangle: taken out by deactivate_triangle
-  std::vector<int> block_inactive_; ///< per block of kBlock triangles: how many are inactive
+  std::vector<int> block_inactive_;    ///< per block of kBlock triangles: how many are inactive
+  mutable ScatterPlans scatter_plans_; ///< scatter schedule (its seam scratch: not reentrant)
 };
 
 } // namespace psm::solver

@@ -214,6 +214,46 @@ TEST(Explicit, FusedStepGivesTheSameBitsAsTheGatheredStep) {
   omp_set_num_threads(threads);
 }
 
+// Requirement: an explicit run with the scatter schedule (the unfused step: one force pass, one
+// update pass) shall give the gather run's u, v and f bit for bit over 200 steps, with the element
+// and the cst kernel, on one thread and two, in steps with and without statistics and in advance().
+TEST(Explicit, ScatterRunGivesTheGatherRunsBits) {
+  LoadedBlock s = make_block(mesh::Distribution::packed, 0.001);
+  const int threads = omp_get_max_threads();
+  for (const ForceKernel kernel : {ForceKernel::element, ForceKernel::cst}) {
+    const StiffnessSource exact{false, Calibration::exact};
+    const SpringModel gather(s.mesh, model::Material{}, 1.0, exact, kernel, ForceSchedule::gather);
+    const SpringModel scatter(s.mesh, model::Material{}, 1.0, exact, kernel,
+                              ForceSchedule::scatter);
+    ASSERT_FALSE(scatter.has_corner_forces());
+    ASSERT_TRUE(scatter.use_threads());
+    for (const int n_threads : {1, 2}) {
+      omp_set_num_threads(n_threads);
+      std::vector<double> u_ref, v_ref, f_ref;
+      for (const SpringModel* model : {&gather, &scatter}) {
+        CentralDifference cd(*model, s.fixed_bottom, s.load_top, model::Damping::local, 0.7, 2e-8,
+                             disturbance(s), {});
+        for (int step = 0; step < 100; ++step)
+          cd.step(step % 10 == 0);
+        cd.advance(99);
+        cd.step(true);
+        if (u_ref.empty()) {
+          u_ref = cd.u(), v_ref = cd.v(), f_ref = cd.f();
+          continue;
+        }
+        const std::string where =
+            std::string(name_of(kernel)) + ", threads " + std::to_string(n_threads) + ", dof ";
+        for (int i = 0; i < model->n_dofs(); ++i) {
+          ASSERT_EQ(cd.u()[i], u_ref[i]) << where << i;
+          ASSERT_EQ(cd.v()[i], v_ref[i]) << where << i;
+          ASSERT_EQ(cd.f()[i], f_ref[i]) << where << i;
+        }
+      }
+    }
+  }
+  omp_set_num_threads(threads);
+}
+
 // Requirement: on the interior of the equilateral lattice (boundary particles fixed, so that the
 // lighter half triangles at the sides do not count) the estimated critical step shall be the
 // infinite lattice's within 3 %, and not above it. Derivation (Bloch waves): for the lumped-mass

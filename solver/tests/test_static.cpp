@@ -2,7 +2,10 @@
 #include "common/mesh/distributions.h"
 #include "solver/integrators/static_solver.h"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -116,6 +119,75 @@ TEST(Static, ThreadCountDoesNotChangeTheBits) {
     EXPECT_NEAR(by_schedule[0][i], by_schedule[1][i], 1e-13 * scale) << "dof " << i;
     EXPECT_NEAR(by_schedule[1][i], ku[i], 1e-12 * scale) << "dof " << i;
   }
+}
+
+// The bits of a double (ASSERT_EQ on doubles takes -0.0 for +0.0).
+std::uint64_t bits(double v) {
+  return std::bit_cast<std::uint64_t>(v);
+}
+
+// Requirement: the scatter schedule shall give the gather's forces bit for bit on 1, 2 and 3
+// threads (its seam particles summed in the gather's order), overwriting whatever f held.
+TEST(Static, ScatterEqualsGatherBitForBit) {
+  mesh::ParticleOptions opt;
+  opt.distribution = mesh::Distribution::packed;
+  opt.spacing = 0.002;
+  const mesh::Mesh m = mesh::generate(mesh::Domain::rectangle(0, 0, 0.1, 0.2), opt);
+  std::vector<double> u(2 * m.n_points());
+  for (size_t i = 0; i < u.size(); ++i)
+    u[i] = 1e-5 * std::sin(12.9898 * i);
+  const StiffnessSource exact{false, Calibration::exact};
+  const SpringModel gather(m, model::Material{}, 1.0, exact, ForceKernel::cst,
+                           ForceSchedule::gather);
+  const SpringModel scatter(m, model::Material{}, 1.0, exact, ForceKernel::cst,
+                            ForceSchedule::scatter);
+  ASSERT_GE(scatter.n_triangles(), kParallelThreshold); // really runs on the threads asked for
+  ASSERT_EQ(scatter.schedule(), ForceSchedule::scatter);
+  EXPECT_FALSE(scatter.has_corner_forces()); // the integrator's unfused step
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  std::vector<double> f_gather(gather.n_dofs());
+  gather.internal_forces(u.data(), f_gather.data());
+  std::vector<double> f(scatter.n_dofs(), std::numeric_limits<double>::quiet_NaN());
+  for (const int n_threads : {1, 2, 3, 2, 1}) { // a team size again: its cached plan
+    omp_set_num_threads(n_threads);
+    scatter.internal_forces(u.data(), f.data()); // over the last call's f, NaN at first
+    for (int i = 0; i < scatter.n_dofs(); ++i)
+      ASSERT_EQ(bits(f[i]), bits(f_gather[i])) << "dof " << i << " threads " << n_threads;
+    std::fill(f.begin(), f.end(), -1.0); // stale values the next call must overwrite
+  }
+  omp_set_num_threads(threads);
+}
+
+// Requirement: the scatter schedule shall give +0.0 where the gather does, at a particle whose
+// only corner force is -0.0 (the gather adds it to 0.0: a plain store would keep -0.0) and at a
+// particle of no triangle. A -0.0 corner force arises in the cst kernel from a displacement of
+// signed zeros (here u = (+0, -0, -0) in x and (-0, +0, -0) in y on the corners of triangle 0,
+// which makes e_xx = e_yy = -0, g_xy = +0 and f_x = b_1 t_xx + c_1 t_xy = (-0) + (-0) at its
+// corner 1, particle 1, of no other triangle); the element kernel starts each sum from +0.0 and
+// cannot give one.
+TEST(Static, ScatterGivesTheGathersSignOfZero) {
+  mesh::Mesh m = unit_square();
+  m.points.push_back({2, 2}); // particle 4: in no triangle
+  const StiffnessSource exact{false, Calibration::exact};
+  const SpringModel gather(m, model::Material{}, 1.0, exact, ForceKernel::cst,
+                           ForceSchedule::gather);
+  const SpringModel scatter(m, model::Material{}, 1.0, exact, ForceKernel::cst,
+                            ForceSchedule::scatter);
+  std::vector<double> u(gather.n_dofs(), 0.0);
+  u[1] = -0.0, u[2] = -0.0, u[4] = -0.0, u[5] = -0.0; // ux = (+0, -0, -0), uy = (-0, +0, -0)
+  gather.corner_forces_team(u.data());
+  const ForceOperator::CornerForces corners = gather.corner_forces();
+  ASSERT_EQ(corners.node_begin[2] - corners.node_begin[1], 1); // particle 1: one triangle
+  const double corner_fx = corners.force[2 * corners.node_begin[1]];
+  ASSERT_EQ(corner_fx, 0.0);
+  ASSERT_TRUE(std::signbit(corner_fx)); // the case this test is about does arise
+  std::vector<double> f_gather(gather.n_dofs()), f(scatter.n_dofs(), -7.0);
+  gather.internal_forces(u.data(), f_gather.data());
+  EXPECT_FALSE(std::signbit(f_gather[2])); // 0.0 + (-0.0) = +0.0
+  scatter.internal_forces(u.data(), f.data());
+  for (int i = 0; i < scatter.n_dofs(); ++i)
+    ASSERT_EQ(bits(f[i]), bits(f_gather[i])) << "dof " << i;
 }
 
 // Requirement: the automatic schedule shall gather (the bits of a run depend on the mesh only,
