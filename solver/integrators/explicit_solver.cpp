@@ -170,7 +170,9 @@ CentralDifference::StepStats CentralDifference::step(bool with_stats) {
   const model::Damping damping = damping_;
   const bool controlled = !pv_.empty() && !paused_;
   // Fused: the particle sums of the corner forces are formed inside the update loop, and f is
-  // left to be gathered when asked for (f()). Same sums in the same order: the same bits.
+  // left to be gathered when asked for (f()). Same sums in the same order: the same bits. An
+  // operator without corner forces (the colour and the scatter schedule) takes the unfused step:
+  // the update's one vectorised pass over the dofs, then the force pass overwriting f.
   const bool fuse = !with_stats && op_.has_corner_forces();
   const bool f_stale = !f_current_;
   const ForceOperator::CornerForces corners = op_.corner_forces();

@@ -92,7 +92,8 @@ inline constexpr int kParallelThreshold = 4096;
 /// and scatter form the same sums in the same order (increasing triangle), so they agree bit for
 /// bit.
 enum class ForceSchedule {
-  automatic, ///< gather (at every size: measured faster than colours from 1e4 to 1e6 triangles)
+  automatic, ///< gather (at every size: measured faster than colours from 1e4 to 1e6 triangles;
+             ///< scatter ran faster on one thread, not shown on two: docs/spring-model.md)
   colours,   ///< chunks of triangles coloured conflict-free; one barrier per colour (5-6)
   gather,    ///< triangles write their corner forces to a buffer, then each particle sums its
              ///< corners: two balanced passes, two barriers, 48 B a triangle more traffic

@@ -191,7 +191,8 @@ TEST(Static, ScatterGivesTheGathersSignOfZero) {
 }
 
 // Requirement: the automatic schedule shall gather (the bits of a run depend on the mesh only,
-// never on the thread count); the colour schedule stays available when asked for.
+// never on the thread count; the scatter is not shown faster on two threads); the colour and the
+// scatter schedule stay available when asked for, neither offering corner forces.
 TEST(Static, AutomaticScheduleDependsOnTheMeshSizeOnly) {
   mesh::ParticleOptions opt;
   opt.distribution = mesh::Distribution::hex;
@@ -205,6 +206,11 @@ TEST(Static, AutomaticScheduleDependsOnTheMeshSizeOnly) {
                              StiffnessSource{false, Calibration::exact}, ForceKernel::automatic,
                              ForceSchedule::colours);
   EXPECT_FALSE(coloured.has_corner_forces());
+  const SpringModel scattered(small, model::Material{}, 1.0,
+                              StiffnessSource{false, Calibration::exact}, ForceKernel::automatic,
+                              ForceSchedule::scatter);
+  EXPECT_EQ(scattered.schedule(), ForceSchedule::scatter);
+  EXPECT_FALSE(scattered.has_corner_forces());
 }
 
 // Requirement: where a calibration makes the stiffness indefinite the static solver shall say so
