@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <stdexcept>
+#include <type_traits>
 
 #include <Eigen/Eigenvalues>
 #include <omp.h>
@@ -434,20 +435,30 @@ void SpringModel::scatter_forces_team(const double* u, double* f) const {
   const int* seam_slot = plan.seam_slot.data() + plan.seam_corner_begin[k];
   double* seam_force = plan.seam_force.data();
   int n_seam_corners = 0; // this range's seam corners so far: they come in (t, c) order
-  const auto to_particles = [f, tri, code, seam_slot, seam_force,
-                             &n_seam_corners](int t, int c, double fx, double fy) {
-    const unsigned bits = static_cast<unsigned>(code[t]);
-    if (bits & (8u << c)) [[unlikely]] {
-      const size_t s = 2 * static_cast<size_t>(seam_slot[n_seam_corners++]);
-      seam_force[s] = fx, seam_force[s + 1] = fy;
-      return;
-    }
-    const std::uint64_t keep = static_cast<std::uint64_t>((bits >> c) & 1u) - 1u; // 0 if first
-    double* fp = f + 2 * static_cast<size_t>(tri[t][c]);
-    fp[0] = kept_or_zero(fp[0], keep) + fx; // f_p = (first ? 0 : f_p) + f_c: the gather's sum
-    fp[1] = kept_or_zero(fp[1], keep) + fy;
+  // kSeam: the range has seam corners (never on one thread), tested a corner.
+  const auto scatter_range = [&](auto has_seam) {
+    constexpr bool kSeam = decltype(has_seam)::value;
+    const auto to_particles = [f, tri, code, seam_slot, seam_force,
+                               &n_seam_corners](int t, int c, double fx, double fy) {
+      const unsigned bits = static_cast<unsigned>(code[t]);
+      if constexpr (kSeam) {
+        if (bits & (8u << c)) [[unlikely]] {
+          const size_t s = 2 * static_cast<size_t>(seam_slot[n_seam_corners++]);
+          seam_force[s] = fx, seam_force[s + 1] = fy;
+          return;
+        }
+      }
+      const std::uint64_t keep = static_cast<std::uint64_t>((bits >> c) & 1u) - 1u; // 0: first
+      double* fp = f + 2 * static_cast<size_t>(tri[t][c]);
+      fp[0] = kept_or_zero(fp[0], keep) + fx; // f_p = (first ? 0 : f_p) + f_c: the gather's sum
+      fp[1] = kept_or_zero(fp[1], keep) + fy;
+    };
+    forces(plan.range_begin[k], plan.range_begin[k + 1], u, to_particles);
   };
-  forces(plan.range_begin[k], plan.range_begin[k + 1], u, to_particles);
+  if (plan.seam_corner_begin[k + 1] > plan.seam_corner_begin[k])
+    scatter_range(std::true_type{});
+  else
+    scatter_range(std::false_type{});
 #pragma omp barrier
   const CornerForces seam{plan.seam_begin.data(), seam_force};
   const int n_seam = static_cast<int>(plan.seam_particle.size());
