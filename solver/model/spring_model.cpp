@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <stdexcept>
+#include <thread>
 #include <type_traits>
 
 #include <Eigen/Eigenvalues>
@@ -180,6 +181,27 @@ std::vector<int> team_ranges(int n_tri, int block, int n_threads) {
 
 } // namespace
 
+void SpringModel::assign_seam_sums(ScatterPlan& p) const {
+  std::vector<int> last(p.seam_particle.size(), 0); // the last range touching seam particle j
+  std::vector<int> seam_index(n_nodes_, -1);
+  for (size_t j = 0; j < p.seam_particle.size(); ++j)
+    seam_index[p.seam_particle[j]] = static_cast<int>(j);
+  for (int k = 0; k < p.n_threads; ++k)
+    for (int t = p.range_begin[k]; t < p.range_begin[k + 1]; ++t)
+      for (int v : triangles_[t])
+        if (seam_index[v] >= 0) last[seam_index[v]] = k;
+  p.seam_sum_begin.assign(p.n_threads + 1, 0);
+  for (int k : last)
+    ++p.seam_sum_begin[k + 1];
+  for (int k = 0; k < p.n_threads; ++k)
+    p.seam_sum_begin[k + 1] += p.seam_sum_begin[k];
+  std::vector<int> next(p.seam_sum_begin.begin(), p.seam_sum_begin.end() - 1);
+  p.seam_sum.resize(p.seam_particle.size());
+  for (size_t j = 0; j < p.seam_particle.size(); ++j)
+    p.seam_sum[next[last[j]]++] = static_cast<int>(j);
+  p.done = std::vector<ScatterPlan::Progress>(p.n_threads);
+}
+
 std::vector<int> SpringModel::seam_particles(const std::vector<int>& range_begin) const {
   constexpr int kNoRange = -1, kShared = -2;
   std::vector<int> owner(n_nodes_, kNoRange); // the one range holding all of a particle's corners
@@ -228,6 +250,7 @@ SpringModel::ScatterPlan SpringModel::build_scatter_plan(int n_threads) const {
   }
   p.seam_corner_begin[n_threads] = static_cast<int>(p.seam_slot.size());
   p.seam_force.assign(2 * p.seam_slot.size(), 0.0);
+  assign_seam_sums(p);
   return p;
 }
 
@@ -459,13 +482,26 @@ void SpringModel::scatter_forces_team(const double* u, double* f) const {
     scatter_range(std::true_type{});
   else
     scatter_range(std::false_type{});
+  sum_seam(plan, k, f);
 #pragma omp barrier
-  const CornerForces seam{plan.seam_begin.data(), seam_force};
-  const int n_seam = static_cast<int>(plan.seam_particle.size());
-  const int* seam_particle = plan.seam_particle.data();
-#pragma omp for schedule(static)
-  for (int j = 0; j < n_seam; ++j)
-    gather_corner_forces(seam, j, f[2 * seam_particle[j]], f[2 * seam_particle[j] + 1]);
+}
+
+void SpringModel::sum_seam(ScatterPlan& plan, int k, double* f) const {
+  const long pass = plan.done[k].passes.load(std::memory_order_relaxed) + 1;
+  plan.done[k].passes.store(pass, std::memory_order_release); // range k's slots are written
+  const int j_begin = plan.seam_sum_begin[k], j_end = plan.seam_sum_begin[k + 1];
+  for (int r = 0; r < k && j_end > j_begin; ++r) // its seam slots: written by the ranges before
+    for (int spin = 0; plan.done[r].passes.load(std::memory_order_acquire) < pass;) {
+      if (spin < 1000)
+        ++spin;
+      else
+        std::this_thread::yield(); // the thread it waits for may share its core
+    }
+  const CornerForces seam{plan.seam_begin.data(), plan.seam_force.data()};
+  for (int j = j_begin; j < j_end; ++j) {
+    const int p = plan.seam_particle[plan.seam_sum[j]];
+    gather_corner_forces(seam, plan.seam_sum[j], f[2 * p], f[2 * p + 1]);
+  }
 }
 
 void SpringModel::internal_forces_team(const double* u, double* f) const {

@@ -99,8 +99,9 @@ enum class ForceSchedule {
              ///< corners: two balanced passes, two barriers, 48 B a triangle more traffic
   scatter    ///< each thread's contiguous range of triangles adds its corner forces straight into
              ///< f (a particle's first corner replaces the stale value); only the "seam"
-             ///< particles that two ranges share go through slots summed after a barrier. No
-             ///< corner buffer; the unfused step (one force pass, one update pass)
+             ///< particles that two ranges share go through slots, summed in the gather's order
+             ///< by the last range's thread once the ranges before it are done. No corner
+             ///< buffer; the unfused step (one force pass, one update pass)
 };
 
 class SpringModel : public ForceOperator {
@@ -189,6 +190,15 @@ private:
     std::vector<int> seam_particle;     ///< not owned by one range (or of no triangle), increasing
     std::vector<int> seam_begin;    ///< seam particle k's slots: seam_begin[k] ... [k + 1] - 1 by t
     std::vector<double> seam_force; ///< scratch of the force pass (fx, fy per slot)
+    /// Seam particle seam_sum[j] (an index into seam_particle) is summed by thread k for
+    /// seam_sum_begin[k] <= j < seam_sum_begin[k + 1]: the last range that touches it, which
+    /// waits for the ranges before it only, not for a barrier of the whole team.
+    std::vector<int> seam_sum_begin;
+    std::vector<int> seam_sum;
+    struct alignas(64) Progress {
+      std::atomic<long> passes{0}; ///< force passes range k has finished (written by thread k)
+    };
+    std::vector<Progress> done;
   };
   /// The plans built so far, by team size; built on first use under a lock (several threads of a
   /// team may ask at once), then found through `last` without one. A copy starts empty.
@@ -205,9 +215,13 @@ private:
   };
   /// The particles not all of whose triangles lie in one of the ranges, and those of none.
   std::vector<int> seam_particles(const std::vector<int>& range_begin) const;
+  void assign_seam_sums(ScatterPlan& plan) const; ///< seam_sum_begin, seam_sum, done
   ScatterPlan build_scatter_plan(int n_threads) const;
   ScatterPlan& scatter_plan(int n_threads) const; ///< thread-safe
   void scatter_forces_team(const double* u, double* f) const;
+  /// Thread k's part of the seam: marks its range done, waits for the ranges before it (if it has
+  /// seam particles to sum), sums them. Without a barrier: the caller ends in one.
+  void sum_seam(ScatterPlan& plan, int k, double* f) const;
   // The kernels hand each corner force to a sink: sink(t, corner, fx, fy).
   template <class Sink> void forces(int t_begin, int t_end, const double* u, Sink sink) const;
   template <class Sink>
