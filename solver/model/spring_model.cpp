@@ -89,9 +89,8 @@ SpringModel::SpringModel(const mesh::Mesh& mesh,
     add_triangle(t, mesh, region_materials, region_d, region_of(t), thickness, source);
   // The gather schedule at every size: at 1e6 triangles it ran 2.1-2.9x the colour schedule on one
   // thread (psm_bench, README.md "Benchmarks"), whose scattered sums into f cost more than the
-  // corner buffer's traffic. Not the scatter: it ran 2-24 % faster than the gather on one thread
-  // (1e4 to 1e6 triangles), but on two it takes a barrier more a step and a gain was not measured
-  // (docs/spring-model.md, "Parallel forces").
+  // corner buffer's traffic. Not the scatter: 13-16 % faster out of cache (1e6 triangles, one
+  // thread) but 8 % slower at 1e4 on two threads (docs/spring-model.md, "Parallel forces").
   if (schedule_ == ForceSchedule::automatic) schedule_ = ForceSchedule::gather;
   if (schedule_ == ForceSchedule::gather)
     build_gather();

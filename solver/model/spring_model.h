@@ -93,7 +93,7 @@ inline constexpr int kParallelThreshold = 4096;
 /// bit.
 enum class ForceSchedule {
   automatic, ///< gather (at every size: measured faster than colours from 1e4 to 1e6 triangles;
-             ///< scatter ran faster on one thread, not shown on two: docs/spring-model.md)
+             ///< scatter is faster at 1e6, not at 1e4 on two threads: docs/spring-model.md)
   colours,   ///< chunks of triangles coloured conflict-free; one barrier per colour (5-6)
   gather,    ///< triangles write their corner forces to a buffer, then each particle sums its
              ///< corners: two balanced passes, two barriers, 48 B a triangle more traffic

@@ -191,8 +191,8 @@ TEST(Static, ScatterGivesTheGathersSignOfZero) {
 }
 
 // Requirement: the automatic schedule shall gather (the bits of a run depend on the mesh only,
-// never on the thread count; the scatter is not shown faster on two threads); the colour and the
-// scatter schedule stay available when asked for, neither offering corner forces.
+// never on the thread count; the scatter is not faster at every size on two threads); the colour
+// and the scatter schedule stay available when asked for, neither offering corner forces.
 TEST(Static, AutomaticScheduleDependsOnTheMeshSizeOnly) {
   mesh::ParticleOptions opt;
   opt.distribution = mesh::Distribution::hex;
