@@ -87,11 +87,12 @@ SpringModel::SpringModel(const mesh::Mesh& mesh,
   mass_.assign(2 * static_cast<size_t>(n_nodes_), 0.0);
   for (int t = 0; t < n_tri; ++t)
     add_triangle(t, mesh, region_materials, region_d, region_of(t), thickness, source);
-  // The gather schedule at every size: at 1e6 triangles it ran 2.1-2.9x the colour schedule on one
-  // thread (psm_bench, README.md "Benchmarks"), whose scattered sums into f cost more than the
-  // corner buffer's traffic. Not the scatter: 13-16 % faster out of cache (1e6 triangles, one
-  // thread) but 8 % slower at 1e4 on two threads (docs/spring-model.md, "Parallel forces").
-  if (schedule_ == ForceSchedule::automatic) schedule_ = ForceSchedule::gather;
+  // Never colours: at 1e6 triangles gather ran 2.1-2.9x the colour schedule on one thread
+  // (psm_bench, README.md "Benchmarks"). Scatter from kScatterThreshold: 19 % faster than gather
+  // at 1e6 on one thread, 9 % on two, 2-3 % at 1e5, but 10 % slower at 1e4 on two threads (its
+  // seam costs a wait where the fused gather needs none; docs/spring-model.md, "Parallel forces").
+  if (schedule_ == ForceSchedule::automatic)
+    schedule_ = n_tri >= kScatterThreshold ? ForceSchedule::scatter : ForceSchedule::gather;
   if (schedule_ == ForceSchedule::gather)
     build_gather();
   else if (schedule_ == ForceSchedule::colours)

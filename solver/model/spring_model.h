@@ -87,13 +87,18 @@ struct StiffnessSource {
 /// cost more than they save. The schedule, and so the bits, are the same either way.
 inline constexpr int kParallelThreshold = 4096;
 
+/// From this many triangles the automatic schedule is scatter, below it gather: measured idle
+/// (docs/spring-model.md, "Parallel forces"), scatter was faster at 1e5 and 1e6 triangles on one
+/// and two threads, gather at 1e4 on two. The bits are the same either way.
+inline constexpr int kScatterThreshold = 50000;
+
 /// How the force pass avoids two threads adding into one particle. Each sums each particle's
 /// forces in an order fixed by the mesh alone, so the bits never depend on the thread count; gather
 /// and scatter form the same sums in the same order (increasing triangle), so they agree bit for
 /// bit.
 enum class ForceSchedule {
-  automatic, ///< gather (at every size: measured faster than colours from 1e4 to 1e6 triangles;
-             ///< scatter is faster at 1e6, not at 1e4 on two threads: docs/spring-model.md)
+  automatic, ///< scatter from kScatterThreshold triangles, gather below (both measured faster
+             ///< than colours from 1e4 to 1e6 triangles: docs/spring-model.md)
   colours,   ///< chunks of triangles coloured conflict-free; one barrier per colour (5-6)
   gather,    ///< triangles write their corner forces to a buffer, then each particle sums its
              ///< corners: two balanced passes, two barriers, 48 B a triangle more traffic

@@ -80,16 +80,29 @@ TEST(Static, OperatorInvariantsAndKernels) {
                std::invalid_argument);
 }
 
-// Requirement: one and two threads shall give the same internal forces bit for bit (the
-// conflict-free colour schedule fixes the order of the sums at each particle).
-TEST(Static, ThreadCountDoesNotChangeTheBits) {
+// A packed (D4) 0.1 x 0.2 m plate of h = 2 mm, above kParallelThreshold, and a displacement of
+// every sign at each dof.
+struct PackedPlate {
+  mesh::Mesh mesh;
+  std::vector<double> u;
+};
+PackedPlate packed_plate() {
   mesh::ParticleOptions opt;
   opt.distribution = mesh::Distribution::packed;
   opt.spacing = 0.002;
-  const mesh::Mesh m = mesh::generate(mesh::Domain::rectangle(0, 0, 0.1, 0.2), opt);
-  std::vector<double> u(2 * m.n_points());
-  for (size_t i = 0; i < u.size(); ++i)
-    u[i] = 1e-5 * std::sin(12.9898 * i);
+  PackedPlate p{mesh::generate(mesh::Domain::rectangle(0, 0, 0.1, 0.2), opt), {}};
+  p.u.resize(2 * p.mesh.n_points());
+  for (size_t i = 0; i < p.u.size(); ++i)
+    p.u[i] = 1e-5 * std::sin(12.9898 * i);
+  return p;
+}
+
+// Requirement: one and two threads shall give the same internal forces bit for bit (the
+// conflict-free colour schedule fixes the order of the sums at each particle).
+TEST(Static, ThreadCountDoesNotChangeTheBits) {
+  const PackedPlate plate = packed_plate();
+  const mesh::Mesh& m = plate.mesh;
+  const std::vector<double>& u = plate.u;
   std::vector<double> by_schedule[2];
   for (const ForceSchedule schedule : {ForceSchedule::colours, ForceSchedule::gather}) {
     const SpringModel model(m, model::Material{}, 1.0, StiffnessSource{false, Calibration::exact},
@@ -129,13 +142,9 @@ std::uint64_t bits(double v) {
 // Requirement: the scatter schedule shall give the gather's forces bit for bit on 1, 2 and 3
 // threads (its seam particles summed in the gather's order), overwriting whatever f held.
 TEST(Static, ScatterEqualsGatherBitForBit) {
-  mesh::ParticleOptions opt;
-  opt.distribution = mesh::Distribution::packed;
-  opt.spacing = 0.002;
-  const mesh::Mesh m = mesh::generate(mesh::Domain::rectangle(0, 0, 0.1, 0.2), opt);
-  std::vector<double> u(2 * m.n_points());
-  for (size_t i = 0; i < u.size(); ++i)
-    u[i] = 1e-5 * std::sin(12.9898 * i);
+  const PackedPlate plate = packed_plate();
+  const mesh::Mesh& m = plate.mesh;
+  const std::vector<double>& u = plate.u;
   const StiffnessSource exact{false, Calibration::exact};
   const SpringModel gather(m, model::Material{}, 1.0, exact, ForceKernel::cst,
                            ForceSchedule::gather);
@@ -190,9 +199,10 @@ TEST(Static, ScatterGivesTheGathersSignOfZero) {
     ASSERT_EQ(bits(f[i]), bits(f_gather[i])) << "dof " << i;
 }
 
-// Requirement: the automatic schedule shall gather (the bits of a run depend on the mesh only,
-// never on the thread count; the scatter is not faster at every size on two threads); the colour
-// and the scatter schedule stay available when asked for, neither offering corner forces.
+// Requirement: the automatic schedule shall depend on the mesh size only (gather below
+// kScatterThreshold triangles, scatter from it: the same bits, never a choice by thread count);
+// the colour and the scatter schedule stay available when asked for, neither offering corner
+// forces.
 TEST(Static, AutomaticScheduleDependsOnTheMeshSizeOnly) {
   mesh::ParticleOptions opt;
   opt.distribution = mesh::Distribution::hex;
@@ -211,6 +221,12 @@ TEST(Static, AutomaticScheduleDependsOnTheMeshSizeOnly) {
                               ForceSchedule::scatter);
   EXPECT_EQ(scattered.schedule(), ForceSchedule::scatter);
   EXPECT_FALSE(scattered.has_corner_forces());
+  opt.spacing = 0.0008; // about 6e4 triangles: above kScatterThreshold
+  const mesh::Mesh large = mesh::generate(mesh::Domain::rectangle(0, 0, 0.1, 0.2), opt);
+  const SpringModel big(large, model::Material{}, 1.0, StiffnessSource{false, Calibration::exact});
+  ASSERT_GE(big.n_triangles(), kScatterThreshold);
+  EXPECT_EQ(big.schedule(), ForceSchedule::scatter);
+  EXPECT_FALSE(big.has_corner_forces());
 }
 
 // Requirement: where a calibration makes the stiffness indefinite the static solver shall say so
