@@ -196,6 +196,9 @@ QuasiStaticResult run_quasi_static(FailureModel& model, const model::Constraints
   const auto t_start = std::chrono::steady_clock::now();
   if (!(opt.duration > 0.0)) throw std::invalid_argument("quasi-static run needs a duration > 0");
   if (opt.curve_dofs.empty()) throw std::invalid_argument("quasi-static run needs curve dofs");
+  if (opt.cascade == model::Cascade::sequential && opt.rate_control != model::RateControl::servo)
+    throw std::invalid_argument("the sequential cascade holds the loading after each break: it "
+                                "needs servo rate control");
   const int n = model.n_dofs();
   std::vector<char> fixed(n, 0);
   const std::vector<double> pv = prescribed_velocities(c, n, fixed);
