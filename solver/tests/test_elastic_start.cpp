@@ -40,9 +40,9 @@ TEST(ElasticStart, FindsTheFirstFailureTimeOfTheStaticPath) {
 
 // Requirement: a run from the elastic start shall stay on the static path F = k delta until the
 // first break (to 1e-4 of the force: the start is in equilibrium and moves at the quasi-static
-// velocity, so no start-up wave; from rest the wave is ~1 % of the force here), reach the bar's
-// peak 75 kN within 0.5 %, and take fewer than a quarter of the steps to the first break that a
-// run from rest needs (t1 / dt).
+// velocity, so no start-up wave; measured 1.3e-9, and from rest up to 1.6 % of the peak), reach the
+// bar's peak 75 kN within 0.5 %, and take fewer than a quarter of the steps to the first break that
+// a run from rest needs (t1 / dt).
 TEST(ElasticStart, StaysOnTheStaticPathAndReachesThePeakInATenthOfTheSteps) {
   CaseRun r = bar("0.9");
   r.run();
