@@ -43,7 +43,7 @@ TEST(ElasticStart, FindsTheFirstFailureTimeOfTheStaticPath) {
 // velocity, so no start-up wave; measured 1.3e-9, and from rest up to 1.6 % of the peak), reach the
 // bar's peak 75 kN within 0.5 %, and take fewer than a quarter of the steps to the first break that
 // a run from rest needs (t1 / dt).
-TEST(ElasticStart, StaysOnTheStaticPathAndReachesThePeakInATenthOfTheSteps) {
+TEST(ElasticStart, StaysOnTheStaticPathAndReachesThePeakInAQuarterOfTheSteps) {
   CaseRun r = bar("0.9");
   r.run();
   const io::Summary& s = r.summary();
