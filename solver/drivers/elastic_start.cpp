@@ -1,6 +1,5 @@
 #include "solver/drivers/elastic_start.h"
 
-#include "common/model/events.h"
 #include "solver/integrators/static_solver.h"
 
 #include <algorithm>
@@ -38,7 +37,6 @@ ElasticStart elastic_start(const FailureModel& model, const model::Constraints& 
                            const std::vector<double>& f_ext, const ElasticStartInput& in) {
   check_scene(model, c, f_ext, in);
   ElasticStart s;
-  s.fraction = in.fraction;
   // u1: the static solution for the prescribed velocities (a displacement per second of loading).
   model::Constraints unit = c;
   for (size_t k = 0; k < unit.dofs.size(); ++k)
@@ -49,11 +47,8 @@ ElasticStart elastic_start(const FailureModel& model, const model::Constraints& 
   for (double& x : u_end)
     x *= in.duration;
   const std::vector<CriticalFactor> factors = model.check().edge_factors(u_end.data());
-  std::vector<double> lambda(factors.size());
-  for (size_t e = 0; e < factors.size(); ++e)
-    lambda[e] = factors[e].factor;
-  const std::size_t first = model::critical_event(lambda);
-  const double lambda1 = first == lambda.size() ? 1.0 : std::min(1.0, lambda[first]);
+  const std::size_t first = critical_edge(factors);
+  const double lambda1 = first == factors.size() ? 1.0 : std::min(1.0, factors[first].factor);
   s.first_failure_time = lambda1 * in.duration;
   // t0 on the step grid (the fixed rate counts its steps), below t1.
   s.time = std::floor(in.fraction * s.first_failure_time / in.time_step) * in.time_step;

@@ -17,7 +17,6 @@
 namespace psm::solver {
 
 struct ElasticStart {
-  double fraction = 0.0;           ///< of the first-failure time, as asked
   double first_failure_time = 0.0; ///< t1 = lambda1 T [s], or T if nothing fails by then
   double time = 0.0;               ///< t0: the loading time the explicit run starts at [s]
   std::vector<double> u;           ///< u(t0) = t0 u1, all dofs

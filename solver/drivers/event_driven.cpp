@@ -1,6 +1,5 @@
 #include "solver/drivers/event_driven.h"
 
-#include "common/model/events.h"
 #include "solver/integrators/updatable_cholesky.h"
 
 #include <algorithm>
@@ -439,17 +438,15 @@ EventDrivenResult EventDriver::run() {
       break;
     }
     const std::vector<CriticalFactor> factors = model_.check().edge_factors(u_.data());
-    std::vector<double> lambda(factors.size());
-    for (size_t e = 0; e < factors.size(); ++e)
-      lambda[e] = factors[e].factor;
-    const std::size_t e = model::critical_event(lambda);
-    if (e == lambda.size() || lambda[e] > 1.0) { // nothing breaks before the end of loading
+    const std::size_t e = critical_edge(factors);
+    if (e == factors.size() ||
+        factors[e].factor > 1.0) { // nothing breaks before the end of loading
       r.curve.push_back(point(event, 1.0, d_ref, f_ref));
       r.u = u_;
-      r.stop_reason = e == lambda.size() ? "no-more-events" : "end-of-loading";
+      r.stop_reason = e == factors.size() ? "no-more-events" : "end-of-loading";
       break;
     }
-    const double lam = lambda[e];
+    const double lam = factors[e].factor;
     const io::CurvePoint p = point(event, lam, d_ref, f_ref);
     r.curve.push_back(p);
     r.events.push_back(

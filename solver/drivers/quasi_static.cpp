@@ -16,21 +16,23 @@ namespace psm::solver {
 
 namespace {
 
+/// The curve's loading direction: the sign of the curve dofs' velocity (+1 if they do not move).
+double loading_sign(const QuasiStaticOptions& opt, const std::vector<double>& pv) {
+  double v_sum = 0.0;
+  for (int d : opt.curve_dofs)
+    v_sum += pv[d];
+  return v_sum < 0.0 ? -1.0 : 1.0;
+}
+
 /// The curve's point at a step: the mean displacement of the curve dofs, loading direction
 /// positive, the sum of the internal forces on them, same sign, and each constrained selector's
 /// reaction.
 class CurveSampler {
 public:
-  CurveSampler(const QuasiStaticOptions& opt, const std::vector<double>& pv,
-               const std::vector<double>& f_ext, double dt, double t_start)
+  CurveSampler(const QuasiStaticOptions& opt, double sign, const std::vector<double>& f_ext,
+               double dt, double t_start)
       : opt_(opt), f_ext_(f_ext), dt_(dt), t_start_(t_start),
-        inv_n_(1.0 / static_cast<double>(opt.curve_dofs.size())) {
-    // Loading direction: the sign of the curve dofs' velocity (+1 if they do not move).
-    double v_sum = 0.0;
-    for (int d : opt.curve_dofs)
-      v_sum += pv[d];
-    sign_ = v_sum < 0.0 ? -1.0 : 1.0;
-  }
+        inv_n_(1.0 / static_cast<double>(opt.curve_dofs.size())), sign_(sign) {}
   io::CurvePoint sample(long step, const CentralDifference& cd, long n_broken) const {
     io::CurvePoint p;
     p.step = step;
@@ -48,12 +50,11 @@ public:
     }
     return p;
   }
-  double sign() const { return sign_; } ///< the curve's loading direction, +1 or -1
 
 private:
   const QuasiStaticOptions& opt_;
   const std::vector<double>& f_ext_;
-  double dt_, t_start_, inv_n_, sign_ = 1.0;
+  double dt_, t_start_, inv_n_, sign_;
 };
 
 /// The force measure (force_window.h): the mean reaction over the case's window, and the peaks
@@ -211,7 +212,7 @@ QuasiStaticResult run_quasi_static(FailureModel& model, const model::Constraints
                                  opt.time_step_safety, opt.time_step);
   const double dt = r.time_step;
   RateController rate(opt, dt);
-  const double curve_sign = CurveSampler(opt, pv, f_ext, dt, 0.0).sign();
+  const double curve_sign = loading_sign(opt, pv);
   ElasticStart start = start_state(model, c, f_ext, opt, dt, curve_sign);
   r.start_time = start.time;
   r.first_failure_time = start.first_failure_time;
@@ -220,7 +221,7 @@ QuasiStaticResult run_quasi_static(FailureModel& model, const model::Constraints
   CentralDifference cd(model, constraints_at(c, start.time), f_ext, opt.damping,
                        opt.damping_coefficient, dt, std::move(start.u), std::move(start.v));
   cd.set_prescribed_velocities(pv);
-  const CurveSampler sampler(opt, pv, f_ext, dt, start.time);
+  const CurveSampler sampler(opt, curve_sign, f_ext, dt, start.time);
   ForceMeasure measure(opt, dt);
   StoppingRule stopping_rule(opt.stop_after_drop);
   const std::vector<BreakRecord>& breaks = model.state().breaks();

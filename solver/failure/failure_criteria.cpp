@@ -1,5 +1,7 @@
 #include "solver/failure/failure_criteria.h"
 
+#include "common/model/events.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -173,6 +175,13 @@ CoulombForces coulomb_update(double dn, double ds, double kn, double ks, const S
   }
   out.fs = st.fs;
   return out;
+}
+
+std::size_t critical_edge(const std::vector<CriticalFactor>& factors) {
+  std::vector<double> lambda(factors.size());
+  for (std::size_t e = 0; e < factors.size(); ++e)
+    lambda[e] = factors[e].factor;
+  return model::critical_event(lambda);
 }
 
 } // namespace psm::solver

@@ -125,6 +125,9 @@ CriticalFactor conventional_factor(double fn_ref, double fs_ref, double contact_
 /// and where G_fc > 0 not before lambda^2 (sigma_1 - sigma_3)(eps_1 - eps_3) d = G_fc.
 CriticalFactor particle_stress_factor(const Eigen::Ref<const Eigen::Vector3d>& principal_ref,
                                       double distance, const Strength& s);
+/// The candidate that fails first: model::critical_event on the factors (the lowest index within
+/// the tie width of the smallest); factors.size() when none is finite.
+std::size_t critical_edge(const std::vector<CriticalFactor>& factors);
 
 /// The state of a broken pair under Eq. 33.
 struct CoulombState {

@@ -1,7 +1,5 @@
 #include "solver/failure/failure_model.h"
 
-#include "common/model/events.h"
-
 #include <cmath>
 
 namespace psm::solver {
@@ -82,11 +80,11 @@ int FailureModel::break_most_critical_after_forces(const double* u) {
   std::size_t pick = 0;
   if (failing_.size() > 1) {
     const std::vector<CriticalFactor> all = check_.edge_factors(u);
-    std::vector<double> factor(failing_.size());
+    std::vector<CriticalFactor> of_failing(failing_.size());
     for (std::size_t k = 0; k < failing_.size(); ++k)
-      factor[k] = all[failing_[k].first].factor;
-    pick = model::critical_event(factor); // failing_ is in edge order: ties go to the lowest
-    if (pick == factor.size()) pick = 0;
+      of_failing[k] = all[failing_[k].first];
+    pick = critical_edge(of_failing); // failing_ is in edge order: ties go to the lowest
+    if (pick == of_failing.size()) pick = 0;
   }
   break_edge(failing_[pick].first, failing_[pick].second);
   return 1;

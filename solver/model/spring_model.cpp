@@ -181,11 +181,8 @@ std::vector<int> team_ranges(int n_tri, int block, int n_threads) {
 
 } // namespace
 
-void SpringModel::assign_seam_sums(ScatterPlan& p) const {
+void SpringModel::assign_seam_sums(ScatterPlan& p, const std::vector<int>& seam_index) const {
   std::vector<int> last(p.seam_particle.size(), 0); // the last range touching seam particle j
-  std::vector<int> seam_index(n_nodes_, -1);
-  for (size_t j = 0; j < p.seam_particle.size(); ++j)
-    seam_index[p.seam_particle[j]] = static_cast<int>(j);
   for (int k = 0; k < p.n_threads; ++k)
     for (int t = p.range_begin[k]; t < p.range_begin[k + 1]; ++t)
       for (int v : triangles_[t])
@@ -250,7 +247,7 @@ SpringModel::ScatterPlan SpringModel::build_scatter_plan(int n_threads) const {
   }
   p.seam_corner_begin[n_threads] = static_cast<int>(p.seam_slot.size());
   p.seam_force.assign(2 * p.seam_slot.size(), 0.0);
-  assign_seam_sums(p);
+  assign_seam_sums(p, seam_index);
   return p;
 }
 

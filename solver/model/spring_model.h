@@ -220,7 +220,8 @@ private:
   };
   /// The particles not all of whose triangles lie in one of the ranges, and those of none.
   std::vector<int> seam_particles(const std::vector<int>& range_begin) const;
-  void assign_seam_sums(ScatterPlan& plan) const; ///< seam_sum_begin, seam_sum, done
+  /// seam_sum_begin, seam_sum, done; seam_index: particle -> its index in seam_particle, or -1.
+  void assign_seam_sums(ScatterPlan& plan, const std::vector<int>& seam_index) const;
   ScatterPlan build_scatter_plan(int n_threads) const;
   ScatterPlan& scatter_plan(int n_threads) const; ///< thread-safe
   void scatter_forces_team(const double* u, double* f) const;
