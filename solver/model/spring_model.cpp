@@ -1,5 +1,7 @@
 #include "solver/model/spring_model.h"
 
+#include "solver/model/cst_kernel.h"
+
 #include <algorithm>
 #include <bit>
 #include <stdexcept>
@@ -341,26 +343,47 @@ template <class Sink, bool kStress>
 inline void SpringModel::forces_cst_stress(int t_begin, int t_end, const double* u, Sink sink,
                                            double* stress) const {
   const double d11 = elasticity_.d11, d12 = elasticity_.d12, d33 = elasticity_.d33;
-  for (int t = t_begin; t < t_end; ++t) {
-    const std::array<int, 3>& tri = triangles_[t];
-    const double* g = &gradient_[7 * static_cast<size_t>(t)];
-    const double ux0 = u[2 * tri[0]], uy0 = u[2 * tri[0] + 1];
-    const double ux1 = u[2 * tri[1]], uy1 = u[2 * tri[1] + 1];
-    const double ux2 = u[2 * tri[2]], uy2 = u[2 * tri[2] + 1];
-    const double exx = g[0] * ux0 + g[1] * ux1 + g[2] * ux2;
-    const double eyy = g[3] * uy0 + g[4] * uy1 + g[5] * uy2;
-    const double gxy = g[3] * ux0 + g[4] * ux1 + g[5] * ux2 + g[0] * uy0 + g[1] * uy1 + g[2] * uy2;
-    const double sxx = d11 * exx + d12 * eyy; // sigma = D B u
-    const double syy = d12 * exx + d11 * eyy;
-    const double sxy = d33 * gxy;
+  const auto write_stress = [stress](int t, double sxx, double syy, double sxy) {
     if constexpr (kStress) {
       stress[3 * static_cast<size_t>(t)] = sxx;
       stress[3 * static_cast<size_t>(t) + 1] = syy;
       stress[3 * static_cast<size_t>(t) + 2] = sxy;
     }
-    const double txx = g[6] * sxx, tyy = g[6] * syy, txy = g[6] * sxy; // t A sigma
-    for (int c = 0; c < 3; ++c)                                        // f = t A B^T sigma
-      sink(t, c, g[c] * txx + g[3 + c] * txy, g[3 + c] * tyy + g[c] * txy);
+  };
+  int t = t_begin;
+  // Two triangles at a time, one a lane (cst_kernel.h): each lane has the scalar bits.
+  const cst::Pair p11 = {d11, d11}, p12 = {d12, d12}, p33 = {d33, d33};
+  for (; t + 1 < t_end; t += 2) {
+    const std::array<int, 3>& ta = triangles_[t];
+    const std::array<int, 3>& tb = triangles_[t + 1];
+    const double* ga = &gradient_[7 * static_cast<size_t>(t)];
+    cst::Pair g[7], ux[3], uy[3];
+    for (int k = 0; k < 7; ++k)
+      g[k] = cst::Pair{ga[k], ga[7 + k]};
+    for (int c = 0; c < 3; ++c) {
+      ux[c] = cst::Pair{u[2 * ta[c]], u[2 * tb[c]]};
+      uy[c] = cst::Pair{u[2 * ta[c] + 1], u[2 * tb[c] + 1]};
+    }
+    const cst::TriangleResult<cst::Pair> r = cst::triangle_forces(g, ux, uy, p11, p12, p33);
+    write_stress(t, r.sxx[0], r.syy[0], r.sxy[0]);
+    write_stress(t + 1, r.sxx[1], r.syy[1], r.sxy[1]);
+    for (int c = 0; c < 3; ++c) // the sink sees the corners in the scalar loop's order
+      sink(t, c, r.fx[c][0], r.fy[c][0]);
+    for (int c = 0; c < 3; ++c)
+      sink(t + 1, c, r.fx[c][1], r.fy[c][1]);
+  }
+  if (t < t_end) { // the odd one out
+    const std::array<int, 3>& tri = triangles_[t];
+    const double* gt = &gradient_[7 * static_cast<size_t>(t)];
+    double g[7], ux[3], uy[3];
+    for (int k = 0; k < 7; ++k)
+      g[k] = gt[k];
+    for (int c = 0; c < 3; ++c)
+      ux[c] = u[2 * tri[c]], uy[c] = u[2 * tri[c] + 1];
+    const cst::TriangleResult<double> r = cst::triangle_forces(g, ux, uy, d11, d12, d33);
+    write_stress(t, r.sxx, r.syy, r.sxy);
+    for (int c = 0; c < 3; ++c)
+      sink(t, c, r.fx[c], r.fy[c]);
   }
 }
 

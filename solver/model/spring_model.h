@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -157,6 +158,12 @@ public:
   const TriangleSprings& springs(int t) const { return springs_[t]; }
   const std::array<int, 3>& triangle(int t) const { return triangles_[t]; }
   Matrix6 element_stiffness(int t) const;
+  /// The cst kernel's seven numbers of triangle t: b_0..2, c_0..2 (dN/dx, dN/dy) and t A
+  /// (cst_kernel.h); empty for the other kernels.
+  std::span<const double> cst_gradient(int t) const {
+    if (gradient_.empty()) return {};
+    return {gradient_.data() + 7 * static_cast<size_t>(t), 7};
+  }
   /// Triangles whose 6x6 stiffness has a negative eigenvalue (indefinite element).
   int n_indefinite_triangles() const { return n_indefinite_; }
   int n_colors() const { return static_cast<int>(color_chunks_.size()); }

@@ -1,11 +1,14 @@
 // The static solver and the global operator on tiny systems checked by hand.
 #include "common/mesh/distributions.h"
 #include "solver/integrators/static_solver.h"
+#include "solver/model/cst_kernel.h"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <span>
 
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -165,6 +168,50 @@ TEST(Static, ScatterEqualsGatherBitForBit) {
       ASSERT_EQ(bits(f[i]), bits(f_gather[i])) << "dof " << i << " threads " << n_threads;
     std::fill(f.begin(), f.end(), -1.0); // stale values the next call must overwrite
   }
+  omp_set_num_threads(threads);
+}
+
+// Requirement: the cst kernel, which evaluates triangles two at a time (cst_kernel.h), shall give
+// the forces of the one-triangle evaluation summed in increasing triangle order from 0.0 (the
+// gather's sums) bit for bit, on an odd number of triangles (the last one alone), for the gather
+// and the scatter schedule on 1 and 2 threads: the lanes are wired to the right triangles.
+TEST(Static, CstPairsGiveTheOneTriangleSums) {
+  PackedPlate plate = packed_plate();
+  mesh::Mesh& m = plate.mesh;
+  if (m.n_triangles() % 2 == 0) m.triangles.pop_back();
+  const std::vector<double>& u = plate.u;
+  const StiffnessSource exact{false, Calibration::exact};
+  const SpringModel gather(m, model::Material{}, 1.0, exact, ForceKernel::cst,
+                           ForceSchedule::gather);
+  const SpringModel scatter(m, model::Material{}, 1.0, exact, ForceKernel::cst,
+                            ForceSchedule::scatter);
+  ASSERT_EQ(gather.n_triangles() % 2, 1);
+  ASSERT_GE(gather.n_triangles(), kParallelThreshold);
+  const Elasticity& d = gather.elasticity();
+  std::vector<double> expected(gather.n_dofs(), 0.0);
+  for (int t = 0; t < gather.n_triangles(); ++t) {
+    const std::span<const double> gt = gather.cst_gradient(t);
+    ASSERT_EQ(gt.size(), 7u);
+    double g[7], ux[3], uy[3];
+    std::copy(gt.begin(), gt.end(), g);
+    const std::array<int, 3>& tri = gather.triangle(t);
+    for (int c = 0; c < 3; ++c)
+      ux[c] = u[2 * tri[c]], uy[c] = u[2 * tri[c] + 1];
+    const cst::TriangleResult<double> r = cst::triangle_forces(g, ux, uy, d.d11, d.d12, d.d33);
+    for (int c = 0; c < 3; ++c)
+      expected[2 * tri[c]] += r.fx[c], expected[2 * tri[c] + 1] += r.fy[c];
+  }
+  const int threads = omp_get_max_threads();
+  for (const SpringModel* model : {&gather, &scatter})
+    for (const int n_threads : {1, 2}) {
+      omp_set_num_threads(n_threads);
+      std::vector<double> f(model->n_dofs(), -1.0);
+      model->internal_forces(u.data(), f.data());
+      for (int i = 0; i < model->n_dofs(); ++i)
+        ASSERT_EQ(bits(f[i]), bits(expected[i]))
+            << "dof " << i << " schedule " << static_cast<int>(model->schedule()) << " threads "
+            << n_threads;
+    }
   omp_set_num_threads(threads);
 }
 

@@ -1,8 +1,10 @@
 // One triangle checked by hand: the calibrations against the CST (docs/spring-model.md).
 #include "solver/model/calibration.h"
+#include "solver/model/cst_kernel.h"
 #include "solver/model/elasticity.h"
 #include "solver/model/triangle_springs.h"
 
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -294,6 +296,49 @@ TEST(Triangle, Fit8IsIndefiniteOnSomeTrianglesAtHighPoissonsRatio) {
       EXPECT_GT(Eigen::SelfAdjointEigenSolver<Matrix6>(kf, Eigen::EigenvaluesOnly).eigenvalues()[0],
                 -1e-10 * kf.diagonal().cwiseAbs().maxCoeff())
           << "nu " << nu << ", apex " << deg;
+    }
+  }
+}
+
+// Requirement: each lane of the two-triangle cst kernel shall give the bits of the one-triangle
+// evaluation, for inputs over 60 decades of magnitude, of both signs, with signed zeros, and for
+// two different triangles in the two lanes (cst_kernel.h).
+TEST(CstKernel, EachLaneOfAPairHasTheScalarBits) {
+  Rng rng{17};
+  const auto value = [&rng]() {
+    const double r = rng.next();
+    if (r < 0.05) return r < 0.025 ? 0.0 : -0.0;
+    const double m = (rng.next() < 0.5 ? -1.0 : 1.0) * (0.5 + rng.next());
+    return std::ldexp(m, static_cast<int>(200.0 * rng.next()) - 100);
+  };
+  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  for (int trial = 0; trial < 20000; ++trial) {
+    double g[2][7], ux[2][3], uy[2][3], d[3];
+    for (int lane = 0; lane < 2; ++lane) {
+      for (double& x : g[lane])
+        x = value();
+      for (int c = 0; c < 3; ++c)
+        ux[lane][c] = value(), uy[lane][c] = value();
+    }
+    for (double& x : d)
+      x = value();
+    cst::Pair pg[7], pux[3], puy[3];
+    for (int k = 0; k < 7; ++k)
+      pg[k] = cst::Pair{g[0][k], g[1][k]};
+    for (int c = 0; c < 3; ++c)
+      pux[c] = cst::Pair{ux[0][c], ux[1][c]}, puy[c] = cst::Pair{uy[0][c], uy[1][c]};
+    const cst::TriangleResult<cst::Pair> pair = cst::triangle_forces(
+        pg, pux, puy, cst::Pair{d[0], d[0]}, cst::Pair{d[1], d[1]}, cst::Pair{d[2], d[2]});
+    for (int lane = 0; lane < 2; ++lane) {
+      const cst::TriangleResult<double> one =
+          cst::triangle_forces(g[lane], ux[lane], uy[lane], d[0], d[1], d[2]);
+      ASSERT_EQ(bits(pair.sxx[lane]), bits(one.sxx)) << "trial " << trial << " lane " << lane;
+      ASSERT_EQ(bits(pair.syy[lane]), bits(one.syy)) << "trial " << trial << " lane " << lane;
+      ASSERT_EQ(bits(pair.sxy[lane]), bits(one.sxy)) << "trial " << trial << " lane " << lane;
+      for (int c = 0; c < 3; ++c) {
+        ASSERT_EQ(bits(pair.fx[c][lane]), bits(one.fx[c])) << "trial " << trial << " corner " << c;
+        ASSERT_EQ(bits(pair.fy[c][lane]), bits(one.fy[c])) << "trial " << trial << " corner " << c;
+      }
     }
   }
 }
