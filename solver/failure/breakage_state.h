@@ -29,6 +29,8 @@ public:
   /// The edges broken so far, in the order they broke.
   const std::vector<BreakRecord>& breaks() const { return breaks_; }
   bool is_damaged(int t) const { return damaged_index_[t] >= 0; }
+  /// Triangle t's place in the order of damage (damaged_triangle's k), or -1 while intact.
+  int damaged_index(int t) const { return damaged_index_[t]; }
   int n_damaged() const { return static_cast<int>(damaged_.size()); }
   int damaged_triangle(int k) const { return damaged_[k].triangle; } ///< in order of damage
   /// The 6x6 stiffness of damaged triangle t (its current springs).

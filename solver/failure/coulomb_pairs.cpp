@@ -7,7 +7,7 @@ CoulombPairs::CoulombPairs(const EdgeTopology& topology, const FailureSettings& 
 
 void CoulombPairs::add(int e, double kn, double ks) {
   pair_index_[e] = static_cast<int>(pairs_.size());
-  pairs_.push_back({e, kn, ks, {}});
+  pairs_.push_back({e, kn, ks, {}, {}});
 }
 
 CoulombForces CoulombPairs::forces(int k, const double* u) const {
@@ -28,7 +28,8 @@ CoulombForces CoulombPairs::advance(int k, const double* u) {
   Pair& bp = pairs_[k];
   double dn, ds;
   relative_displacement(topology_.edge(bp.edge), u, dn, ds);
-  return coulomb_update(dn, ds, bp.kn, bp.ks, settings_.strength, bp.state); // Eq. 33
+  bp.advanced = coulomb_update(dn, ds, bp.kn, bp.ks, settings_.strength, bp.state); // Eq. 33
+  return bp.advanced;
 }
 
 } // namespace psm::solver

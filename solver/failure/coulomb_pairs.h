@@ -36,6 +36,9 @@ public:
   CoulombForces forces(int k, const double* u) const;
   /// The incremental law's step (Eq. 19, Eq. 33): advances pair k's state to u, returns its forces.
   CoulombForces advance(int k, const double* u);
+  /// What the last advance of pair k returned: forces(k, u) at that u under the incremental law
+  /// (fn from the same dn, fs the state's), without evaluating it again.
+  const CoulombForces& advanced(int k) const { return pairs_[k].advanced; }
 
 private:
   const EdgeTopology& topology_;
@@ -44,6 +47,7 @@ private:
     int edge;
     double kn, ks;
     CoulombState state;
+    CoulombForces advanced; ///< the last advance's forces
   };
   std::vector<Pair> pairs_;
   std::vector<int> pair_index_; ///< per edge: index into pairs_, or -1

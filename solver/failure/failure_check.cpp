@@ -214,11 +214,12 @@ void FailureCheck::screen_triangles(const double* u, bool screened, int& n_flagg
   char* tri_flag = tri_flag_.data();
   const MeanScreen& screen = screen_;
   if (particle && emit_stress_) {
-    // The intact triangles' stresses came with the forces, and their screen (screen_block).
+    // The intact triangles' stresses came with the forces, and their screen (screen_block); the
+    // damaged ones' spring forces too (FailureModel::triangle_forces).
 #pragma omp for schedule(static) reduction(+ : n_flagged)
     for (int k = 0; k < n_damaged; ++k) {
       const int t = state_.damaged_triangle(k);
-      stresses_.triangle_stress(t, u, ts[3 * t], ts[3 * t + 1], ts[3 * t + 2]);
+      stresses_.damaged_stress_after_forces(t, u, ts[3 * t], ts[3 * t + 1], ts[3 * t + 2]);
       tri_flag[t] = screen.may_fail_wide(ts[3 * t], ts[3 * t + 1], ts[3 * t + 2]);
       n_flagged += tri_flag[t];
     }

@@ -43,10 +43,16 @@ double mohr_coulomb_k(double phi) {
   if (phi != last_phi) last_phi = phi, last_k = std::tan(std::numbers::pi / 4.0 + phi / 2.0);
   return last_k;
 }
-double cached_tan(double phi) {
+/// tan(phi), cached for the last phi; one cache a kSlot, so that the friction and the sliding
+/// friction angle, used in turn by the Coulomb pairs, do not evict each other.
+template <int kSlot = 0> double cached_tan(double phi) {
   static thread_local double last_phi = NAN, last_tan = 0.0;
   if (phi != last_phi) last_phi = phi, last_tan = std::tan(phi);
   return last_tan;
+}
+/// tan of the pair's friction angle: psi once it has slid, phi before (Eq. 33).
+double pair_tan(const Strength& s, bool has_slid) {
+  return has_slid ? cached_tan<1>(s.sliding_friction) : cached_tan<2>(s.friction);
 }
 } // namespace
 
@@ -141,14 +147,14 @@ TotalCoulomb coulomb_total(double dn, double ds, double kn, double ks, const Str
   if (dn >= 0.0) return out; // Eq. 33: open, F_n = F_s = 0
   out.forces.fn = -kn * dn;
   const double trial = ks * ds;
-  const double cap = out.forces.fn * std::tan(has_slid ? s.sliding_friction : s.friction);
+  const double cap = out.forces.fn * pair_tan(s, has_slid);
   if (std::abs(trial) < cap) { // Eq. 33: stick
     out.state = PairState::stick;
     out.forces.fs = trial;
   } else { // Eq. 33: F_s = F_n tan(psi)
     has_slid = true;
     out.state = PairState::slip;
-    out.forces.fs = std::copysign(out.forces.fn * std::tan(s.sliding_friction), trial);
+    out.forces.fs = std::copysign(out.forces.fn * cached_tan<1>(s.sliding_friction), trial);
     out.forces.sliding = true;
   }
   return out;
@@ -165,12 +171,12 @@ CoulombForces coulomb_update(double dn, double ds, double kn, double ks, const S
   out.fn = -kn * dn; // Eq. 19, integrated from the unstressed state
   const double trial = st.fs + ks * (ds - st.ds_last); // Eq. 19
   st.ds_last = ds;
-  const double cap = out.fn * std::tan(st.has_slid ? s.sliding_friction : s.friction);
+  const double cap = out.fn * pair_tan(s, st.has_slid);
   if (std::abs(trial) < cap) { // Eq. 33: stick
     st.fs = trial;
   } else { // Eq. 33: F_s = F_n tan(psi)
     st.has_slid = true;
-    st.fs = std::copysign(out.fn * std::tan(s.sliding_friction), trial);
+    st.fs = std::copysign(out.fn * cached_tan<1>(s.sliding_friction), trial);
     out.sliding = true;
   }
   out.fs = st.fs;

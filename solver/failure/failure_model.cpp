@@ -43,6 +43,7 @@ void FailureModel::break_edge(int e, FailureMode mode) {
     if (t < 0) continue;
     if (state_.damage_triangle(t)) elastic_.deactivate_triangle(t); // leaves the fast path
   }
+  stresses_.resize_damaged(state_.n_damaged());
   for (int p : {ed.a, ed.b})
     if (state_.lose_edge(p)) contacts_.add_particle(p, topology_.radius(p));
 }
@@ -96,6 +97,7 @@ void FailureModel::triangle_forces(int t, const double* u, double fe[6]) const {
   for (int c = 0; c < 3; ++c)
     ue[2 * c] = u[2 * tri[c]], ue[2 * c + 1] = u[2 * tri[c] + 1];
   const Vector6 k_u = state_.damaged_stiffness(t) * ue; // what is left of the triangle (Fig. 7)
+  stresses_.keep_damaged_forces(t, k_u);                // for the check after this pass
   for (int i = 0; i < 6; ++i)
     fe[i] = k_u[i];
   for (int i = 0; i < 3; ++i) { // edge i joins corners i and i + 1

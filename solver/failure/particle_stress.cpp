@@ -50,15 +50,28 @@ void StressRecovery::triangle_stress(int t, const double* u, double& sxx, double
     sxx = d.d11 * exx + d.d12 * eyy, syy = d.d12 * exx + d.d11 * eyy, sxy = d.d33 * gxy;
     return;
   }
-  const std::vector<mesh::Point>& x0 = topology_.x0();
-  // Otherwise the virial of the springs the triangle carries now: sigma = (1/V) sum_c x_c (x) f_c
-  // with f = K u (for the CST this is D B u exactly), plus half the virial -d e (x) R of each
-  // closed broken pair on its edges (the whole of it on a boundary edge).
+  // Otherwise the virial of the springs the triangle carries now (virial_stress).
   const Matrix6 k = state_.triangle_stiffness(t);
   Vector6 ue;
   for (int c = 0; c < 3; ++c)
     ue[2 * c] = u[2 * tri[c]], ue[2 * c + 1] = u[2 * tri[c] + 1];
-  const Vector6 f = k * ue;
+  const Vector6 f = k * ue; // the product FailureModel::triangle_forces forms: the same bits
+  virial_stress(t, u, f.data(), false, sxx, syy, sxy);
+}
+
+void StressRecovery::damaged_stress_after_forces(int t, const double* u, double& sxx, double& syy,
+                                                 double& sxy) const {
+  const bool advanced = settings_.pair_law == PairLaw::incremental;
+  virial_stress(t, u, &damaged_forces_[6 * static_cast<size_t>(state_.damaged_index(t))], advanced,
+                sxx, syy, sxy);
+}
+
+// sigma = (1/V) sum_c x_c (x) f_c with f = K u (for the CST this is D B u exactly), plus half the
+// virial -d e (x) R of each closed broken pair on its edges (the whole of it on a boundary edge).
+void StressRecovery::virial_stress(int t, const double* u, const double* f, bool advanced,
+                                   double& sxx, double& syy, double& sxy) const {
+  const std::array<int, 3>& tri = topology_.triangle(t);
+  const std::vector<mesh::Point>& x0 = topology_.x0();
   double vxx = 0, vxy = 0, vyx = 0, vyy = 0;
   for (int c = 0; c < 3; ++c) {
     vxx += x0[tri[c]].x * f[2 * c], vxy += x0[tri[c]].x * f[2 * c + 1];
@@ -69,7 +82,8 @@ void StressRecovery::triangle_stress(int t, const double* u, double& sxx, double
       const int e = topology_.triangle_edges(t)[i];
       if (!state_.is_broken(e) || pairs_.of_edge(e) < 0) continue;
       const Edge& ed = topology_.edge(e);
-      const CoulombForces c = pairs_.forces(pairs_.of_edge(e), u);
+      const int k = pairs_.of_edge(e);
+      const CoulombForces c = advanced ? pairs_.advanced(k) : pairs_.forces(k, u);
       if (c.fn <= 0.0) continue; // open
       const double fn = c.fn, fs = c.fs;
       const double rx = fn * ed.ex + fs * ed.ey, ry = fn * ed.ey - fs * ed.ex; // on b

@@ -25,6 +25,19 @@ public:
   /// Stress of triangle t (tension positive): D B u while intact with a CST-exact calibration,
   /// else the virial of its current springs and of the closed broken pairs on its edges.
   void triangle_stress(int t, const double* u, double& sxx, double& syy, double& sxy) const;
+  /// triangle_stress of a damaged triangle t from the forces K u of its springs that the last
+  /// force pass kept (keep_damaged_forces): the same bits, without the 6x6 product again.
+  void damaged_stress_after_forces(int t, const double* u, double& sxx, double& syy,
+                                   double& sxy) const;
+  /// The force pass's K u of damaged triangle t (from the thread that owns t's block; the slots
+  /// of different triangles are apart). Needs room for every damaged triangle (resize_damaged).
+  void keep_damaged_forces(int t, const Vector6& k_u) const {
+    double* f = &damaged_forces_[6 * static_cast<size_t>(state_.damaged_index(t))];
+    for (int i = 0; i < 6; ++i)
+      f[i] = k_u[i];
+  }
+  /// Room for the kept forces of n_damaged triangles.
+  void resize_damaged(int n_damaged) { damaged_forces_.resize(6 * static_cast<size_t>(n_damaged)); }
   /// Per triangle stress (sxx, syy, sxy) at u.
   void triangle_stresses(const double* u, std::vector<double>& ts) const;
   /// Area-weighted particle means of the triangle stresses ts; intact_only leaves damaged
@@ -40,6 +53,12 @@ public:
 private:
   void triangle_strain(int t, const double* u, double& exx, double& eyy, double& gxy) const;
   void particle_stresses_eq28(const double* u, std::vector<double>& s) const;
+  /// The virial stress of the springs' forces f = K u of triangle t, and, damaged, of the closed
+  /// broken pairs on its edges.
+  /// advanced: the pairs' forces are those of their advance in the force pass at this u (the
+  /// incremental law's, which forces() at that u gives bit for bit).
+  void virial_stress(int t, const double* u, const double* f, bool advanced, double& sxx,
+                     double& syy, double& sxy) const;
 
   const EdgeTopology& topology_;
   const BreakageState& state_;
@@ -47,6 +66,7 @@ private:
   const Elasticity& elasticity_;
   bool cst_exact_;
   const FailureSettings& settings_;
+  mutable std::vector<double> damaged_forces_; ///< K u of each damaged triangle, 6 a triangle
 };
 
 } // namespace psm::solver
