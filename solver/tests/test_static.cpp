@@ -142,17 +142,26 @@ std::uint64_t bits(double v) {
   return std::bit_cast<std::uint64_t>(v);
 }
 
+// The cst kernel of the exact calibration on m on the gather and on the scatter schedule.
+struct GatherAndScatter {
+  explicit GatherAndScatter(const mesh::Mesh& m)
+      : gather(m, model::Material{}, 1.0, StiffnessSource{false, Calibration::exact},
+               ForceKernel::cst, ForceSchedule::gather),
+        scatter(m, model::Material{}, 1.0, StiffnessSource{false, Calibration::exact},
+                ForceKernel::cst, ForceSchedule::scatter) {}
+  const SpringModel gather;
+  const SpringModel scatter;
+};
+
 // Requirement: the scatter schedule shall give the gather's forces bit for bit on 1, 2 and 3
 // threads (its seam particles summed in the gather's order), overwriting whatever f held.
 TEST(Static, ScatterEqualsGatherBitForBit) {
   const PackedPlate plate = packed_plate();
   const mesh::Mesh& m = plate.mesh;
   const std::vector<double>& u = plate.u;
-  const StiffnessSource exact{false, Calibration::exact};
-  const SpringModel gather(m, model::Material{}, 1.0, exact, ForceKernel::cst,
-                           ForceSchedule::gather);
-  const SpringModel scatter(m, model::Material{}, 1.0, exact, ForceKernel::cst,
-                            ForceSchedule::scatter);
+  const GatherAndScatter models(m);
+  const SpringModel& gather = models.gather;
+  const SpringModel& scatter = models.scatter;
   ASSERT_GE(scatter.n_triangles(), kParallelThreshold); // really runs on the threads asked for
   ASSERT_EQ(scatter.schedule(), ForceSchedule::scatter);
   EXPECT_FALSE(scatter.has_corner_forces()); // the integrator's unfused step
@@ -180,11 +189,9 @@ TEST(Static, CstPairsGiveTheOneTriangleSums) {
   mesh::Mesh& m = plate.mesh;
   if (m.n_triangles() % 2 == 0) m.triangles.pop_back();
   const std::vector<double>& u = plate.u;
-  const StiffnessSource exact{false, Calibration::exact};
-  const SpringModel gather(m, model::Material{}, 1.0, exact, ForceKernel::cst,
-                           ForceSchedule::gather);
-  const SpringModel scatter(m, model::Material{}, 1.0, exact, ForceKernel::cst,
-                            ForceSchedule::scatter);
+  const GatherAndScatter models(m);
+  const SpringModel& gather = models.gather;
+  const SpringModel& scatter = models.scatter;
   ASSERT_EQ(gather.n_triangles() % 2, 1);
   ASSERT_GE(gather.n_triangles(), kParallelThreshold);
   const Elasticity& d = gather.elasticity();
