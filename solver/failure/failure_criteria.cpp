@@ -43,8 +43,8 @@ double mohr_coulomb_k(double phi) {
   if (phi != last_phi) last_phi = phi, last_k = std::tan(std::numbers::pi / 4.0 + phi / 2.0);
   return last_k;
 }
-/// tan(phi), cached for the last phi; one cache a kSlot, so that the friction and the sliding
-/// friction angle, used in turn by the Coulomb pairs, do not evict each other.
+/// tan(phi), cached for the last phi; one cache a kSlot, so that the friction angle (slot 0) and
+/// the sliding friction angle (slot 1), used in turn by the Coulomb pairs, do not evict each other.
 template <int kSlot = 0> double cached_tan(double phi) {
   static thread_local double last_phi = NAN, last_tan = 0.0;
   if (phi != last_phi) last_phi = phi, last_tan = std::tan(phi);
@@ -52,7 +52,7 @@ template <int kSlot = 0> double cached_tan(double phi) {
 }
 /// tan of the pair's friction angle: psi once it has slid, phi before (Eq. 33).
 double pair_tan(const Strength& s, bool has_slid) {
-  return has_slid ? cached_tan<1>(s.sliding_friction) : cached_tan<2>(s.friction);
+  return has_slid ? cached_tan<1>(s.sliding_friction) : cached_tan<0>(s.friction);
 }
 } // namespace
 
