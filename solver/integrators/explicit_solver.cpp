@@ -164,7 +164,7 @@ void CentralDifference::update_team(bool fuse, bool f_stale) {
 
 CentralDifference::StepStats CentralDifference::step(bool with_stats) {
   const int n = op_.n_dofs();
-  double unbalanced2 = 0.0, shadow = 0.0;
+  double unbalanced2 = 0.0, shadow = 0.0, strain = 0.0, work = 0.0;
   const double cdt = 0.5 * c_viscous_ * dt_, dt = dt_, alpha = alpha_;
   const double inv_one_plus_cdt = 1.0 / (1.0 + cdt);
   const model::Damping damping = damping_;
@@ -195,9 +195,11 @@ CentralDifference::StepStats CentralDifference::step(bool with_stats) {
     if (with_stats) {
       const double* __restrict m = m_.data();
       const double* __restrict free = free_.data();
-#pragma omp for reduction(+ : unbalanced2, shadow) schedule(static)
+#pragma omp for reduction(+ : unbalanced2, shadow, strain, work) schedule(static)
       for (int i = 0; i < n; ++i) {
         const double force = fe[i] - fm[i];
+        strain += 0.5 * u[i] * fm[i]; // at u_n, the u of this step's forces
+        work += fe[i] * u[i];
         const double v_new =
             new_velocity(damping, force, v[i], inv_m[i], dt, alpha, cdt, inv_one_plus_cdt);
         unbalanced2 += free[i] * (force * force);
@@ -214,7 +216,7 @@ CentralDifference::StepStats CentralDifference::step(bool with_stats) {
       op_.internal_forces_team(u, fm); // overwrites f with f(u(n+1))
   }
   f_current_ = !fuse;
-  return {unbalanced2, shadow};
+  return {unbalanced2, shadow, strain, work};
 }
 
 void CentralDifference::advance(long n_steps) {
@@ -306,9 +308,9 @@ ExplicitResult run_explicit(const ForceOperator& op, const model::Constraints& c
       kinetic_plain += 0.5 * m[i] * cd.v()[i] * cd.v()[i];
     const double strain = 0.5 * dot(cd.u(), cd.f());
     const double work = dot(f_ext, cd.u());
-    if (opt.record_energy)
-      r.energy.push_back(
-          {step, stats.kinetic_shadow, kinetic_plain, strain, work, r.residual_ratio});
+    if (opt.record_energy) // the shadow energy's pair: strain and work at u_n (explicit_solver.h)
+      r.energy.push_back({step, stats.kinetic_shadow, kinetic_plain, stats.strain_energy,
+                          stats.external_work, r.residual_ratio});
     const double energy = kinetic_plain + strain;
     const double put_in = e_initial + std::abs(work);
     check_stability("explicit solver", step, energy, put_in,

@@ -36,12 +36,14 @@ void check_stability(const char* driver, long step, double energy, double put_in
                      const char* put_in_what, double growth_limit, double dt,
                      double critical_time_step, bool finite = true);
 
+/// The energies of check step n: kinetic + strain - external_work is leapfrog's exact invariant
+/// of a linear system (docs/spring-model.md, "Energy of the explicit step").
 struct EnergySample {
   long step = 0;
-  double kinetic = 0.0;       ///< 1/2 v(n-1/2).M v(n+1/2): conserved with the strain energy
+  double kinetic = 0.0;       ///< 1/2 v(n-1/2).M v(n+1/2)
   double kinetic_plain = 0.0; ///< 1/2 v(n+1/2).M v(n+1/2)
-  double strain = 0.0;        ///< 1/2 u.K u
-  double external_work = 0.0; ///< f_ext.u
+  double strain = 0.0;        ///< 1/2 u_n.K u_n: at the u of step n's forces, not u(n+1)
+  double external_work = 0.0; ///< f_ext.u_n
   double residual_ratio = 0.0;
 };
 
@@ -86,6 +88,11 @@ public:
   struct StepStats {
     double unbalanced2 = 0.0;    ///< |f_ext - f(u_n)|^2 over the free dofs
     double kinetic_shadow = 0.0; ///< 1/2 v(n-1/2).M v(n+1/2)
+    /// 1/2 u_n.f(u_n) (u_n.K.u_n / 2 of a linear operator) and f_ext.u_n: with kinetic_shadow,
+    /// leapfrog's exact invariant of a linear system, shadow + strain - work (not with the u
+    /// after the step, half a step off).
+    double strain_energy = 0.0;
+    double external_work = 0.0;
   };
   /// One step; with_stats = false skips the two sums of StepStats (returned as 0), which lets
   /// the update loop vectorise: ask for them only on the steps that check.

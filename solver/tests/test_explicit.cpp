@@ -48,9 +48,12 @@ std::vector<double> disturbance(const LoadedBlock& s) {
   return u;
 }
 
-// Requirement: with no damping and no load after an initial disturbance, the total energy shall
-// neither grow nor decay over 1e4 steps at 0.95 of the estimated critical step: its maximum over
-// the last tenth within 1 % of its maximum over the first tenth.
+// Requirement: with no damping and no load after an initial disturbance, leapfrog's invariant
+// 1/2 v(n-1/2).M v(n+1/2) + 1/2 u_n.K u_n shall be conserved over 1e4 steps at 0.95 of the
+// estimated critical step: every sample within 1e-9 of the first (round-off; the invariant is
+// exact for a linear system). Regression: the strain energy was taken at u(n+1), half a step off
+// the shadow kinetic energy, so the sum drifted by 0.6 % or 4.5 % depending on which particle the
+// disturbance's phase fell on (the particle numbering).
 TEST(Explicit, UndampedEnergyIsConservedBelowTheCriticalStep) {
   const LoadedBlock s = make_block(mesh::Distribution::jitter, 0.005);
   ExplicitOptions opt;
@@ -63,15 +66,18 @@ TEST(Explicit, UndampedEnergyIsConservedBelowTheCriticalStep) {
   const ExplicitResult r = run_explicit(
       *s.model, s.fixed_bottom, std::vector<double>(s.model->n_dofs(), 0.0), opt, disturbance(s));
   ASSERT_EQ(r.steps, 10000);
-  const size_t n = r.energy.size(), tenth = n / 10;
-  double first = 0, last = 0;
-  for (size_t i = 0; i < n; ++i) {
-    const double e = r.energy[i].kinetic + r.energy[i].strain;
-    if (i < tenth) first = std::max(first, e);
-    if (i >= n - tenth) last = std::max(last, e);
-  }
+  ASSERT_EQ(r.energy.size(), 1000u);
+  const double first = r.energy.front().kinetic + r.energy.front().strain;
   EXPECT_GT(first, 0.0);
-  EXPECT_NEAR(last / first, 1.0, 0.01);
+  double worst = 0.0;
+  for (const EnergySample& e : r.energy)
+    worst = std::max(worst, std::abs((e.kinetic + e.strain) / first - 1.0));
+  EXPECT_LT(worst, 1e-9);
+  // Not a constant: the two energies trade (the strain energy's range is a good part of it).
+  double strain_min = first, strain_max = 0.0;
+  for (const EnergySample& e : r.energy)
+    strain_min = std::min(strain_min, e.strain), strain_max = std::max(strain_max, e.strain);
+  EXPECT_GT(strain_max - strain_min, 0.1 * first);
 }
 
 // Requirement: at 1.05 of the estimated critical step the solver shall detect the growth and stop
