@@ -17,10 +17,35 @@ namespace psm::verification {
 
 namespace fs = std::filesystem;
 
-Tolerance Tolerances::for_key(const std::string& key) const {
-  for (const auto& [text, t] : rules)
-    if (key.find(text) != std::string::npos) return t;
-  return fallback;
+namespace {
+
+bool applies(const ToleranceRule& r, const std::string& key,
+             const std::map<std::string, double>& run) {
+  if (key.find(r.match) == std::string::npos) return false;
+  for (const std::string& q : r.runs_with)
+    if (!run.count(q)) return false;
+  return true;
+}
+
+} // namespace
+
+const ToleranceRule* Tolerances::rule_for(const std::string& key,
+                                          const std::map<std::string, double>& run) const {
+  for (const ToleranceRule& r : rules)
+    if (applies(r, key, run)) return &r;
+  return nullptr;
+}
+
+Tolerance Tolerances::for_key(const std::string& key,
+                              const std::map<std::string, double>& run) const {
+  const ToleranceRule* r = rule_for(key, run);
+  return r ? r->tolerance : fallback;
+}
+
+double Tolerances::curve_tolerance(const std::map<std::string, double>& run) const {
+  for (const ToleranceRule& r : rules)
+    if (!r.runs_with.empty() && applies(r, "curve (relative L2)", run)) return r.tolerance.rel;
+  return curve_rel_l2;
 }
 
 bool Tolerances::ignored(const std::string& key) const {
@@ -62,7 +87,7 @@ Tolerances load_tolerances(const std::string& path) {
   const YAML::Node n = load_file(path);
   only_keys(n, {"default", "rules", "ignore", "curve_rel_l2"}, path, "");
   const auto tol = [&](const YAML::Node& x, const std::string& where) {
-    only_keys(x, {"match", "rel", "abs"}, path, where + ".");
+    only_keys(x, {"match", "rel", "abs", "runs_with", "compare"}, path, where + ".");
     Tolerance r{x["rel"] ? number_of(x["rel"], path, where + ".rel") : 0.0,
                 x["abs"] ? number_of(x["abs"], path, where + ".abs") : 0.0};
     if (r.rel < 0 || r.abs < 0) bad(path, where, "tolerances must be >= 0");
@@ -73,7 +98,26 @@ Tolerances load_tolerances(const std::string& path) {
   for (const auto& r : n["rules"]) {
     const std::string where = "rules." + std::to_string(i++);
     if (!r["match"] || !r["match"].IsScalar()) bad(path, where + ".match", "missing");
-    t.rules.emplace_back(r["match"].Scalar(), tol(r, where));
+    ToleranceRule rule{r["match"].Scalar(), {}, tol(r, where)};
+    if (r["compare"]) {
+      const std::string c = r["compare"].IsScalar() ? r["compare"].Scalar() : "";
+      if (c != "false" && c != "true")
+        bad(path, where + ".compare", "'" + c + "' is not true or false");
+      rule.compared = c == "true";
+      if (!rule.compared && (r["rel"] || r["abs"]))
+        bad(path, where, "compare: false takes no rel or abs");
+      if (!rule.compared && !r["runs_with"])
+        bad(path, where + ".compare", "false needs runs_with (use ignore: for every run)");
+    }
+    if (r["runs_with"]) {
+      if (!r["runs_with"].IsSequence() || r["runs_with"].size() == 0)
+        bad(path, where + ".runs_with", "must be a non-empty list of quantity names");
+      for (const auto& q : r["runs_with"]) {
+        if (!q.IsScalar()) bad(path, where + ".runs_with", "must be a list of quantity names");
+        rule.runs_with.push_back(q.Scalar());
+      }
+    }
+    t.rules.push_back(std::move(rule));
   }
   for (const auto& x : n["ignore"])
     t.ignore.push_back(x.Scalar());
@@ -257,9 +301,14 @@ std::vector<Difference> compare_baseline(const std::vector<BaselineFile>& files,
         flag(id, key, "stored in " + b.path + " but ignored by tolerances.yaml: re-save");
         continue;
       }
-      Difference d{id, key, base, 0.0, 0.0, tol.for_key(key), false, ""};
+      Difference d{id, key, base, 0.0, 0.0, tol.for_key(key, b.quantities), false, ""};
       const std::optional<double> now = number(r.summary, key);
-      if (!now) {
+      const ToleranceRule* rule = tol.rule_for(key, b.quantities);
+      if (now && rule && !rule->compared) {
+        d.now = *now;
+        d.change = NAN; // not counted as compared
+        d.note = "not compared (tolerances.yaml: '" + rule->match + "' in these runs)";
+      } else if (!now) {
         d.regression = true;
         d.change = INFINITY;
         d.note = "missing now";
@@ -296,8 +345,8 @@ std::vector<Difference> compare_baseline(const std::vector<BaselineFile>& files,
                        0.0,
                        c,
                        c,
-                       {tol.curve_rel_l2, 0.0},
-                       !(c <= tol.curve_rel_l2),
+                       {tol.curve_tolerance(b.quantities), 0.0},
+                       !(c <= tol.curve_tolerance(b.quantities)),
                        note});
     }
   }
@@ -309,19 +358,25 @@ std::string format_differences(const std::vector<Difference>& diffs, bool only_c
   out.precision(6);
   out << "| run | quantity | baseline | now | change | tolerance (rel, abs) | |\n"
       << "|---|---|---|---|---|---|---|\n";
-  int n_reg = 0, n_shown = 0, n_compared = 0;
+  int n_reg = 0, n_shown = 0, n_compared = 0, n_not = 0;
   for (const Difference& d : diffs) {
     n_reg += d.regression;
     n_compared += std::isfinite(d.change);
+    n_not += !d.regression && std::isnan(d.change);
     if (only_changed && d.change == 0.0 && !d.regression) continue;
     ++n_shown;
-    out << "| " << d.run << " | " << d.quantity << " | " << d.baseline << " | " << d.now << " | "
-        << d.change << " | " << d.tolerance.rel << ", " << d.tolerance.abs << " | "
+    out << "| " << d.run << " | " << d.quantity << " | " << d.baseline << " | " << d.now << " | ";
+    if (!d.regression && std::isnan(d.change)) { // not compared by a rule
+      out << "- | - | " << d.note << " |\n";
+      continue;
+    }
+    out << d.change << " | " << d.tolerance.rel << ", " << d.tolerance.abs << " | "
         << (d.regression ? "REGRESSION " + d.note : "ok") << " |\n";
   }
   out << "\n"
-      << n_compared << " quantities compared, " << n_shown << " shown, " << n_reg
-      << " regressions\n";
+      << n_compared << " quantities compared, " << n_shown << " shown, " << n_reg << " regressions";
+  if (n_not > 0) out << ", " << n_not << " not compared by rule";
+  out << "\n";
   return out.str();
 }
 

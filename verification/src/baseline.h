@@ -19,12 +19,30 @@ struct Tolerance {
   double abs = 0.0;
 };
 
+/// One rule of tolerances.yaml: for a quantity whose name contains `match`, of a run whose
+/// stored quantities include every name of `runs_with` (any run if empty).
+struct ToleranceRule {
+  std::string match;
+  std::vector<std::string> runs_with;
+  Tolerance tolerance;
+  /// false (`compare: false`): the quantity is listed as not compared (decided by round-off in
+  /// these runs), never as ok, and not counted among the compared ones.
+  bool compared = true;
+};
+
 struct Tolerances {
   Tolerance fallback{1e-9, 1e-12};
-  std::vector<std::pair<std::string, Tolerance>> rules; ///< first rule whose text is in the key
-  std::vector<std::string> ignore;                      ///< keys containing these are not compared
-  double curve_rel_l2 = 1e-2; ///< relative L2 difference of two curves (curve_difference)
-  Tolerance for_key(const std::string& key) const;
+  std::vector<ToleranceRule> rules; ///< the first rule that applies decides
+  std::vector<std::string> ignore;  ///< keys containing these are not compared
+  double curve_rel_l2 = 1e-2;       ///< relative L2 difference of two curves (curve_difference)
+  /// The rule for quantity `key` of a run with the stored quantities `run` (nullptr: default).
+  const ToleranceRule* rule_for(const std::string& key,
+                                const std::map<std::string, double>& run) const;
+  /// Its tolerance.
+  Tolerance for_key(const std::string& key, const std::map<std::string, double>& run) const;
+  /// The curve's: a rule that applies to this run and matches "curve (relative L2)" (rel), else
+  /// curve_rel_l2.
+  double curve_tolerance(const std::map<std::string, double>& run) const;
   bool ignored(const std::string& key) const;
 };
 /// Throws std::runtime_error naming the file and the key for a malformed file.

@@ -67,7 +67,9 @@ std::string compare(const std::string& test, const std::string& extra = "") {
 }
 
 const std::string kBlock = "psm__elastic-block__model.calibration-exact";
-const std::string kSnap = "psm__hard-snap-back";
+// The rate-free run of the snap-back bar: its tolerances are the tight ones (the explicit run's
+// post-peak curve is decided by round-off, and compared loosely: tolerances.yaml).
+const std::string kSnapRateFree = "psm__hard-snap-back__solver.method-event-driven";
 
 /// Rewrites the force column of a curve file: f -> scale f (found by its header name).
 void scale_force(const fs::path& curve, double scale) {
@@ -92,10 +94,10 @@ void scale_force(const fs::path& curve, double scale) {
 // columns found by name: a force scaled by 1.1, or set to 0, is a regression; reordered columns
 // are not.
 TEST(Integrity, CurvesAreComparedOnForce) {
-  const std::string dir = baseline_from("curve", "failure", {kSnap});
+  const std::string dir = baseline_from("curve", "failure", {kSnapRateFree});
   std::string out;
   ASSERT_EQ(verify(compare("curve"), &out), 0) << out;
-  const fs::path curve = fs::path(dir) / (kSnap + ".curve.csv");
+  const fs::path curve = fs::path(dir) / (kSnapRateFree + ".curve.csv");
   const std::string original = slurp(curve);
   scale_force(curve, 1.1);
   EXPECT_EQ(verify(compare("curve"), &out), 1) << out;
@@ -112,6 +114,67 @@ TEST(Integrity, CurvesAreComparedOnForce) {
   }
   spit(curve, swapped);
   EXPECT_EQ(verify(compare("curve"), &out), 0) << out;
+}
+
+/// Multiplies quantity `key` of baseline file `yaml` by `scale` (the line "  key: value").
+void scale_quantity(const fs::path& yaml, const std::string& key, double scale) {
+  std::istringstream in(slurp(yaml));
+  std::string line, out;
+  bool found = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("  " + key + ": ", 0) == 0) {
+      line = "  " + key + ": " + std::to_string(std::stod(line.substr(key.size() + 4)) * scale);
+      found = true;
+    }
+    out += line + "\n";
+  }
+  ASSERT_TRUE(found) << key << " not in " << yaml;
+  spit(yaml, out);
+}
+
+// Requirement: a tolerance rule with `runs_with` shall apply only to the runs whose baseline
+// stores every quantity it names (a failure run's looser rules shall not loosen an elastic
+// run's); `compare: false` shall list the quantity as not compared, never as ok; a `runs_with`
+// that is not a list of names, or `compare: false` with a tolerance, shall be an input error
+// naming the file and the rule.
+TEST(Integrity, RulesForAKindOfRunApplyToThoseRunsOnly) {
+  const std::string dir = baseline_from("kind", "failure", {kSnapRateFree});
+  fs::copy_file(kCommitted + "/elastic/" + kBlock + ".yaml", fs::path(dir) / (kBlock + ".yaml"));
+  const fs::path tol = kTmp / "kind" / "tolerances.yaml";
+  const std::string committed = slurp(PSM_SOURCE_DIR "/verification/tolerances.yaml");
+  const std::string rules =
+      "rules:\n"
+      "  - {match: peak_force, compare: false, runs_with: [broken_springs, peak_force]}\n"
+      "  - {match: curve (relative L2), rel: 0.5, runs_with: [broken_springs]}\n"
+      "  - {match: reaction_, rel: 0.5, runs_with: [broken_springs]}\n";
+  spit(tol, std::regex_replace(committed, std::regex("rules:\n"), rules));
+  const std::string with_tol = "--tolerances " + tol.string();
+  std::string out;
+  ASSERT_EQ(verify(compare("kind", with_tol), &out), 0) << out;
+  scale_quantity(fs::path(dir) / (kSnapRateFree + ".yaml"), "peak_force", 1.01);
+  scale_force(fs::path(dir) / (kSnapRateFree + ".curve.csv"), 1.1);
+  EXPECT_EQ(verify(compare("kind", with_tol), &out), 0) << out; // the failure run's rules
+  EXPECT_TRUE(std::regex_search(
+      out, std::regex("peak_force \\|[^\n]*\\| - \\| - \\| not compared \\(tolerances.yaml")))
+      << out;
+  EXPECT_TRUE(std::regex_search(out, std::regex("0 regressions, 1 not compared by rule"))) << out;
+  EXPECT_EQ(verify(compare("kind"), &out), 1) << out; // the committed rules: both regressions
+  EXPECT_TRUE(std::regex_search(out, std::regex("peak_force \\|.*REGRESSION"))) << out;
+  EXPECT_TRUE(std::regex_search(out, std::regex("curve \\(relative L2\\) \\|.*REGRESSION"))) << out;
+  scale_quantity(fs::path(dir) / (kBlock + ".yaml"), "reaction_bottom_y", 1.3);
+  EXPECT_EQ(verify(compare("kind", with_tol), &out), 1) << out; // not a run with broken springs
+  EXPECT_TRUE(std::regex_search(out, std::regex(kBlock + " \\| reaction_bottom_y \\|.*REGRESSION")))
+      << out;
+  spit(tol, std::regex_replace(committed, std::regex("rules:\n"),
+                               "rules:\n  - {match: peak, rel: 0.5, runs_with: broken_springs}\n"));
+  EXPECT_EQ(verify(compare("kind", with_tol), &out), 2) << out;
+  EXPECT_NE(out.find(tol.string()), std::string::npos) << out;
+  EXPECT_NE(out.find("rules.0.runs_with"), std::string::npos) << out;
+  EXPECT_NE(out.find("must be a non-empty list of quantity names"), std::string::npos) << out;
+  spit(tol, std::regex_replace(committed, std::regex("rules:\n"),
+                               "rules:\n  - {match: peak, compare: false, rel: 1}\n"));
+  EXPECT_EQ(verify(compare("kind", with_tol), &out), 2) << out;
+  EXPECT_NE(out.find("rules.0: compare: false takes no rel or abs"), std::string::npos) << out;
 }
 
 // Item 2. Requirement: a baseline file that does not match its run (edited case, solver or
