@@ -132,8 +132,7 @@ mesh::Mesh build_mesh_geometry(const CaseSpec& spec) {
   if (spec.geometry.kind == Geometry::Kind::gmsh) {
     mesh::Mesh m = mesh::read_gmsh(spec.geometry.mesh_file, {spec.geometry.split_quads});
     check_memory(spec, m.n_points());
-    if (spec.particles.renumbering == mesh::Renumbering::hilbert)
-      mesh::renumber(m, mesh::Renumbering::hilbert);
+    mesh::renumber(m, spec.particles.renumbering); // none: the file's order
     return m;
   }
   mesh::ParticleOptions opt;

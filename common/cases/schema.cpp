@@ -166,16 +166,17 @@ Key build_fem() {
 Key particles_key() {
   const Particles p;
   const auto positive = above(0.0);
-  Key particles =
-      map_key("particles", "how the particles are made",
-              {enum_key("distribution", p.distribution, {},
-                        "the particle distribution (docs/cases.md D1-D5)", Names::distributions),
-               real_key("spacing", p.spacing, "particle spacing h [m]", positive),
-               int_key("seed", static_cast<long long>(p.seed),
-                       "seed of the random distributions (same seed, same particles everywhere)",
-                       at_least(0)),
-               enum_key("renumbering", p.renumbering,
-                        "particle order in memory: along a Hilbert curve, or as generated")});
+  Key particles = map_key(
+      "particles", "how the particles are made",
+      {enum_key("distribution", p.distribution, {},
+                "the particle distribution (docs/cases.md D1-D5)", Names::distributions),
+       real_key("spacing", p.spacing, "particle spacing h [m]", positive),
+       int_key("seed", static_cast<long long>(p.seed),
+               "seed of the random distributions (same seed, same particles everywhere)",
+               at_least(0)),
+       enum_key("renumbering", p.renumbering,
+                "particle order in memory: in the order of first use by the Hilbert-ordered "
+                "triangles, along their own Hilbert curve, or as generated")});
   return particles;
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <tuple>
 
 namespace psm::mesh {
 
@@ -290,43 +291,52 @@ std::vector<int> renumber(Mesh& mesh, Renumbering kind) {
     return hilbert_index(cell(x, x_min), cell(y, y_min));
   };
 
-  const int n = mesh.n_points();
-  // (Hilbert index, old index) pairs: ties keep the old order, so the result is deterministic.
-  std::vector<std::pair<std::uint64_t, int>> order(n); // order[new].second = old
+  const int n = mesh.n_points(), m = mesh.n_triangles();
+  // Triangles by their centroid's Hilbert index (ties: the old order).
+  std::vector<std::pair<std::uint64_t, int>> torder(m); // (centroid's index, old triangle)
+  for (int t = 0; t < m; ++t) {
+    const std::array<int, 3>& tri = mesh.triangles[t];
+    const Point a = mesh.points[tri[0]], b = mesh.points[tri[1]], c = mesh.points[tri[2]];
+    torder[t] = {index_of((a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3), t};
+  }
+  std::sort(torder.begin(), torder.end());
+  // Particles in the order the triangles first use them (hilbert), then, and for hilbert_points
+  // alone, along their own curve; a particle of no triangle after all those of one. First use:
+  // the sweep over the triangles meets new particles in increasing memory, so the gathers of the
+  // force pass stream (docs/spring-model.md, "Particles in the order of first use").
+  std::vector<int> first_use(n, m);
+  if (kind == Renumbering::hilbert)
+    for (int k = 0; k < m; ++k)
+      for (int v : mesh.triangles[torder[k].second])
+        first_use[v] = std::min(first_use[v], k);
+  // (first use, Hilbert index, old index): ties keep the old order, so the result is deterministic.
+  std::vector<std::tuple<int, std::uint64_t, int>> order(n); // std::get<2>(order[new]) = old
   for (int i = 0; i < n; ++i)
-    order[i] = {index_of(mesh.points[i].x, mesh.points[i].y), i};
+    order[i] = {first_use[i], index_of(mesh.points[i].x, mesh.points[i].y), i};
   std::sort(order.begin(), order.end());
   std::vector<Point> points(n);
   for (int k = 0; k < n; ++k) {
-    new_index[order[k].second] = k;
-    points[k] = mesh.points[order[k].second];
+    new_index[std::get<2>(order[k])] = k;
+    points[k] = mesh.points[std::get<2>(order[k])];
   }
   mesh.points = std::move(points);
   if (mesh.node_tag.size() == static_cast<std::size_t>(n)) {
     std::vector<long long> tags(n);
     for (int k = 0; k < n; ++k)
-      tags[k] = mesh.node_tag[order[k].second];
+      tags[k] = mesh.node_tag[std::get<2>(order[k])];
     mesh.node_tag = std::move(tags);
   }
   for (EdgeGroup& g : mesh.edge_groups)
     for (auto& e : g.edges)
       e = {new_index[e[0]], new_index[e[1]]};
 
-  const int m = mesh.n_triangles();
-  std::vector<std::pair<std::uint64_t, int>> torder(m); // (centroid's index, old triangle)
-  for (int t = 0; t < m; ++t) {
-    auto& tri = mesh.triangles[t];
-    for (int& v : tri)
-      v = new_index[v];
-    const Point a = mesh.points[tri[0]], b = mesh.points[tri[1]], c = mesh.points[tri[2]];
-    torder[t] = {index_of((a.x + b.x + c.x) / 3, (a.y + b.y + c.y) / 3), t};
-  }
-  std::sort(torder.begin(), torder.end());
   std::vector<std::array<int, 3>> triangles(m);
   const bool has_region = mesh.region.size() == mesh.triangles.size();
   std::vector<int> region(has_region ? m : 0);
   for (int k = 0; k < m; ++k) {
     triangles[k] = mesh.triangles[torder[k].second];
+    for (int& v : triangles[k])
+      v = new_index[v];
     if (has_region) region[k] = mesh.region[torder[k].second];
   }
   mesh.triangles = std::move(triangles);

@@ -70,13 +70,22 @@ struct MeshQuality {
 MeshQuality quality(const Mesh& mesh);
 std::string to_string(const MeshQuality& q); ///< one line for logs and summaries
 
-enum class Renumbering { none, hilbert };
+enum class Renumbering {
+  none,
+  hilbert,       ///< triangles by their centroid's Hilbert index, particles by their first use
+  hilbert_points ///< the same triangles, particles along their own Hilbert curve
+};
 /// The names of particles.renumbering (common/model/names.h reads the table).
-constexpr std::array<std::pair<Renumbering, std::string_view>, 2> names_of(Renumbering) {
-  return {{{Renumbering::hilbert, "hilbert"}, {Renumbering::none, "none"}}};
+constexpr std::array<std::pair<Renumbering, std::string_view>, 3> names_of(Renumbering) {
+  return {{{Renumbering::hilbert, "hilbert"},
+           {Renumbering::hilbert_points, "hilbert-points"},
+           {Renumbering::none, "none"}}};
 }
-/// Reorders particles along a Hilbert curve and triangles by their centroid's Hilbert index,
-/// so that neighbours in space are neighbours in memory. Returns new_index[old_index] of points.
+/// Reorders triangles by their centroid's Hilbert index (ties: the old order) and particles by
+/// the first triangle that uses them (hilbert) or along their own Hilbert curve
+/// (hilbert_points), so that neighbours in space are neighbours in memory; the triangles' order
+/// and corners are the same for both, so each particle's force is summed in the same order.
+/// Returns new_index[old_index] of points.
 std::vector<int> renumber(Mesh& mesh, Renumbering kind);
 
 } // namespace psm::mesh

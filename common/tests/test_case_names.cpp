@@ -38,7 +38,7 @@ TEST(CaseNames, EveryTableNamesEachEnumeratorOnce) {
   expect_complete_table<model::SolverMethod>(4);
   expect_complete_table<model::FailureLaw>(4);
   expect_complete_table<model::LinearSolver>(3);
-  expect_complete_table<mesh::Renumbering>(2);
+  expect_complete_table<mesh::Renumbering>(3);
   expect_complete_table<Geometry::Kind>(5);
   expect_complete_table<CurveSpec::Kind>(2);
   expect_complete_table<HoleSpec::Kind>(3);

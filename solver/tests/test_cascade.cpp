@@ -47,29 +47,38 @@ TEST(Cascade, SequentialBreaksOneEdgeAStep) {
 }
 
 // Requirement: on the dog-bone (h = 4 mm, where the stress is not uniform, so the order of the
-// breaks is decided by the method, not by a tie) the sequential cascade at servo 1e-3 shall break
-// the first eleven edges of the event-driven driver in its order (measured: the same eleven).
+// breaks is decided by the method, not by a tie) the sequential cascade at servo 1e-4 shall break
+// the first fourteen edges of the event-driven driver in its order, with either particle
+// numbering (the explicit run's global sums, and so its servo's decisions, round differently).
+// Measured: the same fourteen with both. Regression: at servo 1e-3 the fifth to eleventh breaks
+// agreed with the Hilbert-curve numbering only (edges 572 and 577 within the servo's resolution),
+// an order decided by round-off.
 TEST(Cascade, SequentialBreaksTheDogboneInTheRateFreeOrder) {
   const std::string file = std::string(PSM_CASES_DIR) + "/dogbone-tension.yaml";
   const std::vector<cases::Override> common = {
       {"sweeps", "[]"}, {"particles.spacing", "0.004"}, {"solver.threads", "1"}};
-  std::vector<cases::Override> seq = common, ev = common;
-  for (const cases::Override& o : std::vector<cases::Override>{{"loading.rate_control", "servo"},
-                                                               {"loading.servo_tolerance", "1e-3"},
-                                                               {"loading.cascade", "sequential"},
-                                                               {"loading.elastic_start", "0.9"}})
-    seq.push_back(o);
+  std::vector<cases::Override> ev = common;
   ev.push_back({"solver.method", "event-driven"});
-  CaseRun explicit_run(cases::load_case(file, seq, solver_registries()), "");
-  explicit_run.run();
   CaseRun rate_free(cases::load_case(file, ev, solver_registries()), "");
   rate_free.run();
-  const std::vector<BreakEvent>& a = explicit_run.quasi_static().breaks;
   const std::vector<BreakEvent>& b = rate_free.event_driven().events;
-  ASSERT_GE(a.size(), 11u);
-  ASSERT_GE(b.size(), 11u);
-  for (size_t k = 0; k < 11; ++k)
-    EXPECT_EQ(a[k].edge, b[k].edge) << "break " << k + 1;
+  ASSERT_GE(b.size(), 14u);
+  for (const char* numbering : {"hilbert", "hilbert-points"}) {
+    std::vector<cases::Override> seq = common;
+    for (const cases::Override& o :
+         std::vector<cases::Override>{{"loading.rate_control", "servo"},
+                                      {"loading.servo_tolerance", "1e-4"},
+                                      {"loading.cascade", "sequential"},
+                                      {"loading.elastic_start", "0.9"},
+                                      {"particles.renumbering", numbering}})
+      seq.push_back(o);
+    CaseRun explicit_run(cases::load_case(file, seq, solver_registries()), "");
+    explicit_run.run();
+    const std::vector<BreakEvent>& a = explicit_run.quasi_static().breaks;
+    ASSERT_GE(a.size(), 14u) << numbering;
+    for (size_t k = 0; k < 14; ++k)
+      EXPECT_EQ(a[k].edge, b[k].edge) << numbering << ": break " << k + 1;
+  }
 }
 
 } // namespace
