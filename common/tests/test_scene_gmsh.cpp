@@ -68,7 +68,8 @@ std::string grid_msh(const GridOptions& o) {
   if (o.second_piece) {
     for (int k = 0; k < 4; ++k, ++n_nodes)
       nodes << 5000 + k << ' ' << (k == 1 || k == 2 ? 3 : 2) << ' ' << (k >= 2 ? 1 : 0) << " 0\n";
-    elements << ++e << " 2 2 1 1 5000 5001 5002\n" << ++e << " 2 2 1 1 5000 5002 5003\n";
+    elements << ++e << " 2 2 1 1 5000 5001 5002\n";
+    elements << ++e << " 2 2 1 1 5000 5002 5003\n";
   }
   n_elements = e;
   return "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$PhysicalNames\n4\n1 11 \"clamp\"\n"
