@@ -277,7 +277,7 @@ checks:
       near: reference
       rel_tol: 0.01
       reference: {case: dogbone-tension, set: {sweeps: "[]", particles.spacing: "0.002", solver.method: event-driven}}
-    source: "docs/failure.md, Cascade (measured 67.60 against 67.49 kN, +0.16 %, 97 828 steps; at h = 1 mm 62.43 against 62.67 kN, -0.39 %, where the simultaneous cascade gives +1.4 % at the same tolerance)"
+    source: "docs/failure.md, Cascade (measured 67.32 against 67.49 kN, -0.26 %, 105 001 steps, particles in the order of first use; 67.60, +0.16 %, along their own curve; at h = 1 mm 62.48 against 62.67 kN, -0.30 %, where the simultaneous cascade gives +1.4 % at the same tolerance)"
 
   - id: failure.explicit.elastic-start.ucs-peak
     requirement: started at 0.9 of the first-failure load from the static state, the explicit UCS peak at h = 2 mm (psi = 20 deg, servo 3e-3) shall be the Mohr-Coulomb strength 2 c tan(45 + phi/2) = 10.392 MPa within 1 %, through the drop to 80 % of it
