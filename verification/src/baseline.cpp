@@ -42,10 +42,13 @@ Tolerance Tolerances::for_key(const std::string& key,
   return r ? r->tolerance : fallback;
 }
 
+const ToleranceRule* Tolerances::curve_rule(const std::map<std::string, double>& run) const {
+  return rule_for(kCurveKey, run);
+}
+
 double Tolerances::curve_tolerance(const std::map<std::string, double>& run) const {
-  for (const ToleranceRule& r : rules)
-    if (!r.runs_with.empty() && applies(r, "curve (relative L2)", run)) return r.tolerance.rel;
-  return curve_rel_l2;
+  const ToleranceRule* r = curve_rule(run);
+  return r ? r->tolerance.rel : curve_rel_l2;
 }
 
 bool Tolerances::ignored(const std::string& key) const {
@@ -327,7 +330,18 @@ std::vector<Difference> compare_baseline(const std::vector<BaselineFile>& files,
     const bool has_now = fs::exists(curve_now);
     if (b.curve && !has_now) flag(id, "curve", "the baseline stores a curve, the run wrote none");
     if (!b.curve && has_now) flag(id, "curve", "the run wrote a curve the baseline does not store");
-    if (b.curve && has_now) {
+    const ToleranceRule* curve_rule = tol.curve_rule(b.quantities);
+    if (b.curve && has_now && curve_rule && !curve_rule->compared) {
+      diffs.push_back(
+          {id,
+           kCurveKey,
+           0.0,
+           0.0,
+           NAN,
+           {},
+           false,
+           "not compared (tolerances.yaml: '" + curve_rule->match + "' in these runs)"});
+    } else if (b.curve && has_now) {
       double c = INFINITY;
       std::string note;
       try {
@@ -341,7 +355,7 @@ std::vector<Difference> compare_baseline(const std::vector<BaselineFile>& files,
         note = e.what();
       }
       diffs.push_back({id,
-                       "curve (relative L2)",
+                       kCurveKey,
                        0.0,
                        c,
                        c,

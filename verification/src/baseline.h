@@ -19,6 +19,9 @@ struct Tolerance {
   double abs = 0.0;
 };
 
+/// The name a curve's difference goes by in the comparison (and in a tolerance rule's match).
+inline constexpr const char* kCurveKey = "curve (relative L2)";
+
 /// One rule of tolerances.yaml: for a quantity whose name contains `match`, of a run whose
 /// stored quantities include every name of `runs_with` (any run if empty).
 struct ToleranceRule {
@@ -40,8 +43,9 @@ struct Tolerances {
                                 const std::map<std::string, double>& run) const;
   /// Its tolerance.
   Tolerance for_key(const std::string& key, const std::map<std::string, double>& run) const;
-  /// The curve's: a rule that applies to this run and matches "curve (relative L2)" (rel), else
-  /// curve_rel_l2.
+  /// The rule for the curve of a run (its quantity name: kCurveKey), nullptr: curve_rel_l2.
+  const ToleranceRule* curve_rule(const std::map<std::string, double>& run) const;
+  /// Its relative L2 tolerance.
   double curve_tolerance(const std::map<std::string, double>& run) const;
   bool ignored(const std::string& key) const;
 };

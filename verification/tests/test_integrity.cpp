@@ -161,6 +161,16 @@ TEST(Integrity, RulesForAKindOfRunApplyToThoseRunsOnly) {
   EXPECT_EQ(verify(compare("kind"), &out), 1) << out; // the committed rules: both regressions
   EXPECT_TRUE(std::regex_search(out, std::regex("peak_force \\|.*REGRESSION"))) << out;
   EXPECT_TRUE(std::regex_search(out, std::regex("curve \\(relative L2\\) \\|.*REGRESSION"))) << out;
+  // The curve by the same rules: not compared where a rule says so.
+  spit(tol, std::regex_replace(
+                committed, std::regex("rules:\n"),
+                "rules:\n  - {match: peak_force, compare: false, runs_with: [broken_springs]}\n"
+                "  - {match: curve (relative L2), compare: false, runs_with: [broken_springs]}\n"));
+  EXPECT_EQ(verify(compare("kind", with_tol), &out), 0) << out;
+  EXPECT_TRUE(std::regex_search(
+      out, std::regex("curve \\(relative L2\\) \\|[^\n]*\\| - \\| - \\| not compared")))
+      << out;
+  spit(tol, std::regex_replace(committed, std::regex("rules:\n"), rules));
   scale_quantity(fs::path(dir) / (kBlock + ".yaml"), "reaction_bottom_y", 1.3);
   EXPECT_EQ(verify(compare("kind", with_tol), &out), 1) << out; // not a run with broken springs
   EXPECT_TRUE(std::regex_search(out, std::regex(kBlock + " \\| reaction_bottom_y \\|.*REGRESSION")))
