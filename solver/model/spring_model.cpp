@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cstring>
 #include <stdexcept>
 #include <thread>
 #include <type_traits>
@@ -86,9 +87,15 @@ SpringModel::SpringModel(const mesh::Mesh& mesh,
   const int n_tri = n_triangles();
   springs_.resize(n_tri);
   packed_.resize(21 * static_cast<size_t>(n_tri));
+  if (kernel_ == ForceKernel::cst)
+    gradient_.assign(14 * ((static_cast<size_t>(n_tri) + 1) / 2), 0.0);
   mass_.assign(2 * static_cast<size_t>(n_nodes_), 0.0);
   for (int t = 0; t < n_tri; ++t)
     add_triangle(t, mesh, region_materials, region_d, region_of(t), thickness, source);
+  corner_dof_.reserve(3 * static_cast<size_t>(n_tri));
+  for (const std::array<int, 3>& tri : triangles_)
+    for (int v : tri)
+      corner_dof_.push_back(2 * static_cast<std::uint32_t>(v));
   // Never colours: at 1e6 triangles gather ran 2.1-2.9x the colour schedule on one thread
   // (psm_bench, README.md "Benchmarks"). Scatter from kScatterThreshold: 19 % faster than gather
   // at 1e6 on one thread, 9 % on two, 2-3 % at 1e5, but 10 % slower at 1e4 on two threads (its
@@ -128,16 +135,12 @@ void SpringModel::add_triangle(int t, const mesh::Mesh& mesh,
     for (int i = 0; i < 3; ++i) {
       const mesh::Point& p = x[(i + 1) % 3];
       const mesh::Point& q = x[(i + 2) % 3];
-      gradient_.push_back((p.y - q.y) / two_a); // b_i = dN_i/dx
-    }
-    for (int i = 0; i < 3; ++i) {
-      const mesh::Point& p = x[(i + 1) % 3];
-      const mesh::Point& q = x[(i + 2) % 3];
-      gradient_.push_back((q.x - p.x) / two_a); // c_i = dN_i/dy
+      gradient_[gradient_index(t, i)] = (p.y - q.y) / two_a;     // b_i = dN_i/dx
+      gradient_[gradient_index(t, 3 + i)] = (q.x - p.x) / two_a; // c_i = dN_i/dy
     }
     // t A, with the region's D = (E_r / E_0) D_0 folded in (one nu: checked above).
     const double scale = region_materials[region].youngs_modulus / material.youngs_modulus;
-    gradient_.push_back(thickness * area * scale); // scale = 1 exactly in region 0
+    gradient_[gradient_index(t, 6)] = thickness * area * scale; // scale = 1 exactly in region 0
   }
   double* p = &packed_[21 * static_cast<size_t>(t)];
   for (int i = 0, n = 0; i < 6; ++i)
@@ -248,9 +251,30 @@ SpringModel::ScatterPlan SpringModel::build_scatter_plan(int n_threads) const {
       }
   }
   p.seam_corner_begin[n_threads] = static_cast<int>(p.seam_slot.size());
+  const int n_blocks = (n_triangles() + kBlock - 1) / kBlock;
+  p.zero_begin.assign(n_blocks, 0), p.zero_end.assign(n_blocks, 0);
+  for (int b = 0; b < n_blocks; ++b) {
+    int lo = n_nodes_, hi = -1, n_first = 0;
+    for (int t = kBlock * b; t < std::min(kBlock * (b + 1), n_triangles()); ++t)
+      for (int c = 0; c < 3; ++c)
+        if (static_cast<unsigned>(p.code[t]) & (1u << c)) {
+          const int v = triangles_[t][c];
+          lo = std::min(lo, v), hi = std::max(hi, v), ++n_first;
+        }
+    if (n_first == 0) continue; // nothing to zero
+    if (hi - lo + 1 == n_first)
+      p.zero_begin[b] = lo, p.zero_end[b] = hi + 1;
+    else
+      p.zero_begin[b] = -1;
+  }
   p.seam_force.assign(2 * p.seam_slot.size(), 0.0);
   assign_seam_sums(p, seam_index);
   return p;
+}
+
+int SpringModel::n_masked_scatter_blocks(int n_threads) const {
+  const std::vector<int>& zero_begin = scatter_plan(n_threads).zero_begin;
+  return static_cast<int>(std::count(zero_begin.begin(), zero_begin.end(), -1));
 }
 
 SpringModel::ScatterPlan& SpringModel::scatter_plan(int n_threads) const {
@@ -353,16 +377,31 @@ inline void SpringModel::forces_cst_stress(int t_begin, int t_end, const double*
   int t = t_begin;
   // Two triangles at a time, one a lane (cst_kernel.h): each lane has the scalar bits.
   const cst::Pair p11 = {d11, d11}, p12 = {d12, d12}, p33 = {d33, d33};
+  const auto one_triangle = [&](int t1) {
+    const std::uint32_t* dof = &corner_dof_[3 * static_cast<size_t>(t1)];
+    double g[7], ux[3], uy[3];
+    for (int k = 0; k < 7; ++k)
+      g[k] = gradient_[gradient_index(t1, k)];
+    for (int c = 0; c < 3; ++c)
+      ux[c] = u[dof[c]], uy[c] = (u + dof[c])[1];
+    const cst::TriangleResult<double> r = cst::triangle_forces(g, ux, uy, d11, d12, d33);
+    write_stress(t1, r.sxx, r.syy, r.sxy);
+    for (int c = 0; c < 3; ++c)
+      sink(t1, c, r.fx[c], r.fy[c]);
+  };
+  if (t % 2 == 1 && t < t_end) one_triangle(t++); // the pairs start at an even triangle
   for (; t + 1 < t_end; t += 2) {
-    const std::array<int, 3>& ta = triangles_[t];
-    const std::array<int, 3>& tb = triangles_[t + 1];
+    const std::uint32_t* da = &corner_dof_[3 * static_cast<size_t>(t)]; // then db = da + 3
+    // The pair's 7 numbers, lane by lane: gradient_index(t, 0) = 7 t for an even t.
     const double* ga = &gradient_[7 * static_cast<size_t>(t)];
     cst::Pair g[7], ux[3], uy[3];
     for (int k = 0; k < 7; ++k)
-      g[k] = cst::Pair{ga[k], ga[7 + k]};
-    for (int c = 0; c < 3; ++c) {
-      ux[c] = cst::Pair{u[2 * ta[c]], u[2 * tb[c]]};
-      uy[c] = cst::Pair{u[2 * ta[c] + 1], u[2 * tb[c] + 1]};
+      std::memcpy(&g[k], ga + 2 * k, sizeof(cst::Pair));
+    for (int c = 0; c < 3; ++c) { // pointers, so that uy's offset is an address's displacement
+      const double* ua = u + da[c];
+      const double* ub = u + da[3 + c];
+      ux[c] = cst::Pair{ua[0], ub[0]};
+      uy[c] = cst::Pair{ua[1], ub[1]};
     }
     const cst::TriangleResult<cst::Pair> r = cst::triangle_forces(g, ux, uy, p11, p12, p33);
     write_stress(t, r.sxx[0], r.syy[0], r.sxy[0]);
@@ -372,19 +411,7 @@ inline void SpringModel::forces_cst_stress(int t_begin, int t_end, const double*
     for (int c = 0; c < 3; ++c)
       sink(t + 1, c, r.fx[c][1], r.fy[c][1]);
   }
-  if (t < t_end) { // the odd one out
-    const std::array<int, 3>& tri = triangles_[t];
-    const double* gt = &gradient_[7 * static_cast<size_t>(t)];
-    double g[7], ux[3], uy[3];
-    for (int k = 0; k < 7; ++k)
-      g[k] = gt[k];
-    for (int c = 0; c < 3; ++c)
-      ux[c] = u[2 * tri[c]], uy[c] = u[2 * tri[c] + 1];
-    const cst::TriangleResult<double> r = cst::triangle_forces(g, ux, uy, d11, d12, d33);
-    write_stress(t, r.sxx, r.syy, r.sxy);
-    for (int c = 0; c < 3; ++c)
-      sink(t, c, r.fx[c], r.fy[c]);
-  }
+  if (t < t_end) one_triangle(t); // the odd one out
 }
 
 template <class Sink>
@@ -473,30 +500,48 @@ inline double kept_or_zero(double v, std::uint64_t keep) {
 void SpringModel::scatter_forces_team(const double* u, double* f) const {
   ScatterPlan& plan = scatter_plan(omp_get_num_threads());
   const int k = omp_get_thread_num();
-  const std::array<int, 3>* tri = triangles_.data();
+  const std::uint32_t* dof = corner_dof_.data();
   const ScatterPlan::Corners* code = plan.code.data();
   const int* seam_slot = plan.seam_slot.data() + plan.seam_corner_begin[k];
   double* seam_force = plan.seam_force.data();
   int n_seam_corners = 0; // this range's seam corners so far: they come in (t, c) order
-  // kSeam: the range has seam corners (never on one thread), tested a corner.
-  const auto scatter_range = [&](auto has_seam) {
-    constexpr bool kSeam = decltype(has_seam)::value;
-    const auto to_particles = [f, tri, code, seam_slot, seam_force,
+  // kSeam: the range has seam corners (never on one thread), tested a corner. kMasked: the
+  // block's first corners are masked, not zeroed before it (ScatterPlan::zero_begin).
+  const auto scatter_block = [&](int t_begin, int t_end, auto has_seam, auto masked) {
+    constexpr bool kSeam = decltype(has_seam)::value, kMasked = decltype(masked)::value;
+    const auto to_particles = [f, dof, code, seam_slot, seam_force,
                                &n_seam_corners](int t, int c, double fx, double fy) {
-      const unsigned bits = static_cast<unsigned>(code[t]);
       if constexpr (kSeam) {
-        if (bits & (8u << c)) [[unlikely]] {
+        if (static_cast<unsigned>(code[t]) & (8u << c)) [[unlikely]] {
           const size_t s = 2 * static_cast<size_t>(seam_slot[n_seam_corners++]);
           seam_force[s] = fx, seam_force[s + 1] = fy;
           return;
         }
       }
-      const std::uint64_t keep = static_cast<std::uint64_t>((bits >> c) & 1u) - 1u; // 0: first
-      double* fp = f + 2 * static_cast<size_t>(tri[t][c]);
-      fp[0] = kept_or_zero(fp[0], keep) + fx; // f_p = (first ? 0 : f_p) + f_c: the gather's sum
-      fp[1] = kept_or_zero(fp[1], keep) + fy;
+      double* fp = f + dof[3 * static_cast<size_t>(t) + c];
+      if constexpr (kMasked) {
+        const unsigned bits = static_cast<unsigned>(code[t]);
+        const std::uint64_t keep = static_cast<std::uint64_t>((bits >> c) & 1u) - 1u; // 0: first
+        fp[0] = kept_or_zero(fp[0], keep) + fx; // f_p = (first ? 0 : f_p) + f_c: the gather's sum
+        fp[1] = kept_or_zero(fp[1], keep) + fy;
+      } else {
+        fp[0] += fx; // f_p = +0.0 + f_c at the first corner (zeroed): the same bits as masked
+        fp[1] += fy;
+      }
     };
-    forces(plan.range_begin[k], plan.range_begin[k + 1], u, to_particles);
+    forces(t_begin, t_end, u, to_particles);
+  };
+  const auto scatter_range = [&](auto has_seam) {
+    for (int t0 = plan.range_begin[k]; t0 < plan.range_begin[k + 1]; t0 += kBlock) {
+      const int b = t0 / kBlock, t1 = std::min(t0 + kBlock, plan.range_begin[k + 1]);
+      if (plan.zero_begin[b] >= 0) {
+        std::fill(f + 2 * static_cast<size_t>(plan.zero_begin[b]),
+                  f + 2 * static_cast<size_t>(plan.zero_end[b]), 0.0);
+        scatter_block(t0, t1, has_seam, std::false_type{});
+      } else {
+        scatter_block(t0, t1, has_seam, std::true_type{});
+      }
+    }
   };
   if (plan.seam_corner_begin[k + 1] > plan.seam_corner_begin[k])
     scatter_range(std::true_type{});
@@ -581,7 +626,7 @@ void SpringModel::deactivate_triangle(int t) {
   if (!inactive_[t]) ++block_inactive_[t / kBlock];
   inactive_[t] = 1;
   std::fill_n(&packed_[21 * static_cast<size_t>(t)], 21, 0.0);
-  if (!gradient_.empty()) gradient_[7 * static_cast<size_t>(t) + 6] = 0.0; // t A = 0
+  if (!gradient_.empty()) gradient_[gradient_index(t, 6)] = 0.0; // t A = 0
   springs_[t] = TriangleSprings{};
 }
 

@@ -159,14 +159,21 @@ public:
   const std::array<int, 3>& triangle(int t) const { return triangles_[t]; }
   Matrix6 element_stiffness(int t) const;
   /// The cst kernel's seven numbers of triangle t: b_0..2, c_0..2 (dN/dx, dN/dy) and t A
-  /// (cst_kernel.h); empty for the other kernels.
-  std::span<const double> cst_gradient(int t) const {
-    if (gradient_.empty()) return {};
-    return {gradient_.data() + 7 * static_cast<size_t>(t), 7};
+  /// (cst_kernel.h); zeros for the other kernels.
+  std::array<double, 7> cst_gradient(int t) const {
+    std::array<double, 7> g{};
+    if (!gradient_.empty())
+      for (int k = 0; k < 7; ++k)
+        g[k] = gradient_[gradient_index(t, k)];
+    return g;
   }
   /// Triangles whose 6x6 stiffness has a negative eigenvalue (indefinite element).
   int n_indefinite_triangles() const { return n_indefinite_; }
   int n_colors() const { return static_cast<int>(color_chunks_.size()); }
+  /// The scatter schedule's blocks of kBlock triangles, on a team of n_threads, whose first
+  /// corners are masked rather than their particles zeroed before the block (the particles are
+  /// not consecutive indices: another numbering than first use, or the seam); builds the plan.
+  int n_masked_scatter_blocks(int n_threads) const;
   ForceSchedule schedule() const { return schedule_; } ///< never automatic
 
   /// Takes triangle t out of the fast elastic path (its data is zeroed: no branch is added to the
@@ -197,6 +204,12 @@ private:
     /// type: a store to f cannot alias it, so the kernel loads it once a triangle.
     enum class Corners : std::uint8_t {};
     std::vector<Corners> code;
+    /// Per block of kBlock triangles: the particles whose first corner (bit c of code) lies in
+    /// it, when they are the consecutive indices zero_begin[b] ... zero_end[b] - 1 (always so
+    /// with particles in the order of first use, but for the seam): the pass zeroes them before
+    /// the block and adds every corner without a mask. zero_begin[b] = -1: they are not, and
+    /// the block masks its first corners.
+    std::vector<int> zero_begin, zero_end;
     std::vector<int> seam_corner_begin; ///< n_threads + 1 offsets into seam_slot by range
     std::vector<int> seam_slot;         ///< the slot of each seam corner, in (t, c) order
     std::vector<int> seam_particle;     ///< not owned by one range (or of no triangle), increasing
@@ -250,8 +263,18 @@ private:
   ForceKernel kernel_;
   std::vector<std::array<int, 3>> triangles_;
   std::vector<TriangleSprings> springs_;
-  std::vector<double> packed_;   ///< upper triangle of each 6x6, 21 per triangle, row-major
-  std::vector<double> gradient_; ///< cst kernel: b_0..2, c_0..2 (dN/dx, dN/dy) and t A
+  std::vector<double> packed_; ///< upper triangle of each 6x6, 21 per triangle, row-major
+  /// cst kernel: b_0..2, c_0..2 (dN/dx, dN/dy) and t A of each triangle, interleaved by pairs
+  /// of triangles (2t, 2t + 1): number k of both at 14 (t / 2) + 2 k, one lane each, so that the
+  /// kernel on pairs loads each as one vector (a last odd triangle pairs with zeros).
+  std::vector<double> gradient_;
+  static size_t gradient_index(int t, int k) {
+    return 14 * (static_cast<size_t>(t) / 2) + 2 * static_cast<size_t>(k) + (t & 1);
+  }
+  /// 2 p for corner c of triangle t at 3 t + c, the offset of particle p's x dof in u and f,
+  /// unsigned so that it indexes without a sign extension or a doubling: the cst kernel and the
+  /// scatter's sums read it instead of triangles_.
+  std::vector<std::uint32_t> corner_dof_;
   Elasticity elasticity_;
   int n_regions_ = 1;
   std::vector<double> mass_;

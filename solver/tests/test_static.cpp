@@ -180,6 +180,50 @@ TEST(Static, ScatterEqualsGatherBitForBit) {
   omp_set_num_threads(threads);
 }
 
+// Requirement: the scatter schedule shall zero a block's first particles before it where they are
+// consecutive indices (particles in the order of first use: every block on one thread) and mask
+// its first corners where they are not (the seam's blocks on two threads; the particles along
+// their own curve), with the gather's bits either way, whatever f held before.
+TEST(Static, ScatterZeroedAndMaskedBlocksGiveTheGathersBits) {
+  const int threads = omp_get_max_threads();
+  for (const mesh::Renumbering numbering :
+       {mesh::Renumbering::hilbert, mesh::Renumbering::hilbert_points}) {
+    mesh::ParticleOptions opt;
+    opt.distribution = mesh::Distribution::packed;
+    opt.spacing = 0.002;
+    opt.renumbering = numbering;
+    const mesh::Mesh m = mesh::generate(mesh::Domain::rectangle(0, 0, 0.1, 0.2), opt);
+    std::vector<double> u(2 * m.n_points());
+    for (size_t i = 0; i < u.size(); ++i)
+      u[i] = 1e-5 * std::sin(12.9898 * i);
+    const GatherAndScatter models(m);
+    const int n_blocks =
+        (models.scatter.n_triangles() + SpringModel::kBlock - 1) / SpringModel::kBlock;
+    ASSERT_GE(n_blocks, 20);
+    omp_set_num_threads(1);
+    std::vector<double> f_gather(models.gather.n_dofs());
+    models.gather.internal_forces(u.data(), f_gather.data());
+    for (const int n_threads : {1, 2}) {
+      const int n_masked = models.scatter.n_masked_scatter_blocks(n_threads);
+      if (numbering == mesh::Renumbering::hilbert && n_threads == 1) {
+        EXPECT_EQ(n_masked, 0);
+      } else if (numbering == mesh::Renumbering::hilbert) {
+        EXPECT_GT(n_masked, 0);            // the blocks next to the seam
+        EXPECT_LT(n_masked, n_blocks / 2); // and only those
+      } else {
+        EXPECT_GT(n_masked, n_blocks / 2);
+      }
+      omp_set_num_threads(n_threads);
+      std::vector<double> f(models.scatter.n_dofs(), std::numeric_limits<double>::quiet_NaN());
+      models.scatter.internal_forces(u.data(), f.data());
+      for (int i = 0; i < models.scatter.n_dofs(); ++i)
+        ASSERT_EQ(bits(f[i]), bits(f_gather[i]))
+            << "dof " << i << " threads " << n_threads << " masked blocks " << n_masked;
+    }
+  }
+  omp_set_num_threads(threads);
+}
+
 // Requirement: the cst kernel, which evaluates triangles two at a time (cst_kernel.h), shall give
 // the forces of the one-triangle evaluation summed in increasing triangle order from 0.0 (the
 // gather's sums) bit for bit, on an odd number of triangles (the last one alone), for the gather
@@ -197,8 +241,8 @@ TEST(Static, CstPairsGiveTheOneTriangleSums) {
   const Elasticity& d = gather.elasticity();
   std::vector<double> expected(gather.n_dofs(), 0.0);
   for (int t = 0; t < gather.n_triangles(); ++t) {
-    const std::span<const double> gt = gather.cst_gradient(t);
-    ASSERT_EQ(gt.size(), 7u);
+    const std::array<double, 7> gt = gather.cst_gradient(t);
+    ASSERT_NE(gt[6], 0.0); // t A: the cst kernel's numbers
     double g[7], ux[3], uy[3];
     std::copy(gt.begin(), gt.end(), g);
     const std::array<int, 3>& tri = gather.triangle(t);
@@ -219,6 +263,71 @@ TEST(Static, CstPairsGiveTheOneTriangleSums) {
             << "dof " << i << " schedule " << static_cast<int>(model->schedule()) << " threads "
             << n_threads;
     }
+  omp_set_num_threads(threads);
+}
+
+// Requirement: the hooked corner pass of the failure model shall give, around deactivated
+// triangles, each active triangle's one-triangle forces and stress and each deactivated one's
+// hook forces, bit for bit, on 1 and 2 threads: the runs of active triangles between them start
+// at odd triangles as well as even ones (the kernel's pairs start at an even triangle; the
+// gradients are stored by pairs).
+TEST(Static, HookedPassGivesTheOneTriangleForcesAroundDeactivatedTriangles) {
+  const PackedPlate plate = packed_plate();
+  const std::vector<double>& u = plate.u;
+  SpringModel model(plate.mesh, model::Material{}, 1.0, StiffnessSource{false, Calibration::exact},
+                    ForceKernel::cst, ForceSchedule::gather);
+  const Elasticity d = model.elasticity();
+  const int n_tri = model.n_triangles();
+  ASSERT_GT(n_tri, 2 * SpringModel::kBlock);
+  // The one-triangle evaluations, before any triangle's numbers are zeroed by deactivation.
+  std::vector<cst::TriangleResult<double>> one(n_tri);
+  for (int t = 0; t < n_tri; ++t) {
+    const std::array<double, 7> gt = model.cst_gradient(t);
+    double g[7], ux[3], uy[3];
+    std::copy(gt.begin(), gt.end(), g);
+    for (int c = 0; c < 3; ++c)
+      ux[c] = u[2 * model.triangle(t)[c]], uy[c] = u[2 * model.triangle(t)[c] + 1];
+    one[t] = cst::triangle_forces(g, ux, uy, d.d11, d.d12, d.d33);
+  }
+  const std::vector<int> off = {0, 5, 6, 9, SpringModel::kBlock + 1, SpringModel::kBlock + 2};
+  for (int t : off)
+    model.deactivate_triangle(t);
+  struct Hook : SpringModel::TriangleHook {
+    void triangle_forces(int t, const double*, double fe[6]) const override {
+      for (int k = 0; k < 6; ++k)
+        fe[k] = 1e-3 * (t + 1) * (k + 1);
+    }
+  } hook;
+  std::vector<double> expected(model.n_dofs(), 0.0); // the gather's sums: increasing t from 0.0
+  for (int t = 0; t < n_tri; ++t) {
+    const bool is_off = std::find(off.begin(), off.end(), t) != off.end();
+    double fe[6];
+    hook.triangle_forces(t, u.data(), fe);
+    for (int c = 0; c < 3; ++c) {
+      const int p = model.triangle(t)[c];
+      expected[2 * p] += is_off ? fe[2 * c] : one[t].fx[c];
+      expected[2 * p + 1] += is_off ? fe[2 * c + 1] : one[t].fy[c];
+    }
+  }
+  const int threads = omp_get_max_threads();
+  for (const int n_threads : {1, 2}) {
+    std::vector<double> stress(3 * static_cast<size_t>(n_tri), -1.0);
+#pragma omp parallel num_threads(n_threads)
+    model.corner_forces_team(u.data(), hook, stress.data());
+    for (int t = 0; t < n_tri; ++t) {
+      if (std::find(off.begin(), off.end(), t) != off.end()) continue;
+      ASSERT_EQ(bits(stress[3 * t]), bits(one[t].sxx)) << "triangle " << t;
+      ASSERT_EQ(bits(stress[3 * t + 1]), bits(one[t].syy)) << "triangle " << t;
+      ASSERT_EQ(bits(stress[3 * t + 2]), bits(one[t].sxy)) << "triangle " << t;
+    }
+    const ForceOperator::CornerForces corners = model.corner_forces();
+    for (int p = 0; p < plate.mesh.n_points(); ++p) {
+      double fx = 0.0, fy = 0.0;
+      gather_corner_forces(corners, p, fx, fy);
+      ASSERT_EQ(bits(fx), bits(expected[2 * p])) << "particle " << p << " threads " << n_threads;
+      ASSERT_EQ(bits(fy), bits(expected[2 * p + 1])) << "particle " << p;
+    }
+  }
   omp_set_num_threads(threads);
 }
 
