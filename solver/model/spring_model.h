@@ -265,8 +265,9 @@ private:
   std::vector<TriangleSprings> springs_;
   std::vector<double> packed_; ///< upper triangle of each 6x6, 21 per triangle, row-major
   /// cst kernel: b_0..2, c_0..2 (dN/dx, dN/dy) and t A of each triangle, interleaved by pairs
-  /// of triangles (2t, 2t + 1): number k of both at 14 (t / 2) + 2 k, one lane each, so that the
-  /// kernel on pairs loads each as one vector (a last odd triangle pairs with zeros).
+  /// of triangles (2q, 2q + 1): number k of triangle t at 14 (t / 2) + 2 k + t % 2, so that the
+  /// kernel on pairs loads each number of a pair as one vector (a last odd triangle pairs with
+  /// zeros).
   std::vector<double> gradient_;
   static size_t gradient_index(int t, int k) {
     return 14 * (static_cast<size_t>(t) / 2) + 2 * static_cast<size_t>(k) + (t & 1);
