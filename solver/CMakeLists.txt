@@ -5,6 +5,7 @@ add_library(psm_solver
   model/calibration_fit8.cpp
   model/triangle_springs.cpp
   model/spring_model.cpp
+  model/scatter_schedule.cpp
   integrators/static_solver.cpp
   integrators/time_step.cpp
   integrators/explicit_solver.cpp
@@ -27,6 +28,14 @@ add_library(psm_solver
   integrators/updatable_cholesky.cpp
   drivers/sweep.cpp)
 psm_export_headers(psm_solver PUBLIC solver/model solver/integrators solver/failure solver/drivers)
+# The force kernels' loops start on a cache line: their speed moved by 5-9 % with a 16-byte shift
+# of the code when a function moved between files (docs/spring-model.md, "Code layout").
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-falign-loops=64 PSM_HAS_ALIGN_LOOPS)
+if(PSM_HAS_ALIGN_LOOPS)
+  set_source_files_properties(model/spring_model.cpp model/scatter_schedule.cpp
+                              PROPERTIES COMPILE_OPTIONS -falign-loops=64)
+endif()
 # METIS (the triangles' partition of the colour schedule) and CHOLMOD (SuiteSparse: the
 # event-driven driver's factorization with rank updates) as imported targets: the Debian packages
 # ship no CMake config for them.
@@ -87,5 +96,3 @@ add_dependencies(psm_cli_tests psm)
 target_compile_definitions(psm_cli_tests PRIVATE PSM_CASES_DIR="${PROJECT_SOURCE_DIR}/cases"
                                                  PSM_BINARY="$<TARGET_FILE:psm>")
 gtest_discover_tests(psm_cli_tests PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
-
-
