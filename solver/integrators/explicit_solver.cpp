@@ -124,8 +124,12 @@ void CentralDifference::update_team(bool fuse, bool f_stale) {
     for (int b = 0; b < n_blocks; ++b) {
       double force[2 * kBlock];
       const int i0 = kBlock * b, n_block = 2 * (std::min(i0 + kBlock, n_nodes) - i0);
-      for (int k = 0; k < n_block / 2; ++k)
-        gather_corner_forces(corners, i0 + k, force[2 * k], force[2 * k + 1]);
+      if (corners.padded) // the same sums, a fixed count of slots first
+        for (int k = 0; k < n_block / 2; ++k)
+          gather_padded_corner_forces(corners, i0 + k, force[2 * k], force[2 * k + 1]);
+      else
+        for (int k = 0; k < n_block / 2; ++k)
+          gather_corner_forces(corners, i0 + k, force[2 * k], force[2 * k + 1]);
       double* __restrict ub = u + 2 * i0;
       double* __restrict vb = v + 2 * i0;
       const double* __restrict feb = fe + 2 * i0;

@@ -157,14 +157,15 @@ void SpringModel::build_gather() {
   for (const std::array<int, 3>& tri : triangles_)
     for (int v : tri)
       ++node_corner_begin_[v + 1];
-  for (int i = 0; i < n_nodes_; ++i)
-    node_corner_begin_[i + 1] += node_corner_begin_[i];
+  for (int i = 0; i < n_nodes_; ++i) // padded to kGatherSlots (gather_padded_corner_forces)
+    node_corner_begin_[i + 1] =
+        node_corner_begin_[i] + std::max(node_corner_begin_[i + 1], kGatherSlots);
   corner_slot_.resize(3 * static_cast<size_t>(n_tri));
   std::vector<int> next(node_corner_begin_.begin(), node_corner_begin_.end() - 1);
   for (int t = 0; t < n_tri; ++t) // by increasing t: the summation order at each particle
     for (int c = 0; c < 3; ++c)
       corner_slot_[3 * t + c] = next[triangles_[t][c]]++;
-  corner_force_.assign(6 * static_cast<size_t>(n_tri), 0.0);
+  corner_force_.assign(2 * static_cast<size_t>(node_corner_begin_[n_nodes_]), 0.0);
 }
 
 void SpringModel::build_colours(int chunk_size) {

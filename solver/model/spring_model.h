@@ -8,6 +8,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <cstring>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -43,9 +44,11 @@ public:
   /// forces inside its own update loop (a pass over f and a barrier less a step): after
   /// corner_forces_team(u), f at particle i is the sum, in slot order, of the slots
   /// node_begin[i] ... node_begin[i + 1] - 1 of force (fx, fy each), starting from 0.
+  /// padded: every particle has at least kGatherSlots slots, the unused ones +0.0.
   struct CornerForces {
     const int* node_begin = nullptr;
     const double* force = nullptr;
+    bool padded = false;
   };
   /// Offered by this operator? (Otherwise corner_forces_team must not be called.)
   virtual bool has_corner_forces() const { return false; }
@@ -59,6 +62,29 @@ inline void gather_corner_forces(const ForceOperator::CornerForces& c, int i, do
                                  double& fy) {
   fx = 0.0, fy = 0.0;
   for (int k = c.node_begin[i]; k < c.node_begin[i + 1]; ++k)
+    fx += c.force[2 * k], fy += c.force[2 * k + 1];
+}
+
+/// The slots each particle has at the least in a padded corner buffer (SpringModel's gather).
+inline constexpr int kGatherSlots = 8;
+
+/// gather_corner_forces on a padded buffer (c.padded): kGatherSlots slots in a loop of fixed
+/// count, then the rest. The same bits: the unused slots hold +0.0, and adding +0.0 changes
+/// no sum that starts from +0.0 (in round-to-nearest such a sum is never -0.0). A loop whose
+/// exit the branch predictor need not guess; the exit of the particle's own count cost the
+/// fused update up to 2.3x with code layout (docs/spring-model.md, "Code layout").
+inline void gather_padded_corner_forces(const ForceOperator::CornerForces& c, int i, double& fx,
+                                        double& fy) {
+  using Pair = double __attribute__((vector_size(16))); // (fx, fy): each lane the scalar sum
+  const int begin = c.node_begin[i], end = c.node_begin[i + 1];
+  Pair sum = {0.0, 0.0};
+  for (int k = begin; k < begin + kGatherSlots; ++k) {
+    Pair slot;
+    std::memcpy(&slot, c.force + 2 * static_cast<size_t>(k), sizeof(Pair));
+    sum += slot;
+  }
+  fx = sum[0], fy = sum[1];
+  for (int k = begin + kGatherSlots; k < end; ++k) // a particle of more than kGatherSlots corners
     fx += c.force[2 * k], fy += c.force[2 * k + 1];
 }
 
@@ -129,7 +155,7 @@ public:
   bool use_threads() const override { return n_triangles() >= kParallelThreshold; }
   bool has_corner_forces() const override { return schedule_ == ForceSchedule::gather; }
   CornerForces corner_forces() const override {
-    return {node_corner_begin_.data(), corner_force_.data()};
+    return {node_corner_begin_.data(), corner_force_.data(), true};
   }
   void corner_forces_team(const double* u) const override;
   const std::vector<double>& lumped_mass() const override { return mass_; }
@@ -288,7 +314,8 @@ private:
   std::vector<int> chunk_begin_; ///< n_chunks + 1 offsets
   std::vector<std::vector<int>> color_chunks_;
   // Gather schedule: corner c of triangle t writes its force (fx, fy) to slot corner_slot_[3t + c]
-  // of corner_force_; the slots of particle i are node_corner_begin_[i] ... [i + 1] - 1, in
+  // of corner_force_ (at least kGatherSlots a particle, those of no corner +0.0 for good); the
+  // slots of particle i are node_corner_begin_[i] ... [i + 1] - 1, in
   // the order of increasing t, so the gather reads them contiguously.
   std::vector<int> node_corner_begin_;
   std::vector<int> corner_slot_;

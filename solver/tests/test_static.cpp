@@ -331,6 +331,55 @@ TEST(Static, HookedPassGivesTheOneTriangleForcesAroundDeactivatedTriangles) {
   omp_set_num_threads(threads);
 }
 
+// Requirement: the gather's padded slots (kGatherSlots at least a particle, the unused +0.0) shall
+// give each particle the sum of its corner forces from 0.0 in increasing triangle order, bit for
+// bit, through the fixed-count loop of the fused update (gather_padded_corner_forces) as through
+// the plain one, for particles of fewer corners than kGatherSlots (the rim of a fan: 2) and of
+// more (its hub: 12, whose last four take the loop after the fixed count).
+TEST(Static, PaddedGatherGivesEachParticlesSumOfCorners) {
+  mesh::Mesh m;
+  constexpr int kSpokes = 12;
+  m.points.push_back({0, 0});
+  for (int k = 0; k < kSpokes; ++k)
+    m.points.push_back({std::cos(2 * M_PI * k / kSpokes), std::sin(2 * M_PI * k / kSpokes)});
+  for (int k = 0; k < kSpokes; ++k)
+    m.triangles.push_back({0, 1 + k, 1 + (k + 1) % kSpokes});
+  m.region.assign(kSpokes, 0);
+  const SpringModel model(m, model::Material{}, 1.0, StiffnessSource{false, Calibration::exact},
+                          ForceKernel::cst, ForceSchedule::gather);
+  std::vector<double> u(model.n_dofs());
+  for (size_t i = 0; i < u.size(); ++i)
+    u[i] = 1e-5 * std::sin(12.9898 * i + 1.0);
+  model.corner_forces_team(u.data());
+  const ForceOperator::CornerForces corners = model.corner_forces();
+  ASSERT_TRUE(corners.padded);
+  ASSERT_EQ(corners.node_begin[1] - corners.node_begin[0], kSpokes); // the hub: its 12 corners
+  ASSERT_GT(kSpokes, kGatherSlots);
+  std::vector<double> expected(model.n_dofs(), 0.0);
+  const Elasticity& d = model.elasticity();
+  for (int t = 0; t < model.n_triangles(); ++t) {
+    const std::array<double, 7> gt = model.cst_gradient(t);
+    double g[7], ux[3], uy[3];
+    std::copy(gt.begin(), gt.end(), g);
+    for (int c = 0; c < 3; ++c)
+      ux[c] = u[2 * model.triangle(t)[c]], uy[c] = u[2 * model.triangle(t)[c] + 1];
+    const cst::TriangleResult<double> r = cst::triangle_forces(g, ux, uy, d.d11, d.d12, d.d33);
+    for (int c = 0; c < 3; ++c)
+      expected[2 * model.triangle(t)[c]] += r.fx[c],
+          expected[2 * model.triangle(t)[c] + 1] += r.fy[c];
+  }
+  for (int p = 0; p < m.n_points(); ++p) {
+    EXPECT_GE(corners.node_begin[p + 1] - corners.node_begin[p], kGatherSlots);
+    double fx = 0.0, fy = 0.0, px = 0.0, py = 0.0;
+    gather_corner_forces(corners, p, fx, fy);
+    gather_padded_corner_forces(corners, p, px, py);
+    ASSERT_EQ(bits(fx), bits(expected[2 * p])) << "particle " << p;
+    ASSERT_EQ(bits(fy), bits(expected[2 * p + 1])) << "particle " << p;
+    ASSERT_EQ(bits(px), bits(expected[2 * p])) << "particle " << p;
+    ASSERT_EQ(bits(py), bits(expected[2 * p + 1])) << "particle " << p;
+  }
+}
+
 // Requirement: the scatter schedule shall give +0.0 where the gather does, at a particle whose
 // only corner force is -0.0 (the gather adds it to 0.0: a plain store would keep -0.0) and at a
 // particle of no triangle. A -0.0 corner force arises in the cst kernel from a displacement of
@@ -350,8 +399,10 @@ TEST(Static, ScatterGivesTheGathersSignOfZero) {
   u[1] = -0.0, u[2] = -0.0, u[4] = -0.0, u[5] = -0.0; // ux = (+0, -0, -0), uy = (-0, +0, -0)
   gather.corner_forces_team(u.data());
   const ForceOperator::CornerForces corners = gather.corner_forces();
-  ASSERT_EQ(corners.node_begin[2] - corners.node_begin[1], 1); // particle 1: one triangle
-  const double corner_fx = corners.force[2 * corners.node_begin[1]];
+  ASSERT_EQ(gather.triangle(0)[1], 1); // particle 1, corner 1 of triangle 0, of no other triangle
+  for (int t = 1; t < gather.n_triangles(); ++t)
+    ASSERT_EQ(std::count(gather.triangle(t).begin(), gather.triangle(t).end(), 1), 0);
+  const double corner_fx = corners.force[2 * corners.node_begin[1]]; // its first slot
   ASSERT_EQ(corner_fx, 0.0);
   ASSERT_TRUE(std::signbit(corner_fx)); // the case this test is about does arise
   std::vector<double> f_gather(gather.n_dofs()), f(scatter.n_dofs(), -7.0);
