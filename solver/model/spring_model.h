@@ -4,6 +4,7 @@
 #include "common/mesh/mesh.h"
 #include "common/model/material.h"
 #include "solver/model/calibration.h"
+#include "solver/model/cst_kernel.h"
 
 #include <array>
 #include <atomic>
@@ -75,12 +76,11 @@ inline constexpr int kGatherSlots = 8;
 /// fused update up to 2.3x with code layout (docs/spring-model.md, "Code layout").
 inline void gather_padded_corner_forces(const ForceOperator::CornerForces& c, int i, double& fx,
                                         double& fy) {
-  using Pair = double __attribute__((vector_size(16))); // (fx, fy): each lane the scalar sum
   const int begin = c.node_begin[i], end = c.node_begin[i + 1];
-  Pair sum = {0.0, 0.0};
+  cst::Pair sum = {0.0, 0.0}; // (fx, fy): each lane the scalar sum
   for (int k = begin; k < begin + kGatherSlots; ++k) {
-    Pair slot;
-    std::memcpy(&slot, c.force + 2 * static_cast<size_t>(k), sizeof(Pair));
+    cst::Pair slot;
+    std::memcpy(&slot, c.force + 2 * static_cast<size_t>(k), sizeof(cst::Pair));
     sum += slot;
   }
   fx = sum[0], fy = sum[1];
