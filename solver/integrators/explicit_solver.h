@@ -94,7 +94,7 @@ public:
     double strain_energy = 0.0;
     double external_work = 0.0;
   };
-  /// One step; with_stats = false skips the two sums of StepStats (returned as 0), which lets
+  /// One step; with_stats = false skips the sums of StepStats (returned as 0), which lets
   /// the update loop vectorise: ask for them only on the steps that check.
   StepStats step(bool with_stats = true);
   /// n_steps steps without statistics in one parallel region: the same bits as n_steps calls of

@@ -36,19 +36,8 @@ const ToleranceRule* Tolerances::rule_for(const std::string& key,
   return nullptr;
 }
 
-Tolerance Tolerances::for_key(const std::string& key,
-                              const std::map<std::string, double>& run) const {
-  const ToleranceRule* r = rule_for(key, run);
-  return r ? r->tolerance : fallback;
-}
-
 const ToleranceRule* Tolerances::curve_rule(const std::map<std::string, double>& run) const {
   return rule_for(kCurveKey, run);
-}
-
-double Tolerances::curve_tolerance(const std::map<std::string, double>& run) const {
-  const ToleranceRule* r = curve_rule(run);
-  return r ? r->tolerance.rel : curve_rel_l2;
 }
 
 bool Tolerances::ignored(const std::string& key) const {
@@ -304,9 +293,9 @@ std::vector<Difference> compare_baseline(const std::vector<BaselineFile>& files,
         flag(id, key, "stored in " + b.path + " but ignored by tolerances.yaml: re-save");
         continue;
       }
-      Difference d{id, key, base, 0.0, 0.0, tol.for_key(key, b.quantities), false, ""};
-      const std::optional<double> now = number(r.summary, key);
       const ToleranceRule* rule = tol.rule_for(key, b.quantities);
+      Difference d{id, key, base, 0.0, 0.0, rule ? rule->tolerance : tol.fallback, false, ""};
+      const std::optional<double> now = number(r.summary, key);
       if (now && rule && !rule->compared) {
         d.now = *now;
         d.change = NAN; // not counted as compared
@@ -342,6 +331,7 @@ std::vector<Difference> compare_baseline(const std::vector<BaselineFile>& files,
            false,
            "not compared (tolerances.yaml: '" + curve_rule->match + "' in these runs)"});
     } else if (b.curve && has_now) {
+      const double curve_tol = curve_rule ? curve_rule->tolerance.rel : tol.curve_rel_l2;
       double c = INFINITY;
       std::string note;
       try {
@@ -354,14 +344,7 @@ std::vector<Difference> compare_baseline(const std::vector<BaselineFile>& files,
       } catch (const std::exception& e) {
         note = e.what();
       }
-      diffs.push_back({id,
-                       kCurveKey,
-                       0.0,
-                       c,
-                       c,
-                       {tol.curve_tolerance(b.quantities), 0.0},
-                       !(c <= tol.curve_tolerance(b.quantities)),
-                       note});
+      diffs.push_back({id, kCurveKey, 0.0, c, c, {curve_tol, 0.0}, !(c <= curve_tol), note});
     }
   }
   return diffs;

@@ -38,15 +38,11 @@ struct Tolerances {
   std::vector<ToleranceRule> rules; ///< the first rule that applies decides
   std::vector<std::string> ignore;  ///< keys containing these are not compared
   double curve_rel_l2 = 1e-2;       ///< relative L2 difference of two curves (curve_difference)
-  /// The rule for quantity `key` of a run with the stored quantities `run` (nullptr: default).
+  /// The rule for quantity `key` of a run with the stored quantities `run` (nullptr: fallback).
   const ToleranceRule* rule_for(const std::string& key,
                                 const std::map<std::string, double>& run) const;
-  /// Its tolerance.
-  Tolerance for_key(const std::string& key, const std::map<std::string, double>& run) const;
   /// The rule for the curve of a run (its quantity name: kCurveKey), nullptr: curve_rel_l2.
   const ToleranceRule* curve_rule(const std::map<std::string, double>& run) const;
-  /// Its relative L2 tolerance.
-  double curve_tolerance(const std::map<std::string, double>& run) const;
   bool ignored(const std::string& key) const;
 };
 /// Throws std::runtime_error naming the file and the key for a malformed file.
